@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(cartrailer LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CARTRAILER_WERROR "Treat warnings as errors" OFF)
+option(CARTRAILER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CARTRAILER_BENCH "Build the benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+if(CARTRAILER_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CARTRAILER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)
+if(CARTRAILER_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,337 @@
+#include "io/scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "io/plan_io.h"
+#include "io/yaml_reader.h"
+#include "model/error.h"
+#include "plan/path_check.h"
+
+namespace cartrailer::io {
+namespace {
+
+Units ReadUnits(const Field& f) {
+  Units u;
+  if (!f.defined()) f.Fail("missing; declare the units, e.g. units: {length: inch, angle: degree}");
+  f.AllowOnly({"length", "angle"});
+  const std::string len = f.Required("length").String();
+  if (len == "inch" || len == "in") u.length = 0.0254;
+  else if (len == "meter" || len == "m") u.length = 1.0;
+  else if (len == "centimeter" || len == "cm") u.length = 0.01;
+  else if (len == "millimeter" || len == "mm") u.length = 0.001;
+  else if (len == "foot" || len == "ft") u.length = 0.3048;
+  else f["length"].Fail("unknown length unit '" + len + "'; use inch, foot, meter, centimeter or millimeter");
+  u.length_name = len;
+  const std::string ang = f.Required("angle").String();
+  if (ang == "degree" || ang == "deg") u.angle = M_PI / 180.0;
+  else if (ang == "radian" || ang == "rad") u.angle = 1.0;
+  else f["angle"].Fail("unknown angle unit '" + ang + "'; use degree or radian");
+  u.angle_name = ang;
+  return u;
+}
+
+double Positive(const Field& f, double scale) {
+  const double v = f.Number();
+  if (!(v > 0)) f.Fail("must be > 0, got " + std::to_string(v));
+  return v * scale;
+}
+
+double NonNegative(const Field& f, double scale) {
+  const double v = f.Number();
+  if (!(v >= 0)) f.Fail("must be >= 0, got " + std::to_string(v));
+  return v * scale;
+}
+
+VehicleParams ReadVehicle(const Field& f, const Units& u) {
+  f.AllowOnly({"wheelbase", "length", "width", "rear_overhang", "trailers"});
+  VehicleParams p;
+  p.wheelbase = Positive(f.Required("wheelbase"), u.length);
+  const double length = Positive(f.Required("length"), u.length);
+  p.width = Positive(f.Required("width"), u.length);
+  p.rear_overhang = NonNegative(f.Required("rear_overhang"), u.length);
+  p.front_overhang = length - p.wheelbase - p.rear_overhang;
+  if (p.front_overhang < 0) {
+    f["length"].Fail("the car is shorter than wheelbase + rear_overhang; make length >= " +
+                     std::to_string((p.wheelbase + p.rear_overhang) / u.length));
+  }
+  const Field trailers = f["trailers"];
+  if (trailers.defined()) {
+    if (!trailers.IsSequence()) trailers.Fail("expected a list of trailers (or [] for none)");
+    for (size_t i = 0; i < trailers.size(); ++i) {
+      const Field t = trailers[i];
+      t.AllowOnly({"hitch_offset", "hitch_to_axle", "length", "width"});
+      TrailerParams tp;
+      tp.hitch_offset = t.Required("hitch_offset").Number() * u.length;
+      tp.hitch_to_axle = Positive(t.Required("hitch_to_axle"), u.length);
+      const double tl = Positive(t.Required("length"), u.length);
+      tp.width = Positive(t.Required("width"), u.length);
+      tp.rear_overhang = tl - tp.hitch_to_axle;
+      if (tp.rear_overhang < 0) t["length"].Fail("the trailer is shorter than hitch_to_axle");
+      p.trailers.push_back(tp);
+    }
+  }
+  return p;
+}
+
+Eigen::VectorXd ReadState(const Field& f, const Units& u, int bodies) {
+  f.AllowOnly({"x", "y", "steer", "heading"});
+  Eigen::VectorXd x(3 + bodies);
+  x[StateIndex::kX] = f.Required("x").Number() * u.length;
+  x[StateIndex::kY] = f.Required("y").Number() * u.length;
+  x[StateIndex::kSteer] = f.Required("steer").Number() * u.angle;
+  const Field h = f.Required("heading");
+  const std::vector<double> headings = h.Numbers();
+  if (static_cast<int>(headings.size()) != bodies) {
+    h.Fail("expected " + std::to_string(bodies) + " headings (the car's, then each trailer's), got " +
+           std::to_string(headings.size()));
+  }
+  for (int b = 0; b < bodies; ++b) x[StateIndex::Heading(b)] = headings[b] * u.angle;
+  return x;
+}
+
+ConvexPolygon ReadConvex(const Field& f, const Units& u) {
+  if (f.Has("box")) {
+    const Field b = f["box"];
+    b.AllowOnly({"x", "y"});
+    const auto [x0, x1] = b.Required("x").Interval();
+    const auto [y0, y1] = b.Required("y").Interval();
+    return ConvexPolygon::Box(x0 * u.length, x1 * u.length, y0 * u.length, y1 * u.length, b.path());
+  }
+  if (f.Has("polygon")) {
+    const Field p = f["polygon"];
+    if (!p.IsSequence()) p.Fail("expected a list of [x, y] vertices");
+    std::vector<Eigen::Vector2d> v;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const std::vector<double> xy = p[i].Numbers();
+      if (xy.size() != 2) p[i].Fail("expected a vertex [x, y]");
+      v.emplace_back(xy[0] * u.length, xy[1] * u.length);
+    }
+    try {
+      return ConvexPolygon(v, p.path());
+    } catch (const Error& e) {
+      p.Fail(std::string(e.what()).substr(p.path().size() + 2));
+    }
+  }
+  f.Fail("expected 'box: {x: [low, high], y: [low, high]}' or 'polygon: [[x, y], ...]'");
+}
+
+std::vector<PlanStage> ReadStages(const Field& f, const std::vector<Obstacle>& obstacles,
+                                  double length_unit) {
+  std::vector<PlanStage> stages;
+  if (!f.defined()) {
+    stages.push_back(PlanStage{});
+    return stages;
+  }
+  if (!f.IsSequence() || f.size() == 0) f.Fail("expected a non-empty list of stages");
+  for (size_t i = 0; i < f.size(); ++i) {
+    const Field s = f[i];
+    s.AllowOnly({"name", "obstacles", "max_iterations", "clearance_margin"});
+    PlanStage st;
+    st.name = s["name"].String("stage" + std::to_string(i + 1));
+    st.max_iterations = s["max_iterations"].Integer(0);
+    if (st.max_iterations < 0) s["max_iterations"].Fail("must be >= 0");
+    if (s.Has("clearance_margin")) st.clearance_margin = NonNegative(s["clearance_margin"], length_unit);
+    const Field o = s["obstacles"];
+    if (o.defined() && !(o.IsScalar() && o.String() == "all")) {
+      if (!o.IsSequence()) o.Fail("expected 'all' or a list of obstacle names");
+      st.obstacle_mask.assign(obstacles.size(), false);
+      for (size_t j = 0; j < o.size(); ++j) {
+        const std::string name = o[j].String();
+        bool found = false;
+        for (size_t k = 0; k < obstacles.size(); ++k) {
+          if (obstacles[k].name == name) { st.obstacle_mask[k] = true; found = true; }
+        }
+        if (!found) o[j].Fail("no obstacle is named '" + name + "'");
+      }
+    }
+    stages.push_back(st);
+  }
+  return stages;
+}
+
+void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
+  f.AllowOnly({"fourier_terms", "steps", "max_iterations", "clearance_margin", "initial_guess",
+               "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
+               "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
+               "root_penalty", "polish_threshold", "min_step"});
+  PlannerOptions& o = s->planner;
+  o.num_terms = f["fourier_terms"].Integer(o.num_terms);
+  if (o.num_terms < 1 || o.num_terms % 2 == 0) {
+    f["fourier_terms"].Fail("= " + std::to_string(o.num_terms) +
+                            " must be odd and >= 1 (the constant, then cos/sin pairs); try 51");
+  }
+  o.num_steps = f["steps"].Integer(o.num_steps);
+  if (o.num_steps < 1) f["steps"].Fail("must be >= 1; try 400");
+  o.max_iterations = f["max_iterations"].Integer(o.max_iterations);
+  if (o.max_iterations < 1) f["max_iterations"].Fail("must be >= 1; try 300");
+  o.goal_tolerance = f["goal_tolerance"].Number(o.goal_tolerance);
+  o.penalty_sharpness = f["penalty_sharpness"].Number(o.penalty_sharpness);
+  o.penalty_weight = f["penalty_weight"].Number(o.penalty_weight);
+  o.penalty_segments = f["penalty_segments"].Integer(o.penalty_segments);
+  if (f.Has("tighten_angle")) o.tighten_angle = f["tighten_angle"].Number() * u.angle;
+  if (f.Has("tighten_length")) {
+    o.tighten_length = f["tighten_length"].Number() * u.length / s->problem.vehicle.params().wheelbase;
+  }
+  if (f.Has("max_goal_step") && f["max_goal_step"].IsScalar() && f["max_goal_step"].String() == "off") {
+    o.max_goal_step = std::numeric_limits<double>::infinity();  // the paper's full Newton step
+  } else {
+    o.max_goal_step = f["max_goal_step"].Number(o.max_goal_step);
+  }
+  o.root_penalty = f["root_penalty"].Bool(o.root_penalty);
+  o.polish_threshold = f["polish_threshold"].Number(o.polish_threshold);
+  o.min_step = f["min_step"].Number(o.min_step);
+  try {
+    o.Validate();
+  } catch (const Error& e) {
+    f.Fail(e.what());
+  }
+  s->problem.clearance_margin = f.Has("clearance_margin")
+                                    ? NonNegative(f["clearance_margin"], u.length)
+                                    : 0.25 * 0.0254;
+  const Field g = f["initial_guess"];
+  if (g.defined()) {
+    g.AllowOnly({"shape", "speed_amplitude", "steer_amplitude", "coefficients"});
+    s->initial_guess.shape = g["shape"].String(s->initial_guess.shape);
+    if (s->initial_guess.shape != "forward_backward_forward" && s->initial_guess.shape != "sinusoidal" &&
+        s->initial_guess.shape != "zero") {
+      g["shape"].Fail("unknown shape '" + s->initial_guess.shape +
+                      "'; use forward_backward_forward, sinusoidal or zero");
+    }
+    s->initial_guess.speed_amplitude = g["speed_amplitude"].Number(s->initial_guess.speed_amplitude);
+    s->initial_guess.steer_amplitude = g["steer_amplitude"].Number(0.0) * u.angle;
+    s->initial_guess.coefficients_file = g["coefficients"].String("");
+  }
+  s->stages = ReadStages(f["stages"], s->problem.obstacles, u.length);
+}
+
+void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) {
+  const PlanProblem in_units = s.problem.Scaled(1.0 / s.units.length);
+  Eigen::VectorXd xu = x;
+  xu.head(2) /= s.units.length;
+  const std::string why = DescribeViolation(in_units, xu, in_units.clearance_margin);
+  if (!why.empty()) {
+    f.Fail(why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
+  }
+}
+
+Scenario Parse(const YAML::Node& root, const std::string& file) {
+  Field top(root, file, "");
+  if (!root.IsMap()) top.Fail("a scenario is a map with keys name, units, vehicle, start, goal, ...");
+  top.AllowOnly({"name", "description", "units", "vehicle", "start", "goal", "limits", "room",
+                 "obstacles", "planner"});
+  Scenario s;
+  s.file = file;
+  s.name = top["name"].String("scenario");
+  s.units = ReadUnits(top["units"]);
+  const Units& u = s.units;
+  s.problem.vehicle = Vehicle(ReadVehicle(top.Required("vehicle"), u));
+  const int bodies = s.problem.vehicle.num_bodies();
+  s.problem.start = ReadState(top.Required("start"), u, bodies);
+  s.problem.goal = ReadState(top.Required("goal"), u, bodies);
+  const Field lim = top.Required("limits");
+  lim.AllowOnly({"steer", "jackknife"});
+  const double steer = lim.Required("steer").Number();
+  if (!(steer > 0) || steer * u.angle >= M_PI / 2) {
+    lim["steer"].Fail("the steering limit must be in (0, 90) degrees, got " + std::to_string(steer));
+  }
+  s.problem.steer_limit = steer * u.angle;
+  if (lim.Has("jackknife")) {
+    const std::vector<double> jk = lim["jackknife"].Numbers();
+    if (static_cast<int>(jk.size()) != s.problem.vehicle.num_trailers()) {
+      lim["jackknife"].Fail("expected one limit per trailer (" +
+                            std::to_string(s.problem.vehicle.num_trailers()) + "), got " +
+                            std::to_string(jk.size()));
+    }
+    for (double j : jk) {
+      if (!(j > 0) || j * u.angle >= M_PI) lim["jackknife"].Fail("each jackknife limit must be in (0, 180) degrees");
+      s.problem.jackknife_limits.push_back(j * u.angle);
+    }
+  } else if (s.problem.vehicle.num_trailers() > 0) {
+    lim.Fail("missing 'jackknife': give one limit per trailer");
+  }
+  const Field room = top["room"];
+  if (room.defined()) {
+    room.AllowOnly({"box", "polygon"});
+    s.problem.room = ReadConvex(room, u);
+  }
+  const Field obs = top["obstacles"];
+  if (obs.defined()) {
+    if (!obs.IsSequence()) obs.Fail("expected a list of obstacles");
+    for (size_t i = 0; i < obs.size(); ++i) {
+      const Field o = obs[i];
+      o.AllowOnly({"name", "box", "polygon", "pieces"});
+      Obstacle ob;
+      ob.name = o["name"].String("obstacle" + std::to_string(i + 1));
+      for (const Obstacle& other : s.problem.obstacles) {
+        if (other.name == ob.name) o["name"].Fail("two obstacles are named '" + ob.name + "'; names must be unique");
+      }
+      if (o.Has("pieces")) {
+        const Field p = o["pieces"];
+        if (!p.IsSequence() || p.size() == 0) p.Fail("expected a list of convex pieces (box or polygon)");
+        for (size_t j = 0; j < p.size(); ++j) {
+          p[j].AllowOnly({"box", "polygon"});
+          ob.pieces.push_back(ReadConvex(p[j], u));
+        }
+      } else {
+        ob.pieces.push_back(ReadConvex(o, u));
+      }
+      s.problem.obstacles.push_back(ob);
+    }
+  }
+  const Field planner = top["planner"];
+  if (planner.defined()) {
+    ReadPlanner(planner, u, &s);
+  } else {
+    s.problem.clearance_margin = 0.25 * 0.0254;
+    s.stages.push_back(PlanStage{});
+  }
+  CheckEndpoint(s, s.problem.start, top["start"]);
+  CheckEndpoint(s, s.problem.goal, top["goal"]);
+  return s;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream m;
+    m << file << ":" << e.mark.line + 1 << ": not valid YAML: " << e.msg;
+    throw Error(m.str());
+  }
+  return Parse(root, file);
+}
+
+Scenario LoadScenario(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file + ": cannot open the scenario file; check the path");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), file);
+}
+
+Eigen::VectorXd InitialCoefficients(const Scenario& s) {
+  if (!s.initial_guess.coefficients_file.empty()) {
+    std::string path = s.initial_guess.coefficients_file;
+    if (!path.empty() && path[0] != '/') {
+      const auto slash = s.file.find_last_of('/');
+      if (slash != std::string::npos) path = s.file.substr(0, slash + 1) + path;
+    }
+    return ReadCoefficientsCsv(path, s.planner.num_terms);
+  }
+  return InitialGuess(s.initial_guess.shape, s.planner.num_terms, s.initial_guess.speed_amplitude,
+                      s.initial_guess.steer_amplitude);
+}
+
+Eigen::VectorXd StateToScenario(const Units& u, const Eigen::VectorXd& x) {
+  Eigen::VectorXd out = x;
+  out.head(2) /= u.length;
+  return out;
+}
+
+}  // namespace cartrailer::io

@@ -1,0 +1,54 @@
+#pragma once
+// Scenario files (YAML): the vehicle, the start and goal, the limits, the
+// room and obstacles, and the planner's settings. Units are declared in the
+// file; the library works in metres and radians, and io converts at the
+// boundary. The format is documented in ../../README.md.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "plan/planner.h"
+#include "plan/problem.h"
+
+namespace cartrailer::io {
+
+struct Units {
+  std::string length_name = "meter";
+  std::string angle_name = "radian";
+  double length = 1.0;  // metres per scenario length unit
+  double angle = 1.0;   // radians per scenario angle unit
+};
+
+struct InitialGuessSpec {
+  std::string shape = "forward_backward_forward";
+  double speed_amplitude = 6.0;  // wheelbases per unit s
+  double steer_amplitude = 0.0;  // rad
+  std::string coefficients_file;  // when set, overrides shape
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  Units units;
+  PlanProblem problem;  // SI units
+  PlannerOptions planner;
+  std::vector<PlanStage> stages;
+  InitialGuessSpec initial_guess;
+};
+
+// Reads and checks a scenario. Throws Error with "<file>:<line>: <field>:
+// <what is wrong and how to fix it>" for every kind of bad input: unknown or
+// missing keys, wrong types, NaN, out-of-range values, invalid polygons, a
+// start or goal that violates a limit or collides.
+Scenario LoadScenario(const std::string& file);
+
+// The same from YAML text (`file` only names it in messages).
+Scenario ParseScenario(const std::string& text, const std::string& file);
+
+// Initial coefficients for a scenario (a named shape or a coefficients file).
+Eigen::VectorXd InitialCoefficients(const Scenario& scenario);
+
+// Conversions between the scenario's units and SI, for whole states.
+Eigen::VectorXd StateToScenario(const Units& u, const Eigen::VectorXd& x);
+
+}  // namespace cartrailer::io

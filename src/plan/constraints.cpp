@@ -1,0 +1,99 @@
+#include "plan/constraints.h"
+
+#include <cmath>
+
+namespace cartrailer {
+
+PlanProblem PlanProblem::Scaled(double factor) const {
+  PlanProblem out = *this;
+  out.vehicle = vehicle.Scaled(factor);
+  out.start.head(2) *= factor;
+  out.goal.head(2) *= factor;
+  if (room) out.room = room->Scaled(factor);
+  for (Obstacle& o : out.obstacles) {
+    for (ConvexPolygon& p : o.pieces) p = p.Scaled(factor);
+  }
+  out.clearance_margin *= factor;
+  return out;
+}
+
+namespace {
+std::string BodyName(int body) { return body == 0 ? "car" : "trailer" + std::to_string(body); }
+}  // namespace
+
+ConstraintSet::ConstraintSet(const PlanProblem& problem, double tighten_angle,
+                             double tighten_length)
+    : problem_(problem), tighten_angle_(tighten_angle), tighten_length_(tighten_length) {
+  if (std::isfinite(problem.steer_limit)) rows_.push_back({"steer", ConstraintKind::kSteer, 0, -1});
+  const int nt = problem.vehicle.num_trailers();
+  for (int i = 1; i <= nt; ++i) {
+    if (std::isfinite(problem.JackknifeLimit(i))) {
+      rows_.push_back({"jackknife" + std::to_string(i), ConstraintKind::kJackknife, i, -1});
+    }
+  }
+  if (problem.room) {
+    for (int b = 0; b <= nt; ++b) rows_.push_back({"room:" + BodyName(b), ConstraintKind::kRoom, b, -1});
+  }
+  for (int o = 0; o < static_cast<int>(problem.obstacles.size()); ++o) {
+    for (int b = 0; b <= nt; ++b) {
+      rows_.push_back(
+          {problem.obstacles[o].name + ":" + BodyName(b), ConstraintKind::kObstacle, b, o});
+    }
+  }
+}
+
+void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
+                             Eigen::MatrixXd* J_c_x, const Eigen::VectorXd* sweep) const {
+  const int n = problem_.vehicle.state_dim();
+  c->resize(size());
+  if (J_c_x) J_c_x->setZero(size(), n);
+  const bool need_poses = problem_.room || !problem_.obstacles.empty();
+  if (need_poses) problem_.vehicle.BodyPoses(x, &poses_, J_c_x ? &J_pose_ : nullptr);
+  const double margin = problem_.clearance_margin + tighten_length_;
+  Eigen::RowVector3d g;
+  for (int r = 0; r < size(); ++r) {
+    const ConstraintRow& row = rows_[r];
+    switch (row.kind) {
+      case ConstraintKind::kSteer: {
+        const double s = x[StateIndex::kSteer];
+        (*c)[r] = std::abs(s) - (problem_.steer_limit - tighten_angle_);
+        if (J_c_x) (*J_c_x)(r, StateIndex::kSteer) = s >= 0 ? 1.0 : -1.0;
+        break;
+      }
+      case ConstraintKind::kJackknife: {
+        const double j = Vehicle::Jackknife(x, row.body);
+        (*c)[r] = std::abs(j) - (problem_.JackknifeLimit(row.body) - tighten_angle_);
+        if (J_c_x) {
+          const double sg = j >= 0 ? 1.0 : -1.0;
+          (*J_c_x)(r, StateIndex::Heading(row.body - 1)) = sg;
+          (*J_c_x)(r, StateIndex::Heading(row.body)) = -sg;
+        }
+        break;
+      }
+      case ConstraintKind::kRoom: {
+        const double out = FootprintOutside(poses_[row.body], problem_.vehicle.BodyFootprint(row.body),
+                                            *problem_.room, J_c_x ? &g : nullptr);
+        (*c)[r] = out + margin + (sweep ? (*sweep)[row.body] : 0.0);
+        if (J_c_x) J_c_x->row(r) = g * J_pose_[row.body];
+        break;
+      }
+      case ConstraintKind::kObstacle: {
+        const Footprint fp = problem_.vehicle.BodyFootprint(row.body);
+        double worst = -std::numeric_limits<double>::infinity();
+        Eigen::RowVector3d worst_g = Eigen::RowVector3d::Zero();
+        for (const ConvexPolygon& piece : problem_.obstacles[row.obstacle].pieces) {
+          const double v = margin - FootprintGap(poses_[row.body], fp, piece, J_c_x ? &g : nullptr);
+          if (v > worst) {
+            worst = v;
+            if (J_c_x) worst_g = -g;
+          }
+        }
+        (*c)[r] = worst + (sweep ? (*sweep)[row.body] : 0.0);
+        if (J_c_x) J_c_x->row(r) = worst_g * J_pose_[row.body];
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace cartrailer

@@ -1,0 +1,421 @@
+#include "plan/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "model/error.h"
+#include "plan/constraints.h"
+#include "plan/fourier_basis.h"
+#include "plan/path_check.h"
+#include "plan/path_integrator.h"
+
+namespace cartrailer {
+
+std::string ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kConverged: return "converged";
+    case PlanStatus::kMaxIterations: return "max_iterations";
+    case PlanStatus::kStepTooSmall: return "step_too_small";
+    case PlanStatus::kSingular: return "singular";
+  }
+  return "unknown";
+}
+
+void PlannerOptions::Validate() const {
+  FourierBasis check(num_terms);
+  auto bad = [](const std::string& field, double v, const std::string& want) {
+    std::ostringstream m;
+    m << "planner." << field << " = " << v << " " << want;
+    throw Error(m.str());
+  };
+  if (num_steps < 1) bad("steps", num_steps, "must be >= 1; try 400");
+  if (max_iterations < 1) bad("max_iterations", max_iterations, "must be >= 1; try 300");
+  if (!(goal_tolerance > 0) || !std::isfinite(goal_tolerance)) bad("goal_tolerance", goal_tolerance, "must be > 0");
+  if (!(penalty_sharpness > 0) || !std::isfinite(penalty_sharpness)) bad("penalty_sharpness", penalty_sharpness, "must be > 0; try 10");
+  if (!(penalty_weight > 0) || !std::isfinite(penalty_weight)) bad("penalty_weight", penalty_weight, "must be > 0; try 1");
+  if (!(tighten_angle >= 0) || !std::isfinite(tighten_angle)) bad("tighten_angle", tighten_angle, "must be >= 0");
+  if (!(tighten_length >= 0) || !std::isfinite(tighten_length)) bad("tighten_length", tighten_length, "must be >= 0");
+  if (!(max_goal_step > 0)) bad("max_goal_step", max_goal_step, "must be > 0; try 0.5");
+  if (penalty_segments < 1) bad("penalty_segments", penalty_segments, "must be >= 1; try 8");
+  if (!(polish_threshold >= 0)) bad("polish_threshold", polish_threshold, "must be >= 0");
+  if (!(min_step > 0 && min_step <= 1)) bad("min_step", min_step, "must be in (0, 1]");
+}
+
+Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
+                             double steer_amplitude) {
+  FourierBasis basis(num_terms);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);
+  if (shape == "zero") return lambda;
+  Require(num_terms >= 3, "planner.initial_guess '" + shape + "' needs fourier_terms >= 3");
+  if (shape == "forward_backward_forward") {
+    lambda[1] = speed_amplitude;  // cos 2 pi s: forward, backward, forward
+    lambda[num_terms + 2] = steer_amplitude;
+  } else if (shape == "sinusoidal") {
+    lambda[2] = speed_amplitude;  // sin 2 pi s: forward, then backward
+    lambda[num_terms + 1] = steer_amplitude;
+  } else {
+    throw Error("planner.initial_guess: unknown shape '" + shape +
+                "'; use forward_backward_forward, sinusoidal, zero or a coefficients file");
+  }
+  return lambda;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// One stage's residual psi (eq. 9) and its Jacobian G (eq. 11) on the
+// normalized problem (whose obstacles are those of the stage).
+class StageSolver {
+ public:
+  StageSolver(const PlanProblem& problem, const PlannerOptions& options)
+      : problem_(problem),
+        options_(options),
+        basis_(options.num_terms),
+        tight_(problem, options.tighten_angle, options.tighten_length),
+        integrator_(problem.vehicle, basis_, options.num_steps) {
+    n_ = problem.vehicle.state_dim();
+    p_ = tight_.size();
+    segments_ = 1;
+    if (p_ > 0) {
+      segments_ = std::clamp((2 * options.num_terms - n_) / p_, 1, options.penalty_segments);
+    }
+    weight_ = options.penalty_weight / options.num_steps;
+    for (int i = 0; i < p_; ++i) {
+      const ConstraintKind kind = tight_.rows()[i].kind;
+      if (kind == ConstraintKind::kSteer) steer_row_ = i;
+      const bool angle = kind == ConstraintKind::kSteer || kind == ConstraintKind::kJackknife;
+      tightening_.push_back(angle ? options.tighten_angle : options.tighten_length);
+      geometric_.push_back(!angle);
+    }
+    geometry_ = problem.room.has_value() || !problem.obstacles.empty();
+    sweep_.setZero(problem.vehicle.num_bodies());
+  }
+
+  int rows() const { return n_ + p_ * segments_; }
+  int goal_rows() const { return n_; }
+
+  // psi, and G when not null. Also the largest true violation at the nodes.
+  void Evaluate(const Eigen::VectorXd& lambda, Eigen::VectorXd* psi, Eigen::MatrixXd* G,
+                double* violation) {
+    psi->setZero(rows());
+    if (G) G->setZero(rows(), integrator_.num_coefficients());
+    double worst = -1e300;
+    const double r = options_.penalty_sharpness;
+    const int M = basis_.num_terms();
+    const double half_step = 0.5 / integrator_.num_steps();
+    auto node = [&](int k, const Eigen::VectorXd& x, const Eigen::MatrixXd* S) {
+      // Sweep allowance: how far any footprint corner moves in half a step,
+      // |u_speed(s_k)| h/2 rho(x_k) (rho: largest corner speed per unit car
+      // speed), added to the geometric rows' margin so that the path stays
+      // clear between nodes too. Its gradient is taken through u_speed only.
+      const double u_speed = integrator_.InputAtNode(lambda, k)[InputIndex::kSpeed];
+      if (geometry_) CornerSpeeds(x, &rho_);
+      sweep_ = geometry_ ? Eigen::VectorXd(kSweepSafety * half_step * std::abs(u_speed) * rho_)
+                         : Eigen::VectorXd::Zero(problem_.vehicle.num_bodies());
+      tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_);
+      const int seg = std::min(segments_ - 1, k * segments_ / integrator_.num_steps());
+      for (int i = 0; i < p_; ++i) {
+        const int body = tight_.rows()[i].body;
+        worst = std::max(worst, c_[i] - tightening_[i] - (geometric_[i] ? sweep_[body] : 0.0));
+        if (c_[i] <= 0) continue;
+        const int row = n_ + i * segments_ + seg;
+        const double e = std::exp(-r * c_[i]);
+        (*psi)[row] += weight_ * (1 - e) * (1 - e);  // eq. (8)
+        if (S) {
+          const double dg = weight_ * 2 * (1 - e) * r * e;
+          G->row(row).noalias() += dg * (Jc_.row(i) * *S);
+          if (geometric_[i] && u_speed != 0) {
+            const double d_sweep = kSweepSafety * half_step * rho_[body] * (u_speed > 0 ? 1.0 : -1.0);
+            G->row(row).head(M) += (dg * d_sweep) * integrator_.NodeBasis(k).transpose();
+          }
+        }
+      }
+      // Steering half-way to the next node: the Fourier steering rate can
+      // bulge between nodes, and steering is cheap to sample exactly there.
+      if (steer_row_ >= 0 && k < integrator_.num_steps()) {
+        const double steer = integrator_.SteerHalfStep(x[StateIndex::kSteer], lambda, k,
+                                                       S ? &J_steer_mid_ : nullptr);
+        const double cm = std::abs(steer) - (problem_.steer_limit - options_.tighten_angle);
+        worst = std::max(worst, cm - options_.tighten_angle);
+        if (cm > 0) {
+          const int row = n_ + steer_row_ * segments_ + seg;
+          const double e = std::exp(-r * cm);
+          (*psi)[row] += weight_ * (1 - e) * (1 - e);
+          if (S) {
+            const double sg = steer >= 0 ? 1.0 : -1.0;
+            const double dg = weight_ * 2 * (1 - e) * r * e * sg;
+            G->row(row).noalias() += dg * S->row(StateIndex::kSteer);
+            G->row(row).segment(M, M) += dg * J_steer_mid_.transpose();
+          }
+        }
+      }
+      if (k == integrator_.num_steps()) {
+        psi->head(n_) = x - problem_.goal;
+        if (S) G->topRows(n_) = *S;
+      }
+    };
+    if (G) {
+      integrator_.IntegrateWithSensitivity(
+          problem_.start, lambda,
+          [&](int k, const Eigen::VectorXd& x, const Eigen::MatrixXd& S) { node(k, x, &S); });
+    } else {
+      integrator_.Integrate(problem_.start, lambda, &nodes_);
+      for (int k = 0; k <= integrator_.num_steps(); ++k) node(k, nodes_.col(k), nullptr);
+    }
+    *violation = p_ > 0 ? std::max(0.0, worst) : 0.0;
+    if (root_) {
+      for (int i = n_; i < rows(); ++i) {
+        if ((*psi)[i] <= 0) continue;
+        const double root = std::sqrt((*psi)[i]);
+        if (G) G->row(i) /= 2 * root;
+        (*psi)[i] = root;
+      }
+    }
+  }
+
+  bool GoalReached(const Eigen::VectorXd& psi) const {
+    return psi.head(n_).cwiseAbs().maxCoeff() <= options_.goal_tolerance;
+  }
+
+  // Every true limit, and the clearance margin by exact geometry, at every
+  // node and half-way between nodes.
+  bool ConstraintsSatisfied(const Eigen::VectorXd& lambda, double node_violation) {
+    if (node_violation > 0) return false;
+    if (p_ == 0) return true;
+    integrator_.Integrate(problem_.start, lambda, &nodes_);
+    Eigen::MatrixXd all(n_, 2 * integrator_.num_steps() + 1);
+    all.leftCols(integrator_.num_steps() + 1) = nodes_;
+    for (int k = 0; k < integrator_.num_steps(); ++k) {
+      all.col(integrator_.num_steps() + 1 + k) = integrator_.HalfStep(nodes_.col(k), lambda, k);
+    }
+    const PathCheck check = CheckPath(problem_, all);
+    return check.steer_excess <= 0 && check.jackknife_excess <= 0 &&
+           (!geometry_ || check.min_clearance >= problem_.clearance_margin);
+  }
+
+  bool root() const { return root_; }
+  void set_root(bool root) { root_ = root; }
+
+ private:
+  static constexpr double kSweepSafety = 1.25;
+
+  // Largest footprint-corner speed of each body per unit car speed.
+  void CornerSpeeds(const Eigen::VectorXd& x, Eigen::VectorXd* rho) {
+    const Vehicle& v = problem_.vehicle;
+    v.BodyPoses(x, &poses_, &J_pose_);
+    v.DriveColumn(x, &f1_, nullptr);
+    rho->resize(v.num_bodies());
+    for (int b = 0; b < v.num_bodies(); ++b) {
+      const Eigen::Vector3d rate = J_pose_[b] * f1_;  // (vx, vy, omega) per unit speed
+      double best = 0;
+      for (const Eigen::Vector2d& c : FootprintCorners(poses_[b], v.BodyFootprint(b))) {
+        const Eigen::Vector2d arm = c - poses_[b].position;
+        best = std::max(best, Eigen::Vector2d(rate[0] - rate[2] * arm.y(), rate[1] + rate[2] * arm.x()).norm());
+      }
+      (*rho)[b] = best;
+    }
+  }
+
+  const PlanProblem& problem_;
+  const PlannerOptions& options_;
+  FourierBasis basis_;
+  ConstraintSet tight_;
+  PathIntegrator integrator_;
+  int n_ = 0, p_ = 0, segments_ = 1;
+  int steer_row_ = -1;
+  bool geometry_ = false;
+  double weight_ = 0;
+  bool root_ = false;
+  std::vector<double> tightening_;  // c_true = c_tight - tightening, row by row
+  std::vector<bool> geometric_;
+  Eigen::VectorXd c_, J_steer_mid_, sweep_, rho_, f1_;
+  Eigen::MatrixXd Jc_, nodes_;
+  std::vector<Pose> poses_;
+  std::vector<Eigen::MatrixXd> J_pose_;
+};
+
+StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
+                       const PlannerOptions& options, Eigen::VectorXd* lambda) {
+  const auto t0 = Clock::now();
+  StageResult result;
+  result.name = stage.name;
+  const int max_iterations = stage.max_iterations > 0 ? stage.max_iterations : options.max_iterations;
+  StageSolver solver(problem, options);
+  Eigen::VectorXd psi, trial_psi;
+  Eigen::MatrixXd G;
+  double violation = 0, trial_violation = 0;
+  solver.Evaluate(*lambda, &psi, &G, &violation);
+  Eigen::VectorXd best = *lambda;
+  double best_norm = psi.norm();
+  double mu = 0.0;  // Levenberg-Marquardt damping, 0 = the paper's pseudo-inverse step
+  for (int it = 0;; ++it) {
+    IterationRecord rec;
+    rec.residual_norm = psi.norm();
+    rec.goal_error = psi.head(solver.goal_rows()).norm();
+    rec.violation = violation;
+    result.history.push_back(rec);
+    result.iterations = it;
+    if (solver.GoalReached(psi) && solver.ConstraintsSatisfied(*lambda, violation)) {
+      result.status = PlanStatus::kConverged;
+      best = *lambda;
+      break;
+    }
+    if (it >= max_iterations) {
+      result.status = PlanStatus::kMaxIterations;
+      break;
+    }
+    if (options.root_penalty && !solver.root() && rec.goal_error < options.polish_threshold &&
+        violation < options.polish_threshold) {
+      solver.set_root(true);
+      solver.Evaluate(*lambda, &psi, &G, &violation);
+      best_norm = psi.norm();
+      best = *lambda;
+    }
+    // eq. (10): the minimum-norm least-squares step G^+ psi, from the SVD of
+    // G. With damping mu > 0 it becomes the Levenberg-Marquardt step
+    // V diag(sigma / (sigma^2 + mu)) U^T psi, used only while pure Newton
+    // steps keep being cut back by the line search.
+    Eigen::VectorXd target = psi;
+    const double goal_norm = psi.head(solver.goal_rows()).norm();
+    if (goal_norm > options.max_goal_step) {
+      target.head(solver.goal_rows()) *= options.max_goal_step / goal_norm;
+    }
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> goal_cod(G.topRows(solver.goal_rows()));
+    if (goal_cod.rank() < solver.goal_rows()) {
+      result.status = PlanStatus::kSingular;
+      break;
+    }
+    const Eigen::BDCSVD<Eigen::MatrixXd> svd(G, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    const double sigma_max = sigma.size() > 0 ? sigma[0] : 0.0;
+    const double cutoff = sigma_max * 1e-12 * std::max(G.rows(), G.cols());
+    const Eigen::VectorXd Ut_target = svd.matrixU().transpose() * target;
+    auto Step = [&](double mu) {
+      Eigen::VectorXd w(sigma.size());
+      for (int i = 0; i < sigma.size(); ++i) {
+        w[i] = sigma[i] > cutoff ? sigma[i] / (sigma[i] * sigma[i] + mu) * Ut_target[i] : 0.0;
+      }
+      return Eigen::VectorXd(svd.matrixV() * w);
+    };
+    const double phi0 = psi.squaredNorm();
+    // Backtracking (Armijo) on ||psi||^2 along -delta, down to t_min.
+    auto Search = [&](const Eigen::VectorXd& delta, double t_min, double* t_out) {
+      const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
+      for (double t = 1.0; t >= t_min; t *= 0.5) {
+        solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
+        const double phi = trial_psi.squaredNorm();
+        if (std::isfinite(phi) && phi <= phi0 + 1e-4 * t * std::min(slope, 0.0) && phi < phi0) {
+          *t_out = t;
+          return true;
+        }
+      }
+      return false;
+    };
+    double t = 0;
+    bool accepted = false;
+    Eigen::VectorXd delta;
+    if (options.damping) {
+      for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
+        delta = Step(mu);
+        if (!delta.allFinite()) break;
+        accepted = Search(delta, 0.125, &t);
+        if (accepted && t == 1.0) mu = mu < 1e-6 * sigma_max * sigma_max ? 0.0 : mu * 0.1;
+        if (!accepted) mu = mu == 0 ? 1e-4 * sigma_max * sigma_max : mu * 10;
+      }
+    }
+    if (!accepted) {
+      delta = Step(0.0);
+      if (!delta.allFinite()) {
+        result.status = PlanStatus::kSingular;
+        break;
+      }
+      accepted = Search(delta, options.min_step, &t);
+    }
+    if (!accepted) {
+      result.status = PlanStatus::kStepTooSmall;
+      break;
+    }
+    result.history.back().step = t;
+    *lambda -= t * delta;
+    solver.Evaluate(*lambda, &psi, &G, &violation);
+    if (psi.norm() < best_norm) {
+      best_norm = psi.norm();
+      best = *lambda;
+    }
+  }
+  if (result.status != PlanStatus::kConverged) *lambda = best;
+  result.wall_time_ms = Ms(t0, Clock::now());
+  return result;
+}
+
+void CheckConfiguration(const PlanProblem& problem, const Eigen::VectorXd& x, const std::string& which) {
+  Require(x.size() == problem.vehicle.state_dim() && x.allFinite(),
+          which + " must be a finite state of size " + std::to_string(problem.vehicle.state_dim()));
+}
+
+}  // namespace
+
+PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
+                const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options) {
+  const auto t0 = Clock::now();
+  options.Validate();
+  CheckConfiguration(problem, problem.start, "start");
+  CheckConfiguration(problem, problem.goal, "goal");
+  Require(!stages.empty(), "planner.stages: give at least one stage");
+  Require(initial_coefficients.size() == 2 * options.num_terms && initial_coefficients.allFinite(),
+          "initial coefficients: expected " + std::to_string(2 * options.num_terms) +
+              " finite numbers (2 inputs x fourier_terms), got " +
+              std::to_string(initial_coefficients.size()));
+  const double L0 = problem.vehicle.params().wheelbase;
+  const PlanProblem normalized = problem.Scaled(1.0 / L0);  // paper IV-B step 4
+
+  PlanResult result;
+  Eigen::VectorXd lambda = initial_coefficients;
+  for (const PlanStage& stage : stages) {
+    PlanProblem staged = normalized;
+    if (!stage.obstacle_mask.empty()) {
+      staged.obstacles.clear();
+      for (size_t i = 0; i < normalized.obstacles.size(); ++i) {
+        if (i < stage.obstacle_mask.size() && stage.obstacle_mask[i]) {
+          staged.obstacles.push_back(normalized.obstacles[i]);
+        }
+      }
+    }
+    if (stage.clearance_margin >= 0) staged.clearance_margin = stage.clearance_margin / L0;
+    if (stage.steer_limit > 0) staged.steer_limit = stage.steer_limit;
+    StageResult sr = SolveStage(staged, stage, options, &lambda);
+    result.iterations += sr.iterations;
+    result.status = sr.status;
+    result.stages.push_back(std::move(sr));
+  }
+  result.coefficients = lambda;
+
+  FourierBasis basis(options.num_terms);
+  PathIntegrator integrator(normalized.vehicle, basis, options.num_steps);
+  integrator.Integrate(normalized.start, lambda, &result.nodes);
+  result.inputs.resize(kNumInputs, options.num_steps + 1);
+  for (int k = 0; k <= options.num_steps; ++k) {
+    result.inputs.col(k) = integrator.InputAtNode(lambda, k);
+  }
+  result.midpoints.resize(normalized.vehicle.state_dim(), options.num_steps);
+  for (int k = 0; k < options.num_steps; ++k) {
+    result.midpoints.col(k) = integrator.HalfStep(result.nodes.col(k), lambda, k);
+  }
+  result.nodes.topRows(2) *= L0;
+  result.midpoints.topRows(2) *= L0;
+  result.inputs.row(InputIndex::kSpeed) *= L0;
+  const Eigen::VectorXd err = result.nodes.col(options.num_steps) - problem.goal;
+  result.goal_error_position = err.head(2).norm();
+  result.goal_error_angle = err.tail(err.size() - 2).cwiseAbs().maxCoeff();
+  result.wall_time_ms = Ms(t0, Clock::now());
+  return result;
+}
+
+}  // namespace cartrailer
