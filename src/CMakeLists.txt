@@ -1,15 +1,27 @@
 # One library per pipeline folder; each uses only the folders before it
-# (../STYLE.md): model -> plan -> trajectory -> control -> estimate -> sim -> io -> report -> cli.
-add_library(ct_model model/vehicle.cpp model/geometry.cpp)
-target_include_directories(ct_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ct_model PUBLIC Eigen3::Eigen)
+# (STYLE.md): model -> plan -> trajectory -> control -> estimate -> sim -> io -> report -> cli.
+# Every .cpp of a folder belongs to its library.
+function(ct_library name folder)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(srcs)
+    add_library(${name} ${srcs})
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
 
-add_library(ct_plan plan/fourier_basis.cpp plan/path_integrator.cpp plan/constraints.cpp
-            plan/path_check.cpp plan/planner.cpp)
-target_link_libraries(ct_plan PUBLIC ct_model)
-
-add_library(ct_io io/yaml_reader.cpp io/scenario.cpp io/plan_io.cpp)
-target_link_libraries(ct_io PUBLIC ct_plan yaml-cpp nlohmann_json::nlohmann_json)
+ct_library(ct_model model Eigen3::Eigen)
+ct_library(ct_plan plan ct_model)
+ct_library(ct_trajectory trajectory ct_plan)
+ct_library(ct_control control ct_trajectory)
+ct_library(ct_estimate estimate ct_control)
+ct_library(ct_sim sim ct_estimate)
+ct_library(ct_io io ct_sim yaml-cpp nlohmann_json::nlohmann_json)
+ct_library(ct_report report ct_io)
 
 add_executable(cartrailer cli/main.cpp)
-target_link_libraries(cartrailer PRIVATE ct_io CLI11::CLI11)
+target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
