@@ -21,6 +21,7 @@ int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool j
   const ct::PathCheck c = ct::io::CheckPlan(s, r);
   const nlohmann::json j = ct::io::PlanJson(s, r, c);
   ct::io::OutputSet out;
+  out.Add("scenario.yaml", ct::io::ReadText(scenario_file));
   out.Add("path.csv", ct::io::PathCsv(s, r));
   out.Add("coefficients.csv", ct::io::CoefficientsCsv(r));
   out.Add("plan.json", j.dump(2) + "\n");

@@ -39,6 +39,14 @@ void OutputSet::Commit(const std::string& dir) const {
   }
 }
 
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the file; check the path");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 namespace {
 std::string Num(double v) {
   char buf[32];

@@ -25,6 +25,9 @@ class OutputSet {
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
+// The whole of a text file (throws Error naming it when unreadable).
+std::string ReadText(const std::string& path);
+
 // path.csv: s,x,y,steer,heading0[,heading1...],u1,u2; lengths in the
 // scenario's unit, angles in radians, u1 = dx/ds, u2 = dsteer/ds.
 std::string PathCsv(const Scenario& scenario, const PlanResult& result);
