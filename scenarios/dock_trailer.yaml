@@ -38,7 +38,7 @@ planner:
   # Tracked in closed loop: a margin larger than the tracking error.
   clearance_margin: 1.0
   penalty_sharpness: 10
-  max_goal_step: 0.5
+  max_goal_step: off       # full Newton steps toward the goal
   initial_guess: {shape: sinusoidal, speed_amplitude: 6, steer_amplitude: 0.5}  # paper: sinusoidal
   stages:                  # paper: first without the dock, then with it
     - {name: without_dock, obstacles: []}

@@ -16,11 +16,6 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 Eigen::Vector2d Perp(const Eigen::Vector2d& a) { return {-a.y(), a.x()}; }
 
-Eigen::Vector2d Rotate(double th, const Eigen::Vector2d& a) {
-  const double c = std::cos(th), s = std::sin(th);
-  return {c * a.x() - s * a.y(), s * a.x() + c * a.y()};
-}
-
 double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                             const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
@@ -136,7 +131,8 @@ ConvexPolygon ConvexPolygon::Scaled(double factor) const {
 
 std::array<Eigen::Vector2d, 4> FootprintCorners(const Pose& pose, const Footprint& fp) {
   std::array<Eigen::Vector2d, 4> c = LocalCorners(fp);
-  for (auto& v : c) v = pose.position + Rotate(pose.heading, v);
+  const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
+  for (auto& v : c) v = pose.position + Eigen::Vector2d(ch * v.x() - sh * v.y(), sh * v.x() + ch * v.y());
   return c;
 }
 
@@ -148,8 +144,11 @@ ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp) {
 double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& polygon,
                     Eigen::RowVector3d* J_gap_pose) {
   const std::array<Eigen::Vector2d, 4> local = LocalCorners(fp);
+  const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
   std::array<Eigen::Vector2d, 4> arm;  // corner - position, world frame
-  for (int k = 0; k < 4; ++k) arm[k] = Rotate(pose.heading, local[k]);
+  for (int k = 0; k < 4; ++k) {
+    arm[k] = Eigen::Vector2d(ch * local[k].x() - sh * local[k].y(), sh * local[k].x() + ch * local[k].y());
+  }
   double best = -std::numeric_limits<double>::infinity();
   Eigen::RowVector3d best_grad = Eigen::RowVector3d::Zero();
   // Axes of the polygon: gap = min_k n.(p + arm_k) - d.
@@ -173,7 +172,7 @@ double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& 
       std::pair{Eigen::Vector2d(1, 0), fp.front}, std::pair{Eigen::Vector2d(0, 1), h},
       std::pair{Eigen::Vector2d(-1, 0), fp.rear}, std::pair{Eigen::Vector2d(0, -1), h}};
   for (const auto& [m, support] : axes) {
-    const Eigen::Vector2d nb = Rotate(pose.heading, m);
+    const Eigen::Vector2d nb(ch * m.x() - sh * m.y(), sh * m.x() + ch * m.y());
     int jmin = 0;
     double lo = std::numeric_limits<double>::infinity();
     for (int j = 0; j < polygon.size(); ++j) {
@@ -193,17 +192,21 @@ double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& 
 double FootprintOutside(const Pose& pose, const Footprint& fp, const ConvexPolygon& room,
                         Eigen::RowVector3d* J_out_pose) {
   const std::array<Eigen::Vector2d, 4> local = LocalCorners(fp);
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  std::array<Eigen::Vector2d, 4> arm;
+  for (int k = 0; k < 4; ++k) {
+    arm[k] = Eigen::Vector2d(c * local[k].x() - s * local[k].y(), s * local[k].x() + c * local[k].y());
+  }
   double best = -std::numeric_limits<double>::infinity();
   Eigen::RowVector3d grad = Eigen::RowVector3d::Zero();
   for (int i = 0; i < room.size(); ++i) {
     const Eigen::Vector2d n = room.EdgeNormal(i);
     const double d = room.EdgeOffset(i);
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector2d arm = Rotate(pose.heading, local[k]);
-      const double v = n.dot(pose.position + arm) - d;
+      const double v = n.dot(pose.position + arm[k]) - d;
       if (v > best) {
         best = v;
-        grad << n.x(), n.y(), n.dot(Perp(arm));
+        grad << n.x(), n.y(), n.dot(Perp(arm[k]));
       }
     }
   }

@@ -21,7 +21,7 @@ PathIntegrator::PathIntegrator(const Vehicle& vehicle, const FourierBasis& basis
   const int c = num_coefficients();
   for (Eigen::VectorXd* v : {&f1_, &k1_, &k2_, &k3_, &k4_, &xs_}) v->setZero(n);
   Jf_.setZero(n, n);
-  for (Eigen::MatrixXd* m : {&S_, &Ss_, &K1_, &K2_, &K3_, &K4_}) m->setZero(n, c);
+  for (SensitivityMatrix* m : {&S_, &Ss_, &K1_, &K2_, &K3_, &K4_}) m->setZero(n, c);
 }
 
 Eigen::Vector2d PathIntegrator::InputFrom(const Eigen::VectorXd& lambda,
@@ -35,16 +35,27 @@ Eigen::Vector2d PathIntegrator::InputAtNode(const Eigen::VectorXd& lambda, int k
 }
 
 // k = f(x) u; K = (u_speed J_f1_x) S + [f1 phi^T, e_steer phi^T].
+// J_f1_x is sparse (x and y rows depend on heading0 only, heading rows on
+// steer and the headings in front), so the product skips its zeros.
 void PathIntegrator::Stage(const Eigen::VectorXd& x, const Eigen::Vector2d& u,
-                           const Eigen::VectorXd& phi, const Eigen::MatrixXd* S,
-                           Eigen::VectorXd* k, Eigen::MatrixXd* K) {
+                           const Eigen::VectorXd& phi, const SensitivityMatrix* S,
+                           Eigen::VectorXd* k, SensitivityMatrix* K) {
   const int M = basis_.num_terms();
+  const int n = vehicle_.state_dim();
   vehicle_.DriveColumn(x, &f1_, K ? &Jf_ : nullptr);
   *k = u[InputIndex::kSpeed] * f1_;
   (*k)[StateIndex::kSteer] += u[InputIndex::kSteerRate];
   if (K) {
-    K->noalias() = (u[InputIndex::kSpeed] * Jf_) * (*S);
-    K->leftCols(M).noalias() += f1_ * phi.transpose();
+    const double v = u[InputIndex::kSpeed];
+    for (int i = 0; i < n; ++i) {
+      auto row = K->row(i);
+      row.setZero();
+      for (int j = 0; j < n; ++j) {
+        const double a = Jf_(i, j);
+        if (a != 0.0) row.noalias() += (v * a) * S->row(j);
+      }
+      row.head(M).noalias() += f1_[i] * phi.transpose();
+    }
     K->row(StateIndex::kSteer).segment(M, M) += phi.transpose();
   }
 }

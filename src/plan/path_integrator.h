@@ -11,6 +11,9 @@
 
 namespace cartrailer {
 
+// d x / d lambda, state_dim x 2M, row-major: the hot loop works row by row.
+using SensitivityMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 class PathIntegrator {
  public:
   // num_steps: N >= 1. The basis is sampled once at every node and midpoint.
@@ -50,7 +53,7 @@ class PathIntegrator {
  private:
   // RK4 stage derivative and its sensitivity K = A S + B Phi.
   void Stage(const Eigen::VectorXd& x, const Eigen::Vector2d& u, const Eigen::VectorXd& phi,
-             const Eigen::MatrixXd* S, Eigen::VectorXd* k, Eigen::MatrixXd* K);
+             const SensitivityMatrix* S, Eigen::VectorXd* k, SensitivityMatrix* K);
   Eigen::Vector2d InputFrom(const Eigen::VectorXd& lambda, const Eigen::VectorXd& phi) const;
 
   const Vehicle& vehicle_;
@@ -61,7 +64,8 @@ class PathIntegrator {
   std::vector<Eigen::VectorXd> phi_quarter_;  // N: s_k + h/4 (for HalfStep)
   // Workspace, sized once.
   Eigen::VectorXd f1_, k1_, k2_, k3_, k4_, xs_;
-  Eigen::MatrixXd Jf_, S_, Ss_, K1_, K2_, K3_, K4_;
+  Eigen::MatrixXd Jf_;
+  SensitivityMatrix S_, Ss_, K1_, K2_, K3_, K4_;
 };
 
 template <class Visitor>

@@ -110,7 +110,7 @@ class StageSolver {
     const double r = options_.penalty_sharpness;
     const int M = basis_.num_terms();
     const double half_step = 0.5 / integrator_.num_steps();
-    auto node = [&](int k, const Eigen::VectorXd& x, const Eigen::MatrixXd* S) {
+    auto node = [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix* S) {
       // Sweep allowance: how far any footprint corner moves in half a step,
       // |u_speed(s_k)| h/2 rho(x_k) (rho: largest corner speed per unit car
       // speed), added to the geometric rows' margin so that the path stays
@@ -164,7 +164,7 @@ class StageSolver {
     if (G) {
       integrator_.IntegrateWithSensitivity(
           problem_.start, lambda,
-          [&](int k, const Eigen::VectorXd& x, const Eigen::MatrixXd& S) { node(k, x, &S); });
+          [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) { node(k, x, &S); });
     } else {
       integrator_.Integrate(problem_.start, lambda, &nodes_);
       for (int k = 0; k <= integrator_.num_steps(); ++k) node(k, nodes_.col(k), nullptr);
@@ -254,7 +254,9 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
   solver.Evaluate(*lambda, &psi, &G, &violation);
   Eigen::VectorXd best = *lambda;
   double best_norm = psi.norm();
-  double mu = 0.0;  // Levenberg-Marquardt damping, 0 = the paper's pseudo-inverse step
+  std::vector<int> active;
+  Eigen::MatrixXd G_active;
+  Eigen::VectorXd target_active;
   for (int it = 0;; ++it) {
     IterationRecord rec;
     rec.residual_norm = psi.norm();
@@ -278,65 +280,43 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       best_norm = psi.norm();
       best = *lambda;
     }
-    // eq. (10): the minimum-norm least-squares step G^+ psi, from the SVD of
-    // G. With damping mu > 0 it becomes the Levenberg-Marquardt step
-    // V diag(sigma / (sigma^2 + mu)) U^T psi, used only while pure Newton
-    // steps keep being cut back by the line search.
+    // eq. (10): the minimum-norm least-squares step G^+ psi. Rows of
+    // inactive constraint pieces are zero in both psi and G and drop out of
+    // the pseudo-inverse, so it is taken on the active rows only.
     Eigen::VectorXd target = psi;
     const double goal_norm = psi.head(solver.goal_rows()).norm();
     if (goal_norm > options.max_goal_step) {
       target.head(solver.goal_rows()) *= options.max_goal_step / goal_norm;
     }
+    active.clear();
+    for (int i = 0; i < G.rows(); ++i) {
+      if (i < solver.goal_rows() || psi[i] != 0.0) active.push_back(i);
+    }
+    G_active.resize(static_cast<int>(active.size()), G.cols());
+    target_active.resize(static_cast<int>(active.size()));
+    for (int i = 0; i < static_cast<int>(active.size()); ++i) {
+      G_active.row(i) = G.row(active[i]);
+      target_active[i] = target[active[i]];
+    }
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G_active);
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> goal_cod(G.topRows(solver.goal_rows()));
-    if (goal_cod.rank() < solver.goal_rows()) {
+    const Eigen::VectorXd delta = cod.solve(target_active);
+    if (goal_cod.rank() < solver.goal_rows() || !delta.allFinite()) {
       result.status = PlanStatus::kSingular;
       break;
     }
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(G, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const Eigen::VectorXd& sigma = svd.singularValues();
-    const double sigma_max = sigma.size() > 0 ? sigma[0] : 0.0;
-    const double cutoff = sigma_max * 1e-12 * std::max(G.rows(), G.cols());
-    const Eigen::VectorXd Ut_target = svd.matrixU().transpose() * target;
-    auto Step = [&](double mu) {
-      Eigen::VectorXd w(sigma.size());
-      for (int i = 0; i < sigma.size(); ++i) {
-        w[i] = sigma[i] > cutoff ? sigma[i] / (sigma[i] * sigma[i] + mu) * Ut_target[i] : 0.0;
-      }
-      return Eigen::VectorXd(svd.matrixV() * w);
-    };
+    // Backtracking (Armijo) on ||psi||^2 along -delta.
     const double phi0 = psi.squaredNorm();
-    // Backtracking (Armijo) on ||psi||^2 along -delta, down to t_min.
-    auto Search = [&](const Eigen::VectorXd& delta, double t_min, double* t_out) {
-      const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
-      for (double t = 1.0; t >= t_min; t *= 0.5) {
-        solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
-        const double phi = trial_psi.squaredNorm();
-        if (std::isfinite(phi) && phi <= phi0 + 1e-4 * t * std::min(slope, 0.0) && phi < phi0) {
-          *t_out = t;
-          return true;
-        }
-      }
-      return false;
-    };
-    double t = 0;
+    const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
+    double t = 1.0;
     bool accepted = false;
-    Eigen::VectorXd delta;
-    if (options.damping) {
-      for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
-        delta = Step(mu);
-        if (!delta.allFinite()) break;
-        accepted = Search(delta, 0.125, &t);
-        if (accepted && t == 1.0) mu = mu < 1e-6 * sigma_max * sigma_max ? 0.0 : mu * 0.1;
-        if (!accepted) mu = mu == 0 ? 1e-4 * sigma_max * sigma_max : mu * 10;
-      }
-    }
-    if (!accepted) {
-      delta = Step(0.0);
-      if (!delta.allFinite()) {
-        result.status = PlanStatus::kSingular;
+    for (; t >= options.min_step; t *= 0.5) {
+      solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
+      const double phi = trial_psi.squaredNorm();
+      if (std::isfinite(phi) && phi <= phi0 + 1e-4 * t * std::min(slope, 0.0) && phi < phi0) {
+        accepted = true;
         break;
       }
-      accepted = Search(delta, options.min_step, &t);
     }
     if (!accepted) {
       result.status = PlanStatus::kStepTooSmall;

@@ -62,15 +62,12 @@ struct PlannerOptions {
   // pieces of the path, one residual row each, so that the Newton step sees
   // where along the path a violation sits. Reduced automatically so that the
   // rows never outnumber the coefficients. >= 1; 1 is the paper's form.
-  int penalty_segments = 8;
+  int penalty_segments = 16;
   // Goal homotopy: each Newton step aims at an endpoint at most this far
   // (norm of the normalized goal residual) from the current one, so that
   // the path deforms gradually and the penalties engage on the way instead
   // of one long step through the obstacles. > 0; infinity is the paper's.
   double max_goal_step = 0.5;
-  // When a full pseudo-inverse step is cut back by the line search, damp it
-  // (Levenberg-Marquardt) and relax the damping again after full steps.
-  bool damping = false;
   // Smallest line-search step length. (0, 1].
   double min_step = 1e-6;
   // Checks every field; throws Error naming it.

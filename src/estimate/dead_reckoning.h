@@ -1,0 +1,68 @@
+#pragma once
+// Dead reckoning from encoder counts, paper IV-C: the forward-difference
+// (explicit Euler) discretization of the car's kinematics (paper eq. 21) in
+// terms of the drive and steering counts, with the trailers' headings taken
+// from the measured jackknife angles.
+//
+// With dtheta = drive(k) - drive(k-1), per update:
+//   x(k)       = x(k-1)       + cos(heading0(k-1)) K_drv dtheta
+//   y(k)       = y(k-1)       + sin(heading0(k-1)) K_drv dtheta
+//   steer(k)   = steer(0)     + K_str (phi(k) - phi(0))
+//   heading0(k)= heading0(k-1)+ tan(steer(k-1)) K_drv dtheta / L0
+//   heading_i(k) = heading_{i-1}(k) - jackknife_i(k),
+//   jackknife_i(k) = jackknife_i(0) + K_jack (count_i(k) - count_i(0)).
+// The paper writes steer(k) = K_str phi(k) with phi absolute; here the
+// steering counter's zero is arbitrary and steer(0) comes from the initial
+// configuration (e.g. from the steering calibration, steering_calibration.h).
+//
+// Model limits (paper IV-C, left as in the paper): the drive count of the
+// *left rear* wheel is taken as the distance rolled by the rear-axle
+// *midpoint*, which it is only when driving straight; point contact, no slip.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <vector>
+
+#include "estimate/encoders.h"
+#include "model/vehicle.h"
+
+namespace cartrailer {
+
+class DeadReckoning {
+ public:
+  // vehicle: supplies the wheelbase L0 and the number of trailers n.
+  // spec: encoder resolution and wheel radius (validated).
+  // x0: the known initial configuration, size vehicle.state_dim(), finite
+  //     (x, y in metres; steer and headings in radians).
+  // counts0: the encoder readings at the instant x0 holds; its jackknife
+  //     vector must have n entries.
+  // Throws Error naming the field when an input is out of range.
+  DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec, const Eigen::VectorXd& x0,
+                const EncoderCounts& counts0);
+
+  // One sample period (5 ms on the CATmobile): advances the estimate with
+  // the new readings as in the file comment. Allocates nothing. Throws Error
+  // when counts.jackknife does not have n entries.
+  void Update(const EncoderCounts& counts);
+
+  // The current estimate x_hat(k), size state_dim.
+  const Eigen::VectorXd& estimate() const { return x_hat_; }
+  // Number of updates since construction.
+  std::int64_t num_updates() const { return num_updates_; }
+
+ private:
+  double wheelbase_;
+  double K_drv_;
+  double K_str_;
+  double K_jack_;
+  int num_trailers_;
+  Eigen::VectorXd x_hat_;
+  double steer0_;
+  std::int64_t steer_count0_;
+  std::int64_t last_drive_count_;
+  // Initial jackknife angles (rad) and counts, one per trailer.
+  std::vector<double> jackknife0_;
+  std::vector<std::int64_t> jackknife_count0_;
+  std::int64_t num_updates_ = 0;
+};
+
+}  // namespace cartrailer
