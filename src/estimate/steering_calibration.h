@@ -54,7 +54,7 @@ struct FrontWheelKinematics {
   Eigen::Vector2d contact_left = Eigen::Vector2d::Zero();
   Eigen::Vector2d contact_right = Eigen::Vector2d::Zero();
   // Distance rolled by each front wheel per unit distance rolled by the
-  // rear-axle midpoint (dS_l/ds, dS_r/ds), > 0. Infinite at |x3| = pi/2.
+  // rear-axle midpoint (dS_l/ds, dS_r/ds), > 0; unbounded as |x3| -> pi/2.
   double arc_rate_left = 1.0;
   double arc_rate_right = 1.0;
 };

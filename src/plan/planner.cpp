@@ -95,6 +95,7 @@ class StageSolver {
       geometric_.push_back(!angle);
     }
     geometry_ = problem.room.has_value() || !problem.obstacles.empty();
+    sweep_on_ = geometry_ && options.sweep_allowance;
     sweep_.setZero(problem.vehicle.num_bodies());
   }
 
@@ -116,9 +117,10 @@ class StageSolver {
       // speed), added to the geometric rows' margin so that the path stays
       // clear between nodes too. Its gradient is taken through u_speed only.
       const double u_speed = integrator_.InputAtNode(lambda, k)[InputIndex::kSpeed];
-      if (geometry_) CornerSpeeds(x, &rho_);
-      sweep_ = geometry_ ? Eigen::VectorXd(kSweepSafety * half_step * std::abs(u_speed) * rho_)
-                         : Eigen::VectorXd::Zero(problem_.vehicle.num_bodies());
+      if (sweep_on_) {
+        CornerSpeeds(x, &rho_);
+        sweep_ = kSweepSafety * half_step * std::abs(u_speed) * rho_;
+      }
       tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_);
       const int seg = std::min(segments_ - 1, k * segments_ / integrator_.num_steps());
       for (int i = 0; i < p_; ++i) {
@@ -131,7 +133,7 @@ class StageSolver {
         if (S) {
           const double dg = weight_ * 2 * (1 - e) * r * e;
           G->row(row).noalias() += dg * (Jc_.row(i) * *S);
-          if (geometric_[i] && u_speed != 0) {
+          if (sweep_on_ && geometric_[i] && u_speed != 0) {
             const double d_sweep = kSweepSafety * half_step * rho_[body] * (u_speed > 0 ? 1.0 : -1.0);
             G->row(row).head(M) += (dg * d_sweep) * integrator_.NodeBasis(k).transpose();
           }
@@ -231,6 +233,7 @@ class StageSolver {
   int n_ = 0, p_ = 0, segments_ = 1;
   int steer_row_ = -1;
   bool geometry_ = false;
+  bool sweep_on_ = false;
   double weight_ = 0;
   bool root_ = false;
   std::vector<double> tightening_;  // c_true = c_tight - tightening, row by row
@@ -341,6 +344,16 @@ void CheckConfiguration(const PlanProblem& problem, const Eigen::VectorXd& x, co
 }
 
 }  // namespace
+
+void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
+                  const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
+                  Eigen::MatrixXd* G) {
+  options.Validate();
+  StageSolver solver(normalized, options);
+  solver.set_root(root_penalty);
+  double violation = 0;
+  solver.Evaluate(lambda, psi, G, &violation);
+}
 
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options) {

@@ -68,6 +68,11 @@ struct PlannerOptions {
   // the path deforms gradually and the penalties engage on the way instead
   // of one long step through the obstacles. > 0; infinity is the paper's.
   double max_goal_step = 0.5;
+  // Add to each geometric row's margin how far the footprint's corners move
+  // in half a step, so the path is clear between nodes too. The corner speed
+  // per unit car speed is frozen within a Newton step (its gradient is taken
+  // through the speed input only).
+  bool sweep_allowance = true;
   // Smallest line-search step length. (0, 1].
   double min_step = 1e-6;
   // Checks every field; throws Error naming it.
@@ -130,6 +135,13 @@ struct PlanResult {
 // converge returns its best iterate with a status saying why.
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options);
+
+// The residual psi (eq. 9) and its Jacobian G (eq. 11) of one stage at
+// `lambda`, on a problem already normalized by the wheelbase: for tests and
+// derivative checks. `root_penalty` selects the sqrt(z_i) rows.
+void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
+                  const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
+                  Eigen::MatrixXd* G);
 
 // Named initial guesses (normalized coefficients). shape is
 // "forward_backward_forward" (u_speed = a cos 2 pi s), "sinusoidal"

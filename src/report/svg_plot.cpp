@@ -16,11 +16,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Digits after the point needed to write every multiple of `step` exactly.
 int DecimalsFor(double step) {
-  for (int d = 0; d <= 10; ++d) {
+  for (int d = 0; d <= 15; ++d) {
     const double scaled = step * std::pow(10.0, d);
-    if (std::abs(scaled - std::round(scaled)) < 1e-6 * std::max(1.0, scaled)) return d;
+    if (std::round(scaled) >= 1.0 && std::abs(scaled - std::round(scaled)) < 1e-6 * scaled) return d;
   }
-  return 10;
+  return 15;
 }
 
 std::string Px(double v) {
@@ -240,7 +240,7 @@ AxisTicks NiceTicks(double min, double max, int target) {
 
 std::string FormatTick(double value, int decimals) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 10), value);
+  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 15), value);
   std::string s = buf;
   if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
   return s;

@@ -22,7 +22,7 @@ struct AxisTicks {
   double step = 0.2;
   // lo, lo + step, ..., hi (exact zero where the axis crosses it).
   std::vector<double> values;
-  // Digits after the decimal point that label every tick exactly (0..10).
+  // Digits after the decimal point that label every tick exactly (0..15).
   int decimals = 1;
 };
 

@@ -37,14 +37,15 @@ class HermitePath {
     const double tau = scaled - j;
     const double h = 1.0 / num_intervals_;
     const double t2 = tau * tau, t3 = t2 * tau;
-    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + tau;
-    const double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-    const double d00 = 6 * t2 - 6 * tau, d10 = 3 * t2 - 4 * tau + 1;
-    const double d01 = -6 * t2 + 6 * tau, d11 = 3 * t2 - 2 * tau;
-    x->noalias() = h00 * nodes_.col(j) + (h10 * h) * slopes_.col(j) + h01 * nodes_.col(j + 1) +
-                   (h11 * h) * slopes_.col(j + 1);
-    dx->noalias() = (d00 / h) * nodes_.col(j) + d10 * slopes_.col(j) +
-                    (d01 / h) * nodes_.col(j + 1) + d11 * slopes_.col(j + 1);
+    // Hermite basis with h00 = 1 - h01 (so d00 = -d01) folded in: the node
+    // difference keeps the roundoff of x' at eps |x_{j+1} - x_j| / h instead
+    // of eps |x_j| / h.
+    const double h10 = t3 - 2 * t2 + tau, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+    const double d10 = 3 * t2 - 4 * tau + 1, d01 = -6 * t2 + 6 * tau, d11 = 3 * t2 - 2 * tau;
+    x->noalias() = nodes_.col(j) + h01 * (nodes_.col(j + 1) - nodes_.col(j)) +
+                   (h10 * h) * slopes_.col(j) + (h11 * h) * slopes_.col(j + 1);
+    dx->noalias() = (d01 / h) * (nodes_.col(j + 1) - nodes_.col(j)) + d10 * slopes_.col(j) +
+                    d11 * slopes_.col(j + 1);
   }
 
   int num_intervals() const { return num_intervals_; }

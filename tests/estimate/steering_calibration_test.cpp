@@ -302,7 +302,9 @@ TEST(SteeringCalibration, LookupTableRoundTripsWithinInterpolationBound) {
       worst = std::max(worst, std::abs(back - x3));
     }
     EXPECT_LE(worst, bound) << entries << " entries";
-    if (entries == 601) EXPECT_LT(bound, 2.6e-7);  // the figure the header promises
+    if (entries == 601) {
+      EXPECT_LT(bound, 2.6e-7);  // the figure the header promises
+    }
   }
 }
 

@@ -1,0 +1,89 @@
+// `cartrailer plan` end to end: the output files and their columns, the exit
+// statuses, and nothing written on bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int RunCli(const std::string& args) {
+  const int status = std::system((std::string(CT_CLI) + " " + args + " >/dev/null 2>&1").c_str());
+  return WEXITSTATUS(status);
+}
+
+std::string FirstLine(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cartrailer_cli_" + name + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(PlanCli, WritesPathCoefficientsAndPlanJsonWithTheContractColumns) {
+  const fs::path out = TempDir("ok");
+  ASSERT_EQ(RunCli("plan " + std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml -o " + out.string()), 0);
+  EXPECT_EQ(FirstLine(out / "path.csv"), "s,x,y,steer,heading0,heading1,u1,u2");
+  EXPECT_EQ(FirstLine(out / "coefficients.csv"), "term,speed,steer_rate");
+  std::ifstream in(out / "plan.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "converged");
+  for (const char* key : {"iterations", "wall_time_ms", "goal_error", "max_violation", "min_clearance", "stages"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["stages"].size(), 2u);
+  EXPECT_EQ(j["stages"][0]["name"], "without_dock");
+  EXPECT_EQ(j["stages"][0]["residual_norm"].size(), j["stages"][0]["iterations"].get<size_t>() + 1);
+  EXPECT_EQ(j["max_violation"], 0.0);
+  // The coefficients are a valid initial guess: re-planning from them converges at once.
+  const fs::path again = TempDir("again");
+  ASSERT_EQ(RunCli("plan " + std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml --initial " +
+                (out / "coefficients.csv").string() + " -o " + again.string()),
+            0);
+  std::ifstream in2(again / "plan.json");
+  EXPECT_EQ(nlohmann::json::parse(in2)["iterations"], 0);
+  fs::remove_all(out);
+  fs::remove_all(again);
+}
+
+TEST(PlanCli, BadInputExitsWithStatusTwoAndWritesNothing) {
+  const fs::path out = TempDir("bad");
+  const fs::path scenario = fs::temp_directory_path() / "cartrailer_bad.yaml";
+  std::ofstream(scenario) << "name: x\nunits: {length: inch, angle: degree}\n";
+  EXPECT_EQ(RunCli("plan " + scenario.string() + " -o " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(RunCli("plan /nonexistent.yaml -o " + out.string()), 2);
+  EXPECT_EQ(RunCli("plan"), 2);
+  fs::remove(scenario);
+}
+
+TEST(PlanCli, NonConvergenceExitsWithStatusOneAndWritesTheBestIterate) {
+  const fs::path out = TempDir("nc");
+  std::ifstream src(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
+  std::stringstream text;
+  text << src.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("  steps: 400"), 12, "  steps: 400\n  max_iterations: 2");
+  const fs::path scenario = fs::temp_directory_path() / "cartrailer_nc.yaml";
+  std::ofstream(scenario) << s;
+  EXPECT_EQ(RunCli("plan " + scenario.string() + " -o " + out.string()), 1);
+  std::ifstream in(out / "plan.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "max_iterations");
+  EXPECT_EQ(j["best_iterate"], true);
+  EXPECT_TRUE(fs::exists(out / "path.csv"));
+  fs::remove_all(out);
+  fs::remove(scenario);
+}
+
+}  // namespace

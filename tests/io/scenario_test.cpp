@@ -1,0 +1,113 @@
+// The scenario loader: the paper's files load with their numbers, and every
+// kind of bad input is rejected with a message naming the field and the fix.
+#include "io/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include "model/error.h"
+
+namespace cartrailer::io {
+namespace {
+
+const char* kValid = R"(
+name: t
+units: {length: inch, angle: degree}
+vehicle: {wheelbase: 26.5, length: 48, width: 18.5, rear_overhang: 9,
+          trailers: [{hitch_offset: 9, hitch_to_axle: 33, length: 39, width: 22.5}]}
+start: {x: -69, y: -12.875, steer: 0, heading: [0, 0]}
+goal:  {x: 0, y: -12.875, steer: 0, heading: [90, 90]}
+limits: {steer: 12, jackknife: [70]}
+room: {box: {x: [-122, 90], y: [-64, 110]}}
+obstacles:
+  - {name: left, box: {x: [-39.25, -15.25], y: [-64, -40]}}
+planner: {fourier_terms: 51, steps: 400, clearance_margin: 1.0}
+)";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The loader's message for `text`, or "" when it loads.
+std::string Message(const std::string& text) {
+  try {
+    ParseScenario(text, "bad.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {
+  const Scenario s = ParseScenario(kValid, "t.yaml");
+  EXPECT_NEAR(s.problem.vehicle.params().wheelbase, 26.5 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.problem.vehicle.params().front_overhang, 12.5 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.problem.vehicle.params().trailers[0].rear_overhang, 6 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.problem.goal[StateIndex::Heading(1)], M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.problem.steer_limit, 12 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(s.problem.clearance_margin, 0.0254, 1e-12);
+  EXPECT_EQ(s.planner.num_terms, 51);
+}
+
+TEST(Scenario, TheProjectFilesCarryThePaperNumbers) {
+  const Scenario p = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
+  const double in = 0.0254;
+  EXPECT_NEAR(p.problem.start[StateIndex::kY], -15 * in, 1e-12);
+  EXPECT_NEAR(p.problem.goal[StateIndex::kY], -48 * in, 1e-12);
+  EXPECT_NEAR(p.problem.obstacles[0].pieces[0].vertices()[0].x(), -50.5 * in, 1e-12);
+  const Scenario d = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/double_trailer_park.yaml");
+  EXPECT_NEAR(d.problem.goal[StateIndex::kY], -5.3 * in, 1e-12);
+  EXPECT_NEAR(d.problem.JackknifeLimit(2), 60 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(d.problem.vehicle.params().trailers[1].hitch_offset, 6 * in, 1e-12);
+  const Scenario k = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  EXPECT_EQ(k.stages.size(), 2u);
+  EXPECT_EQ(k.stages[0].obstacle_mask, std::vector<bool>({false, false}));
+  const Scenario w = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park_35deg.yaml");
+  EXPECT_NEAR(w.problem.steer_limit, 35 * M_PI / 180, 1e-12);
+}
+
+struct BadCase {
+  const char* what;
+  const char* from;
+  const char* to;
+  const char* expect;  // a piece of the message
+};
+
+class BadScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, IsRejectedWithAMessageNamingTheField) {
+  const BadCase& c = GetParam();
+  const std::string m = Message(Replace(kValid, c.from, c.to));
+  EXPECT_NE(m.find(c.expect), std::string::npos) << c.what << ": got '" << m << "'";
+  EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadScenario,
+    ::testing::Values(
+        BadCase{"unknown key", "name: t", "name: t\ncolour: red", "unknown key 'colour'"},
+        BadCase{"missing key", "goal:  {x: 0, y: -12.875, steer: 0, heading: [90, 90]}", "", "missing required key 'goal'"},
+        BadCase{"wrong type", "wheelbase: 26.5", "wheelbase: long", "vehicle.wheelbase: expected a number"},
+        BadCase{"NaN", "steer: 12", "steer: .nan", "limits.steer"},
+        BadCase{"negative size", "width: 18.5", "width: -1", "vehicle.width: must be > 0"},
+        BadCase{"even M", "fourier_terms: 51", "fourier_terms: 50", "planner.fourier_terms"},
+        BadCase{"M below 1", "fourier_terms: 51", "fourier_terms: -1", "must be odd and >= 1"},
+        BadCase{"headings count", "heading: [0, 0]}", "heading: [0]}", "start.heading: expected 2 headings"},
+        BadCase{"jackknife count", "jackknife: [70]", "jackknife: [70, 60]", "one limit per trailer"},
+        BadCase{"start in obstacle", "start: {x: -69, y: -12.875", "start: {x: -27, y: -52", "start: the car overlaps obstacle 'left'"},
+        BadCase{"goal outside room", "goal:  {x: 0, y: -12.875", "goal:  {x: 0, y: 150", "goal: the car is outside the room"},
+        BadCase{"start breaks the steering limit", "start: {x: -69, y: -12.875, steer: 0", "start: {x: -69, y: -12.875, steer: 13", "exceeds the steering limit"},
+        BadCase{"start jackknifed", "start: {x: -69, y: -12.875, steer: 0, heading: [0, 0]}", "start: {x: -69, y: -12.875, steer: 0, heading: [0, 80]}", "jackknife angle 1"},
+        BadCase{"empty box", "box: {x: [-39.25, -15.25]", "box: {x: [-15.25, -39.25]", "low < high"},
+        BadCase{"non-convex polygon", "box: {x: [-39.25, -15.25], y: [-64, -40]}",
+                "polygon: [[-39, -64], [-15, -64], [-27, -50], [-15, -40], [-39, -40]]", "not strictly convex"},
+        BadCase{"too few vertices", "box: {x: [-39.25, -15.25], y: [-64, -40]}", "polygon: [[0, 0], [1, 1]]", "at least 3 vertices"},
+        BadCase{"unknown unit", "length: inch", "length: furlong", "unknown length unit 'furlong'"},
+        BadCase{"unknown stage obstacle", "clearance_margin: 1.0}", "clearance_margin: 1.0, stages: [{obstacles: [roof]}]}", "no obstacle is named 'roof'"},
+        BadCase{"bad YAML", "name: t", "name: [t", "not valid YAML"},
+        BadCase{"unknown guess shape", "clearance_margin: 1.0}", "clearance_margin: 1.0, initial_guess: {shape: spiral}}", "unknown shape 'spiral'"},
+        BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
+
+}  // namespace
+}  // namespace cartrailer::io

@@ -1,0 +1,141 @@
+// Convex geometry: gradients against central differences; the exact distance
+// against brute-force sampling; polygon validation.
+#include "model/geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "model/error.h"
+
+namespace cartrailer {
+namespace {
+
+const Footprint kCar{1.4, 0.35, 0.7};
+
+// Brute force: the smallest distance between densely sampled boundary
+// points of a and b (exact up to the sampling pitch), 0 when they overlap.
+double SampledDistance(const ConvexPolygon& a, const ConvexPolygon& b) {
+  auto overlap = [&]() {
+    for (const auto& v : a.vertices()) if (b.Contains(v)) return true;
+    for (const auto& v : b.vertices()) if (a.Contains(v)) return true;
+    return false;
+  };
+  if (overlap()) return 0.0;
+  auto sample = [](const ConvexPolygon& p) {
+    std::vector<Eigen::Vector2d> pts;
+    for (int i = 0; i < p.size(); ++i) {
+      const Eigen::Vector2d a0 = p.vertices()[i], a1 = p.vertices()[(i + 1) % p.size()];
+      for (int k = 0; k < 400; ++k) pts.push_back(a0 + (a1 - a0) * (k / 400.0));
+    }
+    return pts;
+  };
+  double best = 1e300;
+  for (const auto& p : sample(a)) for (const auto& q : sample(b)) best = std::min(best, (p - q).norm());
+  return best;
+}
+
+TEST(Geometry, SignedDistanceMatchesSampledDistanceWhenApartAndIsNegativeWhenOverlapping) {
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.5, 3.5), th(-3.14, 3.14);
+  int apart = 0, overlapping = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Pose pose{{u(rng), u(rng)}, th(rng)};
+    const ConvexPolygon body = FootprintPolygon(pose, kCar);
+    const double d = SignedDistance(body, box);
+    const double sampled = SampledDistance(body, box);
+    if (sampled > 0) {
+      ++apart;
+      EXPECT_NEAR(d, sampled, 4e-3);  // the sampling pitch bounds the error
+    } else {
+      ++overlapping;
+      EXPECT_LE(d, 1e-12);
+    }
+  }
+  EXPECT_GT(apart, 5);
+  EXPECT_GT(overlapping, 2);
+}
+
+TEST(Geometry, FootprintGapIsALowerBoundOnTheDistanceAndMinusThePenetrationWhenOverlapping) {
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-2.5, 3.5), th(-3.14, 3.14);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Pose pose{{u(rng), u(rng)}, th(rng)};
+    const double gap = FootprintGap(pose, kCar, box, nullptr);
+    const double d = SignedDistance(FootprintPolygon(pose, kCar), box);
+    if (gap <= 0) {
+      EXPECT_NEAR(gap, d, 1e-12);
+    } else {
+      EXPECT_LE(gap, d + 1e-12);
+    }
+  }
+}
+
+TEST(Geometry, PenetrationDepthOfAKnownOverlapIsExact) {
+  // The car's rear 0.1 into the box's right side, axis-aligned.
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 2, "box");
+  const Pose pose{{1.0 + kCar.rear - 0.1, 1.0}, 0.0};
+  EXPECT_NEAR(FootprintGap(pose, kCar, box, nullptr), -0.1, 1e-12);
+  EXPECT_NEAR(SignedDistance(FootprintPolygon(pose, kCar), box), -0.1, 1e-12);
+}
+
+template <class F>
+void ExpectPoseGradientMatchesCentralDifferences(F f, const Pose& pose) {
+  Eigen::RowVector3d g;
+  f(pose, &g);
+  const double h = 1e-7;
+  for (int j = 0; j < 3; ++j) {
+    Pose p = pose, m = pose;
+    if (j < 2) { p.position[j] += h; m.position[j] -= h; }
+    else { p.heading += h; m.heading -= h; }
+    const double fd = (f(p, nullptr) - f(m, nullptr)) / (2 * h);
+    EXPECT_NEAR(g[j], fd, 1e-6) << "component " << j;
+  }
+}
+
+TEST(Geometry, GapAndOutsideGradientsMatchCentralDifferences) {
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
+  const ConvexPolygon room({{-3, -3}, {4, -2.5}, {3.5, 3}, {-2, 3.5}}, "room");
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-2.0, 3.0), th(-3.1, 3.1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Pose pose{{u(rng), u(rng)}, th(rng)};
+    ExpectPoseGradientMatchesCentralDifferences(
+        [&](const Pose& p, Eigen::RowVector3d* g) { return FootprintGap(p, kCar, box, g); }, pose);
+    ExpectPoseGradientMatchesCentralDifferences(
+        [&](const Pose& p, Eigen::RowVector3d* g) { return FootprintOutside(p, kCar, room, g); }, pose);
+  }
+}
+
+TEST(Geometry, ClearanceInsideIsTheExactDistanceToTheWalls) {
+  const ConvexPolygon room = ConvexPolygon::Box(-5, 5, -2, 2, "room");
+  const Pose pose{{0.0, 2.0 - 0.35 - 0.2}, 0.0};  // 0.2 below the top wall
+  EXPECT_NEAR(ClearanceInside(FootprintPolygon(pose, kCar), room), 0.2, 1e-12);
+  EXPECT_NEAR(FootprintOutside(pose, kCar, room, nullptr), -0.2, 1e-12);
+}
+
+TEST(Geometry, RejectsDegenerateNonConvexAndNonFinitePolygonsNamingTheField) {
+  auto message = [](auto make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}}, "obstacles[0]"); }).find("at least 3"), std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {2, 0}, {1, 0.2}, {2, 2}, {0, 2}}, "obstacles[1]"); }).find("convex"),
+            std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}, {2, 0}}, "p"); }).find("convex"), std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, std::nan("")}, {0, 1}}, "p"); }).find("finite"), std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon::Box(1, 0, 0, 1, "room"); }).find("room"), std::string::npos);
+  // Clockwise input is accepted and reoriented.
+  const ConvexPolygon cw({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, "cw");
+  EXPECT_TRUE(cw.Contains({0.5, 0.5}));
+  EXPECT_FALSE(cw.Contains({1.5, 0.5}));
+}
+
+}  // namespace
+}  // namespace cartrailer

@@ -1,0 +1,107 @@
+// RK4 path integration: the sensitivities are the exact derivatives of the
+// discretized map (central differences), and the integration is 4th order.
+#include "plan/path_integrator.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../common/catmobile.h"
+#include "model/error.h"
+
+namespace cartrailer {
+namespace {
+
+using testing::Catmobile;
+
+Eigen::VectorXd RandomCoefficients(int M, std::mt19937* rng, double scale) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::VectorXd l(2 * M);
+  for (int i = 0; i < 2 * M; ++i) l[i] = scale * n(*rng) / (1 + i % M);
+  return l;
+}
+
+TEST(PathIntegrator, NodeSensitivitiesMatchCentralDifferencesOfTheDiscreteMap) {
+  std::mt19937 rng(21);
+  for (int trailers = 0; trailers <= 2; ++trailers) {
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const FourierBasis basis(7);
+    PathIntegrator integ(v, basis, 50);
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+    const Eigen::VectorXd lambda = RandomCoefficients(7, &rng, 0.8);
+    std::vector<SensitivityMatrix> S(51);
+    std::vector<Eigen::VectorXd> X(51);
+    integ.IntegrateWithSensitivity(x0, lambda, [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& Sk) {
+      S[k] = Sk;
+      X[k] = x;
+    });
+    const double h = 1e-6;
+    for (int j = 0; j < lambda.size(); ++j) {
+      Eigen::VectorXd lp = lambda, lm = lambda;
+      lp[j] += h;
+      lm[j] -= h;
+      Eigen::MatrixXd np, nm;
+      integ.Integrate(x0, lp, &np);
+      integ.Integrate(x0, lm, &nm);
+      for (int k : {1, 17, 50}) {
+        const Eigen::VectorXd fd = (np.col(k) - nm.col(k)) / (2 * h);
+        EXPECT_LT((S[k].col(j) - fd).cwiseAbs().maxCoeff(), 1e-7) << "node " << k << " coefficient " << j;
+      }
+    }
+    // The visitor sees the same nodes as Integrate.
+    Eigen::MatrixXd nodes;
+    integ.Integrate(x0, lambda, &nodes);
+    EXPECT_LT((nodes.col(50) - X[50]).norm(), 1e-14);
+  }
+}
+
+TEST(PathIntegrator, GlobalErrorShrinksAtFourthOrder) {
+  std::mt19937 rng(2);
+  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  const FourierBasis basis(5);
+  const Eigen::VectorXd lambda = RandomCoefficients(5, &rng, 1.0);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+  Eigen::MatrixXd ref, a, b;
+  PathIntegrator(v, basis, 6400).Integrate(x0, lambda, &ref);
+  PathIntegrator(v, basis, 40).Integrate(x0, lambda, &a);
+  PathIntegrator(v, basis, 80).Integrate(x0, lambda, &b);
+  const double ea = (a.col(40) - ref.col(6400)).norm();
+  const double eb = (b.col(80) - ref.col(6400)).norm();
+  // Halving the step divides the error by 2^4 = 16 asymptotically.
+  EXPECT_GT(ea / eb, 12.0);
+  EXPECT_LT(ea / eb, 20.0);
+}
+
+TEST(PathIntegrator, SteerHalfStepAgreesWithTheRk4HalfStepAndItsGradient) {
+  std::mt19937 rng(4);
+  const Vehicle v = Catmobile(0);
+  const FourierBasis basis(9);
+  PathIntegrator integ(v, basis, 30);
+  const Eigen::VectorXd lambda = RandomCoefficients(9, &rng, 1.0);
+  Eigen::MatrixXd nodes;
+  integ.Integrate(Eigen::VectorXd::Zero(4), lambda, &nodes);
+  for (int k : {0, 11, 29}) {
+    Eigen::VectorXd J;
+    const double s = integ.SteerHalfStep(nodes(StateIndex::kSteer, k), lambda, k, &J);
+    EXPECT_NEAR(s, integ.HalfStep(nodes.col(k), lambda, k)[StateIndex::kSteer], 1e-13);
+    for (int j = 0; j < 9; ++j) {
+      Eigen::VectorXd lp = lambda, lm = lambda;
+      lp[9 + j] += 1e-6;
+      lm[9 + j] -= 1e-6;
+      const double fd = (integ.SteerHalfStep(0, lp, k, nullptr) - integ.SteerHalfStep(0, lm, k, nullptr)) / 2e-6;
+      EXPECT_NEAR(J[j], fd, 1e-8);
+    }
+  }
+}
+
+TEST(FourierBasis, RejectsEvenOrNonPositiveTermCounts) {
+  EXPECT_THROW(FourierBasis(50), Error);
+  EXPECT_THROW(FourierBasis(0), Error);
+  const FourierBasis b(5);
+  const Eigen::VectorXd phi = b.Evaluate(0.1);
+  EXPECT_NEAR(phi[3], std::cos(4 * M_PI * 0.1), 1e-15);
+  EXPECT_NEAR(phi[4], std::sin(4 * M_PI * 0.1), 1e-15);
+}
+
+}  // namespace
+}  // namespace cartrailer

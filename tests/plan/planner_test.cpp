@@ -1,0 +1,222 @@
+// The path-space Newton planner: the Jacobian of its residual is exact for
+// the discrete problem, it converges quadratically near a solution, and it
+// solves the paper's experiments with paths that an independent exact
+// collision test accepts at every node and half-way between nodes.
+#include "plan/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "../common/catmobile.h"
+#include "io/plan_io.h"
+#include "io/scenario.h"
+#include "plan/path_check.h"
+
+namespace cartrailer {
+namespace {
+
+using testing::Catmobile;
+using testing::Deg;
+
+PlanProblem FreeSpaceProblem() {
+  PlanProblem p;
+  p.vehicle = Catmobile(1);
+  p.start = Eigen::VectorXd::Zero(5);
+  p.goal = Eigen::VectorXd::Zero(5);
+  const double L = p.vehicle.params().wheelbase;
+  p.goal << 1.5 * L, 0.6 * L, 0.0, 0.5, 0.4;
+  return p;
+}
+
+TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
+  // A constrained problem at an infeasible iterate, so penalty rows are
+  // active; the sweep allowance (whose corner speed is frozen by design)
+  // is off so that every row's gradient is exact.
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const PlanProblem normalized = s.problem.Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  PlannerOptions o = s.planner;
+  o.num_terms = 11;
+  o.num_steps = 120;
+  o.sweep_allowance = false;
+  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+  for (bool root : {false, true}) {
+    Eigen::VectorXd psi;
+    Eigen::MatrixXd G;
+    PlanResidual(normalized, o, lambda, root, &psi, &G);
+    ASSERT_GT((psi.tail(psi.size() - 5).array() > 0).count(), 3) << "no active penalty rows";
+    const double h = 1e-7;
+    for (int j = 0; j < lambda.size(); ++j) {
+      Eigen::VectorXd lp = lambda, lm = lambda, pp, pm;
+      lp[j] += h;
+      lm[j] -= h;
+      PlanResidual(normalized, o, lp, root, &pp, nullptr);
+      PlanResidual(normalized, o, lm, root, &pm, nullptr);
+      const Eigen::VectorXd fd = (pp - pm) / (2 * h);
+      EXPECT_LT((G.col(j) - fd).cwiseAbs().maxCoeff(), 2e-5 * (1 + fd.cwiseAbs().maxCoeff()))
+          << "coefficient " << j << (root ? " (root rows)" : "");
+    }
+  }
+}
+
+TEST(Planner, ConvergesQuadraticallyOnAnUnconstrainedFreeSpaceProblem) {
+  const PlanProblem p = FreeSpaceProblem();
+  PlannerOptions o;
+  o.num_terms = 11;
+  o.num_steps = 200;
+  o.goal_tolerance = 1e-12;
+  o.max_goal_step = std::numeric_limits<double>::infinity();
+  const PlanResult r = Plan(p, {PlanStage{}}, InitialGuess("sinusoidal", 11, 3.0, 0.2), o);
+  ASSERT_EQ(r.status, PlanStatus::kConverged);
+  const std::vector<IterationRecord>& h = r.stages[0].history;
+  ASSERT_GE(h.size(), 4u);
+  // Over the last full steps, r_{k+1} <= C r_k^2 (quadratic convergence): the
+  // ratio r_{k+1} / r_k^2 stays bounded while r_{k+1} / r_k goes to zero.
+  std::printf("residual norms and ratios r_{k+1}/r_k^2:\n");
+  int quadratic_steps = 0;
+  for (size_t k = 0; k + 1 < h.size(); ++k) {
+    const double a = h[k].residual_norm, b = h[k + 1].residual_norm;
+    std::printf("  %2zu  %.3e  %.3e\n", k, a, b / (a * a));
+    if (a < 5e-2 && b > 1e-13 && h[k].step == 1.0) {
+      EXPECT_LT(b / (a * a), 50.0) << "iteration " << k;
+      EXPECT_LT(b / a, 0.2);
+      ++quadratic_steps;
+    }
+  }
+  EXPECT_GE(quadratic_steps, 2);
+}
+
+TEST(Planner, NotConvergingReportsItsStatusAndKeepsTheBestIterate) {
+  PlanProblem p = FreeSpaceProblem();
+  PlannerOptions o;
+  o.num_terms = 11;
+  o.num_steps = 100;
+  o.max_iterations = 1;
+  const Eigen::VectorXd guess = InitialGuess("sinusoidal", 11, 3.0, 0.2);
+  const PlanResult r = Plan(p, {PlanStage{}}, guess, o);
+  EXPECT_EQ(r.status, PlanStatus::kMaxIterations);
+  EXPECT_EQ(r.iterations, 1);
+  ASSERT_EQ(r.stages[0].history.size(), 2u);
+  // The best iterate is the better of the two visited.
+  EXPECT_LT(r.stages[0].history[1].residual_norm, r.stages[0].history[0].residual_norm);
+  EXPECT_FALSE(r.coefficients.isApprox(guess));
+}
+
+// --- The paper's experiments, checked by an independent exact test. -------
+
+// Segment intersection and containment for two convex polygons given as
+// vertex lists: an implementation independent of model/geometry.
+bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d) {
+  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    return (v > 0) - (v < 0);
+  };
+  return orient(a, b, c) * orient(a, b, d) <= 0 && orient(c, d, a) * orient(c, d, b) <= 0;
+}
+
+bool InsideConvex(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  int sign = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d e = poly[(i + 1) % poly.size()] - poly[i], w = p - poly[i];
+    const int s = (e.x() * w.y() - e.y() * w.x()) > 0 ? 1 : -1;
+    if (sign == 0) sign = s;
+    if (s != sign) return false;
+  }
+  return true;
+}
+
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (a + t * (b - a) - p).norm();
+}
+
+// Distance between two convex polygons (0 if they touch or overlap).
+double IndependentDistance(const std::vector<Eigen::Vector2d>& A, const std::vector<Eigen::Vector2d>& B) {
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t j = 0; j < B.size(); ++j)
+      if (SegmentsIntersect(A[i], A[(i + 1) % A.size()], B[j], B[(j + 1) % B.size()])) return 0.0;
+  if (InsideConvex(A, B[0]) || InsideConvex(B, A[0])) return 0.0;
+  double d = 1e300;
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t j = 0; j < B.size(); ++j) {
+      d = std::min(d, SegmentDistance(A[i], B[j], B[(j + 1) % B.size()]));
+      d = std::min(d, SegmentDistance(B[j], A[i], A[(i + 1) % A.size()]));
+    }
+  return d;
+}
+
+// Corners of body b of state x, computed here from the model's geometry
+// (axle, hitch offsets, lengths) without the library's pose code.
+std::vector<std::vector<Eigen::Vector2d>> Bodies(const VehicleParams& p, const Eigen::VectorXd& x) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  Eigen::Vector2d axle(x[0], x[1]);
+  auto rect = [](const Eigen::Vector2d& c, double th, double front, double rear, double w) {
+    const Eigen::Vector2d e(std::cos(th), std::sin(th)), n(-std::sin(th), std::cos(th));
+    return std::vector<Eigen::Vector2d>{c + front * e - 0.5 * w * n, c + front * e + 0.5 * w * n,
+                                        c - rear * e + 0.5 * w * n, c - rear * e - 0.5 * w * n};
+  };
+  out.push_back(rect(axle, x[3], p.wheelbase + p.front_overhang, p.rear_overhang, p.width));
+  for (size_t i = 0; i < p.trailers.size(); ++i) {
+    const double thf = x[3 + i], th = x[4 + i];
+    const Eigen::Vector2d hitch = axle - p.trailers[i].hitch_offset * Eigen::Vector2d(std::cos(thf), std::sin(thf));
+    axle = hitch - p.trailers[i].hitch_to_axle * Eigen::Vector2d(std::cos(th), std::sin(th));
+    out.push_back(rect(axle, th, p.trailers[i].hitch_to_axle, p.trailers[i].rear_overhang, p.trailers[i].width));
+  }
+  return out;
+}
+
+void ExpectFeasible(const io::Scenario& s, const Eigen::MatrixXd& states, const char* what) {
+  const PlanProblem& P = s.problem;
+  const double margin = P.clearance_margin;
+  double min_clear = 1e300;
+  for (int k = 0; k < states.cols(); ++k) {
+    const Eigen::VectorXd x = states.col(k);
+    ASSERT_LE(std::abs(x[StateIndex::kSteer]), P.steer_limit) << what << " " << k;
+    for (int i = 1; i <= P.vehicle.num_trailers(); ++i) {
+      ASSERT_LE(std::abs(x[2 + i] - x[3 + i]), P.JackknifeLimit(i)) << what << " " << k;
+    }
+    for (const auto& body : Bodies(P.vehicle.params(), x)) {
+      if (P.room) {
+        for (const auto& c : body) {
+          ASSERT_TRUE(InsideConvex(P.room->vertices(), c)) << what << " " << k << " leaves the room";
+          for (int e = 0; e < P.room->size(); ++e) {
+            min_clear = std::min(min_clear, SegmentDistance(c, P.room->vertices()[e],
+                                                            P.room->vertices()[(e + 1) % P.room->size()]));
+          }
+        }
+      }
+      for (const Obstacle& o : P.obstacles) {
+        for (const ConvexPolygon& piece : o.pieces) {
+          const double d = IndependentDistance(body, piece.vertices());
+          ASSERT_GT(d, 0.0) << what << " " << k << " hits " << o.name;
+          min_clear = std::min(min_clear, d);
+        }
+      }
+    }
+  }
+  EXPECT_GE(min_clear, margin * (1 - 1e-9)) << what << ": clearance below the margin";
+}
+
+class PaperExperiment : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperExperiment, ConvergesToAGoalWithinToleranceAndAPathClearAtNodesAndMidpoints) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
+  const PlanResult r = Plan(s.problem, s.stages, io::InitialCoefficients(s), s.planner);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << GetParam();
+  const double L = s.problem.vehicle.params().wheelbase;
+  EXPECT_LT(r.goal_error_position, 1e-3 * L);
+  EXPECT_LT(r.goal_error_angle, Deg(0.01));
+  EXPECT_TRUE(r.nodes.col(0).isApprox(s.problem.start));
+  ExpectFeasible(s, r.nodes, "node");
+  ExpectFeasible(s, r.midpoints, "midpoint");
+  std::printf("%s: %d iterations, %.1f ms, goal error %.2e in\n", GetParam(), r.iterations, r.wall_time_ms,
+              r.goal_error_position / 0.0254);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, PaperExperiment,
+                         ::testing::Values("parallel_park", "parallel_park_35deg", "dock_trailer",
+                                           "double_trailer_park"));
+
+}  // namespace
+}  // namespace cartrailer
