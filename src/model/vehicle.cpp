@@ -64,13 +64,16 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
   double v = 1.0;
   (*f1)[StateIndex::Heading(0)] = w;
   const bool grad = J_f1_x != nullptr;
-  Eigen::VectorXd dw, dv;
+  // Fixed capacity: no heap allocation in the planner's inner loop.
+  using Gradient = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+  Require(!grad || n <= 32, "vehicle: at most 29 trailers are supported");
+  Gradient dw, dv;
   if (grad) {
     J_f1_x->setZero(n, n);
     (*J_f1_x)(StateIndex::kX, StateIndex::Heading(0)) = -std::sin(th0);
     (*J_f1_x)(StateIndex::kY, StateIndex::Heading(0)) = std::cos(th0);
-    dw = Eigen::VectorXd::Zero(n);
-    dv = Eigen::VectorXd::Zero(n);
+    dw = Gradient::Zero(n);
+    dv = Gradient::Zero(n);
     dw[StateIndex::kSteer] = (1.0 + t * t) / params_.wheelbase;
     J_f1_x->row(StateIndex::Heading(0)) = dw.transpose();
   }
@@ -83,13 +86,15 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
     const double w_next = (v * sb - M * w * cb) / L;
     const double v_next = v * cb + M * w * sb;
     if (grad) {
-      Eigen::VectorXd db = Eigen::VectorXd::Zero(n);
-      db[StateIndex::Heading(i - 1)] = 1.0;
-      db[StateIndex::Heading(i)] = -1.0;
-      Eigen::VectorXd dw_next = (dv * sb + (v * cb + M * w * sb) * db - M * cb * dw) / L;
-      Eigen::VectorXd dv_next = dv * cb + (-v * sb + M * w * cb) * db + M * sb * dw;
-      dw = std::move(dw_next);
-      dv = std::move(dv_next);
+      const double dw_db = (v * cb + M * w * sb) / L;
+      const double dv_db = -v * sb + M * w * cb;
+      const Gradient dw_next = (dv * sb - M * cb * dw) / L;
+      dv = dv * cb + M * sb * dw;
+      dw = dw_next;
+      dw[StateIndex::Heading(i - 1)] += dw_db;
+      dw[StateIndex::Heading(i)] -= dw_db;
+      dv[StateIndex::Heading(i - 1)] += dv_db;
+      dv[StateIndex::Heading(i)] -= dv_db;
       J_f1_x->row(StateIndex::Heading(i)) = dw.transpose();
     }
     w = w_next;

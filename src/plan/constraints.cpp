@@ -43,12 +43,17 @@ ConstraintSet::ConstraintSet(const PlanProblem& problem, double tighten_angle,
 }
 
 void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
-                             Eigen::MatrixXd* J_c_x, const Eigen::VectorXd* sweep) const {
+                             Eigen::MatrixXd* J_c_x, const Eigen::VectorXd* sweep,
+                             const std::vector<Pose>* poses,
+                             const std::vector<Eigen::MatrixXd>* J_pose) const {
   const int n = problem_.vehicle.state_dim();
   c->resize(size());
   if (J_c_x) J_c_x->setZero(size(), n);
   const bool need_poses = problem_.room || !problem_.obstacles.empty();
-  if (need_poses) problem_.vehicle.BodyPoses(x, &poses_, J_c_x ? &J_pose_ : nullptr);
+  const bool given = poses != nullptr && (J_c_x == nullptr || J_pose != nullptr);
+  if (need_poses && !given) problem_.vehicle.BodyPoses(x, &poses_, J_c_x ? &J_pose_ : nullptr);
+  const std::vector<Pose>& P = given ? *poses : poses_;
+  const std::vector<Eigen::MatrixXd>& JP = given && J_pose ? *J_pose : J_pose_;
   const double margin = problem_.clearance_margin + tighten_length_;
   Eigen::RowVector3d g;
   for (int r = 0; r < size(); ++r) {
@@ -71,10 +76,10 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
         break;
       }
       case ConstraintKind::kRoom: {
-        const double out = FootprintOutside(poses_[row.body], problem_.vehicle.BodyFootprint(row.body),
+        const double out = FootprintOutside(P[row.body], problem_.vehicle.BodyFootprint(row.body),
                                             *problem_.room, J_c_x ? &g : nullptr);
         (*c)[r] = out + margin + (sweep ? (*sweep)[row.body] : 0.0);
-        if (J_c_x) J_c_x->row(r) = g * J_pose_[row.body];
+        if (J_c_x) J_c_x->row(r) = g * JP[row.body];
         break;
       }
       case ConstraintKind::kObstacle: {
@@ -82,14 +87,14 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
         double worst = -std::numeric_limits<double>::infinity();
         Eigen::RowVector3d worst_g = Eigen::RowVector3d::Zero();
         for (const ConvexPolygon& piece : problem_.obstacles[row.obstacle].pieces) {
-          const double v = margin - FootprintGap(poses_[row.body], fp, piece, J_c_x ? &g : nullptr);
+          const double v = margin - FootprintGap(P[row.body], fp, piece, J_c_x ? &g : nullptr);
           if (v > worst) {
             worst = v;
             if (J_c_x) worst_g = -g;
           }
         }
         (*c)[r] = worst + (sweep ? (*sweep)[row.body] : 0.0);
-        if (J_c_x) J_c_x->row(r) = worst_g * J_pose_[row.body];
+        if (J_c_x) J_c_x->row(r) = worst_g * JP[row.body];
         break;
       }
     }

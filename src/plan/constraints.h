@@ -35,8 +35,11 @@ class ConstraintSet {
   // c(x) (size()) and, when J_c_x is not null, its Jacobian (size() x state_dim).
   // `sweep`, when not null, adds sweep[body] to the margin of that body's
   // room and obstacle rows (the planner's allowance for motion between nodes).
+  // `poses`/`J_pose`, when not null, are the body poses of x (and their
+  // Jacobians when J_c_x is wanted) already computed by the caller.
   void Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c, Eigen::MatrixXd* J_c_x,
-                const Eigen::VectorXd* sweep = nullptr) const;
+                const Eigen::VectorXd* sweep = nullptr, const std::vector<Pose>* poses = nullptr,
+                const std::vector<Eigen::MatrixXd>* J_pose = nullptr) const;
 
  private:
   const PlanProblem& problem_;

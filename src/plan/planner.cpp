@@ -118,10 +118,12 @@ class StageSolver {
       // clear between nodes too. Its gradient is taken through u_speed only.
       const double u_speed = integrator_.InputAtNode(lambda, k)[InputIndex::kSpeed];
       if (sweep_on_) {
-        CornerSpeeds(x, &rho_);
+        CornerSpeeds(x, &rho_);  // also fills poses_ and J_pose_
         sweep_ = kSweepSafety * half_step * std::abs(u_speed) * rho_;
+        tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_, &poses_, &J_pose_);
+      } else {
+        tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_);
       }
-      tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_);
       const int seg = std::min(segments_ - 1, k * segments_ / integrator_.num_steps());
       for (int i = 0; i < p_; ++i) {
         const int body = tight_.rows()[i].body;

@@ -345,7 +345,9 @@ std::string ChartSvg(const std::vector<ChartPanel>& panels, const std::string& c
     if (!(ylo <= yhi)) ylo = 0.0, yhi = 1.0;
     // The abscissa (time or s) starts where the data starts: ticks inside.
     const AxisTicks tx = NiceTicks(xlo, xhi, 7);
-    const AxisTicks ty = NiceTicks(ylo, yhi, 6);
+    // A little headroom so that data or limits at a tick do not hide in the frame.
+    const double ypad = 0.02 * (yhi - ylo);
+    const AxisTicks ty = NiceTicks(ylo - ypad, yhi + ypad, 6);
     const double x0 = ox + left, x1 = ox + panel_width - right;
     const double y0 = panel_height - bottom, y1 = top;
     const Axis ax{tx.lo, tx.hi, x0, x1};
@@ -388,13 +390,24 @@ std::string MapSvg(const MapFigure& f, int max_width, int max_height) {
   for (const MapMarker& m : f.markers) grow(m.position);
   Require(xlo <= xhi, "x-y figure '" + f.title + "': nothing to draw");
   // A small margin so outlines on the bounds are not cut by the frame.
-  const double pad = 0.02 * std::max({xhi - xlo, yhi - ylo, 1e-9});
+  const double pad = 0.04 * std::max({xhi - xlo, yhi - ylo, 1e-9});
   xlo -= pad, xhi += pad, ylo -= pad, yhi += pad;
-  const AxisTicks tx0 = NiceTicks(xlo, xhi, 8), ty0 = NiceTicks(ylo, yhi, 8);
-  const double step = std::max(tx0.step, ty0.step);
-  const AxisTicks tx = TicksWithStep(xlo, xhi, step), ty = TicksWithStep(ylo, yhi, step);
-  const double scale = std::min(max_width / (tx.hi - tx.lo), max_height / (ty.hi - ty.lo));
-  const double plot_w = scale * (tx.hi - tx.lo), plot_h = scale * (ty.hi - ty.lo);
+  // The axes span the drawing (a map has no reason to end at a tick); the
+  // scale is the same on both; each axis gets ticks at nice multiples inside
+  // it, about one per 70 px.
+  const double scale = std::min(max_width / (xhi - xlo), max_height / (yhi - ylo));
+  const double plot_w = scale * (xhi - xlo), plot_h = scale * (yhi - ylo);
+  auto inside = [](double lo, double hi, double pixels) {
+    const int target = std::clamp(static_cast<int>(pixels / 70.0), 4, 10);
+    AxisTicks t = TicksWithStep(lo, hi, NiceTicks(lo, hi, target).step);
+    t.values.erase(std::remove_if(t.values.begin(), t.values.end(),
+                                  [&](double v) { return v < lo - 1e-9 * t.step || v > hi + 1e-9 * t.step; }),
+                   t.values.end());
+    t.lo = lo;
+    t.hi = hi;
+    return t;
+  };
+  const AxisTicks tx = inside(xlo, xhi, plot_w), ty = inside(ylo, yhi, plot_h);
 
   std::vector<LegendEntry> entries;
   for (const LineSeries& s : f.paths) entries.push_back({s.label, s.color, s.dashed ? "dashed" : "line", ""});

@@ -94,7 +94,8 @@ struct MapMarker {
   std::string label;  // legend text (markers with the same label share one entry)
 };
 
-// An x-y map: equal aspect ratio, the same tick step on both axes.
+// An x-y map: equal aspect ratio (one scale for both axes), axes spanning
+// the drawing plus a 4 % margin, ticks at nice multiples inside each axis.
 struct MapFigure {
   std::string title;
   std::string x_label;
