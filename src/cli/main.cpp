@@ -2,11 +2,20 @@
 // Exit status: 0 success, 1 a numerical failure (did not converge; the best
 // iterate is still written), 2 bad input (message on stderr, nothing written).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 
+#include <chrono>
+#include <filesystem>
+
+#include "control/tracking.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
+#include "io/sim_io.h"
 #include "model/error.h"
+#include "sim/autonomous.h"
+#include "sim/calibration_mode.h"
+#include "trajectory/trajectory.h"
 
 namespace ct = cartrailer;
 
@@ -34,6 +43,130 @@ int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool j
   return r.status == ct::PlanStatus::kConverged ? 0 : 1;
 }
 
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Plans, or reuses DIR's converged plan of the same scenario text.
+ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenario_text,
+                           const std::string& out_dir, bool* reused) {
+  namespace fs = std::filesystem;
+  *reused = false;
+  const fs::path dir(out_dir);
+  if (fs::exists(dir / "plan.json") && fs::exists(dir / "coefficients.csv") && fs::exists(dir / "scenario.yaml")) {
+    try {
+      if (ct::io::ReadText((dir / "scenario.yaml").string()) == scenario_text) {
+        const nlohmann::json j = nlohmann::json::parse(ct::io::ReadText((dir / "plan.json").string()));
+        if (j.value("status", "") == "converged") {
+          const Eigen::VectorXd lambda =
+              ct::io::ReadCoefficientsCsv((dir / "coefficients.csv").string(), s.planner.num_terms);
+          ct::PlanResult r = ct::Plan(s.problem, s.stages, lambda, s.planner);
+          if (r.status == ct::PlanStatus::kConverged) {
+            *reused = true;
+            return r;
+          }
+        }
+      }
+    } catch (const std::exception&) {
+      // An unreadable earlier run is simply planned again.
+    }
+  }
+  return ct::Plan(s.problem, s.stages, ct::io::InitialCoefficients(s), s.planner);
+}
+
+int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
+                unsigned seed, bool json) {
+  const auto t_all = std::chrono::steady_clock::now();
+  const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
+  const ct::SimProfile profile = ct::ProfileByName(profile_name);
+  const std::string scenario_text = ct::io::ReadText(scenario_file);
+
+  auto t0 = std::chrono::steady_clock::now();
+  bool reused = false;
+  const ct::PlanResult plan = PlanOrReuse(s, scenario_text, out_dir, &reused);
+  const double plan_ms = MsSince(t0);
+  const ct::PathCheck plan_check = ct::io::CheckPlan(s, plan);
+  if (plan.status != ct::PlanStatus::kConverged) {
+    ct::io::OutputSet out;
+    out.Add("scenario.yaml", scenario_text);
+    out.Add("path.csv", ct::io::PathCsv(s, plan));
+    out.Add("coefficients.csv", ct::io::CoefficientsCsv(plan));
+    out.Add("plan.json", ct::io::PlanJson(s, plan, plan_check).dump(2) + "\n");
+    out.Commit(out_dir);
+    std::cerr << "simulate: the plan did not converge (" << ct::ToString(plan.status)
+              << "); its best iterate is in " << out_dir << "; nothing was driven\n";
+    return 1;
+  }
+  t0 = std::chrono::steady_clock::now();
+  const ct::Trajectory trajectory = ct::GenerateTrajectory(s.problem.vehicle, plan, s.trajectory);
+  const double trajectory_ms = MsSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  const ct::FiniteHorizonLqrResult gains =
+      ct::ComputeTrackingGains(s.problem.vehicle, trajectory, s.tracking.Weights(s.problem.vehicle.state_dim()));
+  const double gains_ms = MsSince(t0);
+  if (gains.status != ct::LqrStatus::kSuccess) {
+    std::cerr << "simulate: the LQR recursion broke down at set point " << gains.failed_step
+              << "; check the tracking weights\n";
+    return 1;
+  }
+  t0 = std::chrono::steady_clock::now();
+  ct::AutonomousOptions options;
+  options.seed = seed;
+  // As on the real car (paper IV-D), a run with mismatches starts with the
+  // calibration drive, whose estimate of the initial steering angle the
+  // controller then believes.
+  double calibration_error_deg = 0.0, calibration_estimate_deg = 0.0;
+  if (!profile.ideal_actuators) {
+    ct::CalibrationOptions co;
+    co.seed = seed;
+    const ct::CalibrationRun cal = ct::RunCalibration(s.problem.vehicle, profile, trajectory.x_d.col(0), co);
+    options.believed_steer_offset = cal.result.steer - trajectory.x_d(ct::StateIndex::kSteer, 0);
+    // The simulator adds the profile's steering offset to its start angle.
+    options.true_start = cal.end_truth;
+    options.true_start[ct::StateIndex::kSteer] -= profile.steer_offset;
+    calibration_estimate_deg = cal.result.steer * 180 / M_PI;
+    calibration_error_deg = (cal.result.steer - cal.true_steer) * 180 / M_PI;
+  }
+  const ct::AutonomousLog log = ct::RunAutonomous(s.problem.vehicle, trajectory, gains, profile, options);
+  const double simulate_ms = MsSince(t0);
+  const ct::io::SimulationSummary summary = ct::io::Summarize(s, log);
+
+  nlohmann::json j = ct::io::SummaryJson(s, summary);
+  j["profile"] = profile.name;
+  j["seed"] = seed;
+  j["plan_reused"] = reused;
+  j["calibrated"] = !profile.ideal_actuators;
+  j["calibration_estimate_deg"] = calibration_estimate_deg;
+  j["calibration_error_deg"] = calibration_error_deg;
+  j["plan_iterations"] = plan.iterations;
+  j["duration_s"] = trajectory.duration;
+  j["set_points"] = trajectory.num_points();
+  j["wall_time_ms"] = {{"plan", plan_ms}, {"trajectory", trajectory_ms}, {"gains", gains_ms},
+                       {"simulate", simulate_ms}, {"total", MsSince(t_all)}};
+  ct::io::OutputSet out;
+  out.Add("scenario.yaml", scenario_text);
+  out.Add("path.csv", ct::io::PathCsv(s, plan));
+  out.Add("coefficients.csv", ct::io::CoefficientsCsv(plan));
+  out.Add("plan.json", ct::io::PlanJson(s, plan, plan_check).dump(2) + "\n");
+  out.Add("trajectory.csv", ct::io::TrajectoryCsv(s, trajectory));
+  out.Add("gains.csv", ct::io::GainsCsv(s, trajectory, gains));
+  out.Add("log.csv", ct::io::LogCsv(s, log));
+  out.Add("summary.json", j.dump(2) + "\n");
+  out.Commit(out_dir);
+  const double L = s.units.length;
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s (%s): %s; max position error %.3f %s, final %.3f %s, max heading error %.2f deg, "
+                "min clearance %.2f %s, %.1f s driven in %.0f ms\n",
+                s.name.c_str(), profile.name.c_str(), summary.clearance.collided ? "COLLIDED" : "no collision",
+                summary.max_position_error / L, s.units.length_name.c_str(), summary.final_position_error / L,
+                s.units.length_name.c_str(), summary.max_heading_error * 180 / M_PI,
+                summary.clearance.min_clearance / L, s.units.length_name.c_str(), trajectory.duration, simulate_ms);
+  }
+  return summary.clearance.collided ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +182,18 @@ int main(int argc, char** argv) {
   plan->add_flag("--json", json, "Print plan.json to standard output instead of the summary");
   plan->add_option("--initial", initial, "Initial guess: a coefficients.csv from an earlier plan");
 
+  std::string profile = "nominal";
+  unsigned seed = 1;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Plan (or reuse DIR's plan), generate the trajectory and LQR gains, and drive the simulated "
+                  "CATmobile in closed loop; writes trajectory.csv, gains.csv, log.csv and summary.json");
+  simulate->add_option("scenario", scenario, "Scenario file (YAML)")->required();
+  simulate->add_option("-o,--output", out_dir, "Output directory")->required();
+  simulate->add_option("--profile", profile, "Simulator profile: nominal or realistic")
+      ->check(CLI::IsMember({"nominal", "realistic"}));
+  simulate->add_option("--seed", seed, "Seed of the simulator's random slip");
+  simulate->add_flag("--json", json, "Print summary.json to standard output instead of the summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +201,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan) return RunPlan(scenario, out_dir, json, initial);
+    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json);
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -221,7 +221,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   Field top(root, file, "");
   if (!root.IsMap()) top.Fail("a scenario is a map with keys name, units, vehicle, start, goal, ...");
   top.AllowOnly({"name", "description", "units", "vehicle", "start", "goal", "limits", "room",
-                 "obstacles", "planner"});
+                 "obstacles", "planner", "trajectory", "tracking"});
   Scenario s;
   s.file = file;
   s.name = top["name"].String("scenario");
@@ -288,6 +288,32 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     s.problem.clearance_margin = 0.25 * 0.0254;
     s.stages.push_back(PlanStage{});
   }
+  const Field traj = top["trajectory"];
+  if (traj.defined()) {
+    traj.AllowOnly({"max_speed", "min_speed", "ramp_fraction", "set_point_interval", "max_steer_rate"});
+    TrajectoryOptions& t = s.trajectory;
+    if (traj.Has("max_speed")) t.max_speed = Positive(traj["max_speed"], u.length);
+    if (traj.Has("min_speed")) t.min_speed = NonNegative(traj["min_speed"], u.length);
+    t.ramp_fraction = traj["ramp_fraction"].Number(t.ramp_fraction);
+    if (traj.Has("set_point_interval")) t.set_point_interval = Positive(traj["set_point_interval"], 1.0);
+    if (traj.Has("max_steer_rate")) t.max_steer_rate = Positive(traj["max_steer_rate"], u.angle);
+    try {
+      t.Validate();
+    } catch (const Error& e) {
+      traj.Fail(e.what());
+    }
+  }
+  const Field tr = top["tracking"];
+  if (tr.defined()) {
+    tr.AllowOnly({"position_tolerance", "angle_tolerance", "speed_tolerance", "steer_rate_tolerance",
+                  "terminal_factor"});
+    TrackingSpec& k = s.tracking;
+    if (tr.Has("position_tolerance")) k.position_tolerance = Positive(tr["position_tolerance"], u.length);
+    if (tr.Has("angle_tolerance")) k.angle_tolerance = Positive(tr["angle_tolerance"], u.angle);
+    if (tr.Has("speed_tolerance")) k.speed_tolerance = Positive(tr["speed_tolerance"], u.length);
+    if (tr.Has("steer_rate_tolerance")) k.steer_rate_tolerance = Positive(tr["steer_rate_tolerance"], u.angle);
+    if (tr.Has("terminal_factor")) k.terminal_factor = NonNegative(tr["terminal_factor"], 1.0);
+  }
   CheckEndpoint(s, s.problem.start, top["start"]);
   CheckEndpoint(s, s.problem.goal, top["goal"]);
   return s;
@@ -326,6 +352,17 @@ Eigen::VectorXd InitialCoefficients(const Scenario& s) {
   }
   return InitialGuess(s.initial_guess.shape, s.planner.num_terms, s.initial_guess.speed_amplitude,
                       s.initial_guess.steer_amplitude);
+}
+
+LqrWeights TrackingSpec::Weights(int state_dim) const {
+  LqrWeights w;
+  w.Q_diag = Eigen::VectorXd::Constant(state_dim, 1.0 / (angle_tolerance * angle_tolerance));
+  w.Q_diag[StateIndex::kX] = w.Q_diag[StateIndex::kY] = 1.0 / (position_tolerance * position_tolerance);
+  w.R_diag.resize(2);
+  w.R_diag[InputIndex::kSpeed] = 1.0 / (speed_tolerance * speed_tolerance);
+  w.R_diag[InputIndex::kSteerRate] = 1.0 / (steer_rate_tolerance * steer_rate_tolerance);
+  w.P_N_diag = terminal_factor * w.Q_diag;
+  return w;
 }
 
 Eigen::VectorXd StateToScenario(const Units& u, const Eigen::VectorXd& x) {

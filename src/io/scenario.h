@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "control/tracking.h"
 #include "plan/planner.h"
 #include "plan/problem.h"
+#include "trajectory/trajectory.h"
 
 namespace cartrailer::io {
 
@@ -26,6 +28,17 @@ struct InitialGuessSpec {
   std::string coefficients_file;  // when set, overrides shape
 };
 
+// LQR weights by Bryson's rule from the errors one is willing to accept
+// (scenario units): Q_ii = 1 / tolerance_i^2, R likewise, P_N = terminal_factor Q.
+struct TrackingSpec {
+  double position_tolerance = 1.0 * 0.0254;   // m
+  double angle_tolerance = 5.0 * M_PI / 180;  // rad, steer and headings
+  double speed_tolerance = 2.0 * 0.0254;      // m/s
+  double steer_rate_tolerance = 20.0 * M_PI / 180;  // rad/s
+  double terminal_factor = 10.0;
+  LqrWeights Weights(int state_dim) const;
+};
+
 struct Scenario {
   std::string file;
   std::string name;
@@ -34,6 +47,8 @@ struct Scenario {
   PlannerOptions planner;
   std::vector<PlanStage> stages;
   InitialGuessSpec initial_guess;
+  TrajectoryOptions trajectory;
+  TrackingSpec tracking;
 };
 
 // Reads and checks a scenario. Throws Error with "<file>:<line>: <field>:

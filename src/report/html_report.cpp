@@ -186,6 +186,7 @@ table { border-collapse: collapse; font-size: 13px; } caption { font-weight: bol
 td, th { border: 1px solid #ddd; padding: 3px 8px; text-align: left; } td.num { text-align: right; font-family: monospace; }
 #errors { color: #b00; background: #fee; padding: 6px; white-space: pre-wrap; }
 .cursor { position: absolute; top: 0; bottom: 0; width: 0; border-left: 1px solid rgba(200,0,0,0.6); pointer-events: none; }
+.u-title { font-size: 15px !important; }
 footer { color: #777; font-size: 12px; margin: 20px 0 8px; }
 )CSS";
 
@@ -379,6 +380,11 @@ P.groups.forEach(g => {
 });
 
 // ---------------------------------------------------------------- convergence
+function fmtLog(v) {  // uPlot's default prints 1e-4 as "0"
+  if (v === null || v === undefined) return '';
+  if (v === 0) return '0';
+  return (Math.abs(v) >= 0.01 && Math.abs(v) < 1e4) ? String(+v.toPrecision(3)) : v.toExponential(0);
+}
 RUN.convergence.forEach((st, k) => {
   const el = document.createElement('div'); el.className = 'plot'; el.id = 'conv-' + k;
   document.getElementById('conv').appendChild(el);
@@ -386,18 +392,23 @@ RUN.convergence.forEach((st, k) => {
   const it = Array.from({ length: n }, (_, i) => i);
   const res = it.map(i => { const v = st.residual_norm[i]; return (v === null || v === undefined || !(v > 0)) ? null : v; });
   const vio = it.map(i => { const v = st.violation[i]; return (v === null || v === undefined) ? null : v; });
-  const anyPositive = res.some(v => v !== null);
+  const pos = res.filter(v => v !== null), vmax = Math.max(0, ...vio.filter(v => v !== null));
+  const anyPositive = pos.length > 0;
+  // Whole decades around the residuals; one decade either side of a single value.
+  let rlo = anyPositive ? Math.pow(10, Math.floor(Math.log10(Math.min(...pos)))) : 0;
+  let rhi = anyPositive ? Math.pow(10, Math.ceil(Math.log10(Math.max(...pos)))) : 1;
+  if (anyPositive && rhi <= rlo) { rlo /= 10; rhi *= 10; }
   const opts = {
-    title: 'Stage ' + (k + 1) + ': ' + st.name + ' (' + st.status + ', ' + n + ' iterations)',
+    title: 'Stage ' + (k + 1) + ': ' + st.name + ' (' + st.status + ', ' + (st.iterations === null ? n : st.iterations) + ' iterations)',
     width: plotWidth(), height: 280,
-    scales: { x: { time: false, range: (u, lo, hi) => [Math.min(lo, 0), Math.max(hi, 1)] },
-              r: anyPositive ? { distr: 3, log: 10 } : {},
-              v: { range: (u, lo, hi) => [Math.min(0, lo || 0), Math.max(hi || 0, 1e-12) * 1.1] } },
+    scales: { x: { time: false, range: () => [0, Math.max(n - 1, 1)] },
+              r: anyPositive ? { distr: 3, log: 10, range: () => [rlo, rhi] } : { range: () => [0, 1] },
+              v: { range: () => [0, vmax > 0 ? 1.1 * vmax : 1] } },
     series: [{ label: 'iteration' },
              { label: 'residual norm', scale: 'r', stroke: '#1f77b4', width: 1.6, points: { show: n < 80 } },
              { label: 'constraint violation', scale: 'v', stroke: '#d62728', width: 1.4, dash: [4, 3], points: { show: n < 80 } }],
     axes: [{ label: 'iteration' },
-           { scale: 'r', label: 'residual norm' + (anyPositive ? ' (log)' : ''), size: 70 },
+           { scale: 'r', label: 'residual norm' + (anyPositive ? ' (log)' : ''), size: 70, values: (u, vals) => vals.map(fmtLog) },
            { scale: 'v', side: 1, label: 'violation', grid: { show: false }, size: 60 }],
   };
   new uPlot(opts, [it, res, vio], el);
@@ -533,6 +544,7 @@ json ReportData(const RunData& run, const ReportOptions& options) {
   for (const json& st : run.plan["stages"]) {
     d["convergence"].push_back({{"name", st["name"]},
                                 {"status", st.value("status", std::string("?"))},
+                                {"iterations", st.value("iterations", json())},
                                 {"residual_norm", st.value("residual_norm", json::array())},
                                 {"violation", st.value("violation", json::array())}});
   }

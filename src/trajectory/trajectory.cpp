@@ -59,7 +59,8 @@ class HermitePath {
 // u = f^+(x) xdot with f^+ = (f'f)^-1 f' the Moore-Penrose pseudo-inverse of
 // the full-column-rank f(x) = [f1, e_steer] (eq. 20). `f1` is workspace.
 Eigen::Vector2d PseudoInverseInput(const Vehicle& vehicle, const Eigen::VectorXd& x,
-                                   const Eigen::VectorXd& xdot, Eigen::VectorXd* f1) {
+                                   const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                                   Eigen::VectorXd* f1) {
   vehicle.DriveColumn(x, f1, nullptr);
   // Normal equations of the 2-column f: G = f'f, b = f' xdot.
   Eigen::Matrix2d G;

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -138,8 +137,7 @@ void ExpectConvergesToDare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   const int n = static_cast<int>(A.rows());
   const double rel_tol = 64 * n * kEps * A.norm() * A.norm() * dare.cond_cl * dare.cond_cl /
                          (1 - dare.rho * dare.rho);
-  std::printf("K rel err %.3g P rel err %.3g tol %.3g\n", (lqr.K[0] - dare.K).norm() / dare.K.norm(),
-              (lqr.P[0] - dare.P).norm() / dare.P.norm(), rel_tol);
+
   EXPECT_LE((lqr.K[0] - dare.K).norm(), rel_tol * dare.K.norm())
       << "N " << N << " rho " << dare.rho << "\nK0\n" << lqr.K[0] << "\nK_dare\n" << dare.K;
   EXPECT_LE((lqr.P[0] - dare.P).norm(), rel_tol * dare.P.norm());

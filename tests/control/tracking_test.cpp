@@ -243,8 +243,11 @@ Eigen::Vector2d Errors(const Eigen::VectorXd& x, const Eigen::VectorXd& x_d) {
 TEST(TrackingLawTest, StabilizesAReversingTrailerThatJackknivesOpenLoop) {
   // Backing a trailer is unstable: an initial trailer heading error grows
   // under the feedforward alone. Eq. (17) with the LQR gains must shrink it.
+  // 8 m of reversing: at 6 in/s the closed loop's time constant is ~6 s
+  // (the trailer's L1 / v), and the gains fade over the last ~7 s of a
+  // finite horizon with P_N = Q, so a short path would show nothing.
   const Vehicle vehicle = CatMobile(1);
-  const Trajectory traj = StraightTrajectory(vehicle, -2.0);
+  const Trajectory traj = StraightTrajectory(vehicle, -8.0);
   const FiniteHorizonLqrResult gains = ComputeTrackingGains(vehicle, traj, Weights(5));
   ASSERT_EQ(gains.status, LqrStatus::kSuccess);
   Eigen::VectorXd x0 = traj.x_d.col(0);
@@ -267,8 +270,9 @@ TEST(TrackingLawTest, StabilizesAReversingTrailerThatJackknivesOpenLoop) {
   EXPECT_GT(open_err[0], initial[0]) << "open loop did not diverge: the test shows nothing";
   EXPECT_LT(closed_err[0], initial[0]);
   EXPECT_LT(closed_err[1], initial[1]);
-  std::printf("initial %g %g open %g %g closed %g %g\n", initial[0], initial[1], open_err[0],
-              open_err[1], closed_err[0], closed_err[1]);
+  RecordProperty("initial_angle_position", std::to_string(initial[0]) + " " + std::to_string(initial[1]));
+  RecordProperty("open_angle_position", std::to_string(open_err[0]) + " " + std::to_string(open_err[1]));
+  RecordProperty("closed_angle_position", std::to_string(closed_err[0]) + " " + std::to_string(closed_err[1]));
 }
 
 }  // namespace cartrailer

@@ -1,0 +1,37 @@
+#pragma once
+// Output files of `cartrailer simulate`: trajectory.csv, gains.csv, log.csv
+// and summary.json.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "control/lqr.h"
+#include "io/scenario.h"
+#include "plan/path_check.h"
+#include "sim/autonomous.h"
+#include "trajectory/trajectory.h"
+
+namespace cartrailer::io {
+
+// trajectory.csv: t,<state names>,u1,u2 (desired state and feedforward;
+// lengths in the scenario's unit, angles in radians, u1 in unit/s).
+std::string TrajectoryCsv(const Scenario& s, const Trajectory& trajectory);
+// gains.csv: t, then K row by row: k_<input>_<state> (SI gains: u in m/s
+// and rad/s per m or rad of error).
+std::string GainsCsv(const Scenario& s, const Trajectory& trajectory, const FiniteHorizonLqrResult& gains);
+// log.csv: t, then <name>_desired,<name>_estimated,<name>_true per state
+// component, then the commands and encoder counts.
+std::string LogCsv(const Scenario& s, const AutonomousLog& log);
+
+struct SimulationSummary {
+  double max_position_error = 0;    // m, true rear axle vs desired
+  double final_position_error = 0;  // m
+  double max_heading_error = 0;     // rad, car heading
+  double max_jackknife_error = 0;   // rad
+  double final_estimate_error = 0;  // m, dead reckoning vs truth at the end
+  PathCheck clearance;              // true footprints, exact geometry
+};
+SimulationSummary Summarize(const Scenario& s, const AutonomousLog& log);
+
+nlohmann::json SummaryJson(const Scenario& s, const SimulationSummary& summary);
+
+}  // namespace cartrailer::io

@@ -1,0 +1,51 @@
+#pragma once
+// The autonomous mode (paper Fig. 3) in simulated time: the tracking
+// controller (upper level, every set-point interval) computes
+// u = u_ff - K_k (x_hat - x_d) (eq. 17) from the dead-reckoning estimate and
+// turns it into drive and steering position set points for the lower level,
+// which runs every 5 ms against the simulated CATmobile.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "control/lqr.h"
+#include "sim/catmobile.h"
+#include "sim/lower_level.h"
+#include "trajectory/trajectory.h"
+
+namespace cartrailer {
+
+struct AutonomousOptions {
+  LowerLevelConfig lower;
+  // Time the controller keeps regulating to the final set point after the
+  // trajectory ends, s. >= 0.
+  double settle_time = 1.0;
+  // Track with u = u_ff alone (no feedback): for checking the feedforward.
+  bool feedforward_only = false;
+  // Truth starts here when set (size state_dim); else at the trajectory's
+  // first set point. The controller always believes x_d(0) (plus
+  // believed_steer_offset on the steering).
+  Eigen::VectorXd true_start;
+  // The steering angle the controller believes at start minus x_d(0)'s, rad
+  // (a calibration result goes here).
+  double believed_steer_offset = 0.0;
+  unsigned seed = 1;
+};
+
+// One row per lower-level period.
+struct AutonomousLog {
+  std::vector<double> t;
+  Eigen::MatrixXd x_desired, x_estimated, x_true;  // state_dim x rows
+  // Rows: drive_pwm, steer_pwm, drive_setpoint (m), steer_setpoint (rad), u1 (m/s), u2 (rad/s).
+  Eigen::MatrixXd commands;
+  // Rows: drive, steer, front_left, front_right, jackknife1.. counts.
+  Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic> counts;
+  int rows() const { return static_cast<int>(t.size()); }
+};
+
+// Runs the closed loop over the trajectory (plus settle_time). Deterministic
+// for a given seed.
+AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
+                            const FiniteHorizonLqrResult& gains, const SimProfile& profile,
+                            const AutonomousOptions& options);
+
+}  // namespace cartrailer
