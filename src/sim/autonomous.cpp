@@ -25,7 +25,7 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
   const Eigen::VectorXd x_start = trajectory.x_d.col(0);
   const Eigen::VectorXd truth0 = options.true_start.size() == n ? options.true_start : x_start;
   SimulatedCatmobile car(vehicle, profile, options.lower.encoders, truth0, options.seed);
-  Eigen::VectorXd believed = x_start;
+  Eigen::VectorXd believed = options.believed_start.size() == n ? options.believed_start : x_start;
   believed[StateIndex::kSteer] += options.believed_steer_offset;
   LowerLevel lower(vehicle, options.lower, believed, car.ReadEncoders());
   const double r_nominal = options.lower.encoders.wheel_radius;
@@ -54,7 +54,11 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
       if (t <= trajectory.duration + 1e-9) {
         const int k = std::min(tick / ticks_per_setpoint, trajectory.num_points() - 1);
         x_d = trajectory.x_d.col(k);
-        u_ff = trajectory.u_ff.col(k);
+        // The set points move at u over the whole interval [t_k, t_k + dt]:
+        // the feedforward of the interval is u_ff at its midpoint
+        // (second-order accurate, where u_ff(t_k) would drift at first order).
+        Eigen::VectorXd unused(n);
+        EvaluateTrajectory(trajectory, t + 0.5 * dt_sp, &unused, &u_ff);
         const int kk = std::min(k, static_cast<int>(trajectory.num_points()) - 2);
         u = options.feedforward_only ? u_ff : TrackingLaw(lower.estimate(), x_d, u_ff, gains.K[kk]);
         if (k == trajectory.num_points() - 1) u.setZero();

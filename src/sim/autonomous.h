@@ -28,6 +28,9 @@ struct AutonomousOptions {
   // The steering angle the controller believes at start minus x_d(0)'s, rad
   // (a calibration result goes here).
   double believed_steer_offset = 0.0;
+  // When set (size state_dim), dead reckoning starts here instead of at
+  // x_d(0) (believed_steer_offset is still added).
+  Eigen::VectorXd believed_start;
   unsigned seed = 1;
 };
 

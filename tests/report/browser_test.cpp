@@ -58,6 +58,8 @@ struct Experiment {
   bool tracked;  // with a synthesized tracking log, else plan-only
 };
 
+void PrintTo(const Experiment& e, std::ostream* os) { *os << e.scenario << (e.tracked ? " (tracked)" : " (plan only)"); }
+
 class BrowserTest : public ::testing::TestWithParam<Experiment> {};
 
 TEST_P(BrowserTest, ReportPlaysToTheEndWithoutErrorsAndShowsEveryPlot) {
