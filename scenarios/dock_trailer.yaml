@@ -43,3 +43,18 @@ planner:
   stages:                  # paper: first without the dock, then with it
     - {name: without_dock, obstacles: []}
     - {name: with_dock, obstacles: all}
+
+# ---------------------------------------------------------------------------
+# Trajectory generation and tracking (paper-experiments.md, last table).
+trajectory:
+  max_speed: 6               # in/s
+  min_speed: 0.5             # in/s, end speed
+  ramp_fraction: 0.1         # of the duration, at each end
+  set_point_interval: 0.05   # s
+  max_steer_rate: 30         # deg/s
+tracking:                    # LQR weights by Bryson's rule: Q = 1/tol^2, R = 1/tol^2, P_N = factor Q
+  position_tolerance: 1.0    # in
+  angle_tolerance: 5         # deg (steer and headings)
+  speed_tolerance: 2         # in/s
+  steer_rate_tolerance: 20   # deg/s
+  terminal_factor: 10

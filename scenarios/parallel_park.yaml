@@ -36,3 +36,18 @@ planner:
   penalty_sharpness: 4
   max_goal_step: off     # full Newton steps toward the goal
   initial_guess: {shape: forward_backward_forward, speed_amplitude: 6}   # paper's guess
+
+# ---------------------------------------------------------------------------
+# Trajectory generation and tracking (paper-experiments.md, last table).
+trajectory:
+  max_speed: 6               # in/s
+  min_speed: 0.5             # in/s, end speed
+  ramp_fraction: 0.1         # of the duration, at each end
+  set_point_interval: 0.05   # s
+  max_steer_rate: 30         # deg/s
+tracking:                    # LQR weights by Bryson's rule: Q = 1/tol^2, R = 1/tol^2, P_N = factor Q
+  position_tolerance: 1.0    # in
+  angle_tolerance: 5         # deg (steer and headings)
+  speed_tolerance: 2         # in/s
+  steer_rate_tolerance: 20   # deg/s
+  terminal_factor: 10

@@ -23,5 +23,14 @@ ct_library(ct_sim sim ct_estimate)
 ct_library(ct_io io ct_sim yaml-cpp nlohmann_json::nlohmann_json)
 ct_library(ct_report report ct_io)
 
-add_executable(cartrailer cli/main.cpp)
+file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(cartrailer ${CT_CLI_SOURCES})
 target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
+
+# The report inlines the vendored uPlot from the source tree.
+if(TARGET ct_report)
+  get_target_property(_ct_report_type ct_report TYPE)
+  if(NOT _ct_report_type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_definitions(ct_report PRIVATE CT_REPORT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/third_party/uplot")
+  endif()
+endif()

@@ -204,6 +204,12 @@ std::string Summary(const Scenario& s, const PlanResult& r, const PathCheck& c) 
     << Num(r.goal_error_position / s.units.length) << " " << s.units.length_name << ", min clearance "
     << Num(c.min_clearance / s.units.length) << " " << s.units.length_name << ", " << CountCusps(r)
     << " cusps";
+  if (r.status != PlanStatus::kConverged && !r.stages.empty() && !r.stages.back().history.empty()) {
+    double best = 1e300;
+    for (const IterationRecord& it : r.stages.back().history) best = std::min(best, it.residual_norm);
+    m << "; NOT CONVERGED: best residual norm " << Num(best) << ", max violation "
+      << Num(PlanJson(s, r, c)["max_violation"].get<double>()) << " (see plan.json)";
+  }
   return m.str();
 }
 

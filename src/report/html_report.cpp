@@ -137,7 +137,12 @@ void FlattenRows(const json& obj, const std::string& prefix, const std::string& 
     } else if (it->is_array() && !it->empty() && (*it)[0].is_object()) {
       continue;
     } else {
-      rows->push_back({key, FormatValue(*it), it->is_number() ? UnitOfKey(it.key(), length, angle) : ""});
+      // A nested number without a unit of its own takes its parent's
+      // (wall_time_ms.plan is in ms).
+      std::string unit = it->is_number() ? UnitOfKey(it.key(), length, angle) : "";
+      if (it->is_number() && unit.empty() && !prefix.empty())
+        unit = UnitOfKey(prefix.substr(0, prefix.size() - 1), length, angle);
+      rows->push_back({key, FormatValue(*it), unit});
     }
   }
 }
