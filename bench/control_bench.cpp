@@ -1,6 +1,7 @@
 // Time of ComputeTrackingGains (linearize + discretize every set point, then
 // the Riccati recursion; paper IV-A, IV-B step 8) per 1000 set points, for
 // the CATmobile with 0, 1 and 2 trailers; and of the recursion alone.
+#include "../tests/common/catmobile.h"
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,18 +18,8 @@ constexpr double kInch = 0.0254;
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kSetPoints = 1000;
 
-Vehicle CatMobile(int num_trailers) {
-  VehicleParams p;
-  p.wheelbase = 26.5 * kInch;
-  p.rear_overhang = 9.0 * kInch;
-  p.front_overhang = 12.5 * kInch;
-  p.width = 18.5 * kInch;
-  const double hitch_offsets[2] = {9.0 * kInch, 6.0 * kInch};
-  for (int i = 0; i < num_trailers; ++i) {
-    p.trailers.push_back({hitch_offsets[i], 33.0 * kInch, 6.0 * kInch, 22.5 * kInch});
-  }
-  return Vehicle(p);
-}
+// The CATmobile of paper-experiments.md (tests/common/catmobile.h).
+Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
 // A winding forward-backward path (Euler-integrated on a fine grid; only
 // its shape matters here), retimed, cut to exactly kSetPoints set points.

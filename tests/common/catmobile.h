@@ -4,7 +4,7 @@
 
 #include "model/vehicle.h"
 
-namespace cartrailer::testing {
+namespace cartrailer::test_support {
 
 constexpr double kInch = 0.0254;
 inline double Deg(double d) { return d * M_PI / 180.0; }
@@ -27,4 +27,4 @@ inline Vehicle Catmobile(int num_trailers) {
   return Vehicle(p);
 }
 
-}  // namespace cartrailer::testing
+}  // namespace cartrailer::test_support

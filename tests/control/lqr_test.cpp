@@ -3,6 +3,7 @@
 // computed independently (stable invariant subspace of the symplectic
 // matrix), the cost-to-go equals the simulated closed-loop cost, and no
 // other gains do better.
+#include "../common/catmobile.h"
 #include "control/lqr.h"
 
 #include <gtest/gtest.h>
@@ -24,18 +25,8 @@ constexpr double kInch = 0.0254;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-Vehicle CatMobile(int num_trailers) {
-  VehicleParams p;
-  p.wheelbase = 26.5 * kInch;
-  p.rear_overhang = 9.0 * kInch;
-  p.front_overhang = 12.5 * kInch;
-  p.width = 18.5 * kInch;
-  const double hitch_offsets[2] = {9.0 * kInch, 6.0 * kInch};
-  for (int i = 0; i < num_trailers; ++i) {
-    p.trailers.push_back({hitch_offsets[i], 33.0 * kInch, 6.0 * kInch, 22.5 * kInch});
-  }
-  return Vehicle(p);
-}
+// The CATmobile of paper-experiments.md (tests/common/catmobile.h).
+Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
 double Cond(const Eigen::MatrixXcd& M) {
   const Eigen::VectorXd sv = M.jacobiSvd().singularValues();

@@ -1,4 +1,5 @@
 // ComputeTrackingGains (paper IV-B step 8) and the tracking law (eq. 17).
+#include "../common/catmobile.h"
 #include "control/tracking.h"
 
 #include <gtest/gtest.h>
@@ -19,18 +20,8 @@ constexpr double kInch = 0.0254;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-Vehicle CatMobile(int num_trailers) {
-  VehicleParams p;
-  p.wheelbase = 26.5 * kInch;
-  p.rear_overhang = 9.0 * kInch;
-  p.front_overhang = 12.5 * kInch;
-  p.width = 18.5 * kInch;
-  const double hitch_offsets[2] = {9.0 * kInch, 6.0 * kInch};
-  for (int i = 0; i < num_trailers; ++i) {
-    p.trailers.push_back({hitch_offsets[i], 33.0 * kInch, 6.0 * kInch, 22.5 * kInch});
-  }
-  return Vehicle(p);
-}
+// The CATmobile of paper-experiments.md (tests/common/catmobile.h).
+Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
 // A straight path of `length` m (negative: reversing) at heading 0.3 with
 // every body aligned, as GenerateTrajectory's input.

@@ -1,3 +1,4 @@
+#include "../common/catmobile.h"
 #include "estimate/dead_reckoning.h"
 
 #include <gtest/gtest.h>
@@ -26,22 +27,8 @@ const double kStr = 2 * kPi / 4000;                // rad per steering count
 const double kJack = 2 * kPi / 2000;               // rad per jackknife count
 const double kWheelbase = 26.5 * kInch;
 
-Vehicle CatMobile(int trailers) {
-  VehicleParams p;
-  p.wheelbase = kWheelbase;
-  p.rear_overhang = 9 * kInch;
-  p.front_overhang = 12.5 * kInch;
-  p.width = 18.5 * kInch;
-  for (int i = 0; i < trailers; ++i) {
-    TrailerParams t;
-    t.hitch_offset = (i == 0 ? 9 : 6) * kInch;
-    t.hitch_to_axle = 33 * kInch;
-    t.rear_overhang = 6 * kInch;
-    t.width = 22.5 * kInch;
-    p.trailers.push_back(t);
-  }
-  return Vehicle(p);
-}
+// The CATmobile of paper-experiments.md (tests/common/catmobile.h).
+Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
 // An encoder that reads floor(value / resolution + phase): exact
 // quantization with an arbitrary (unknown) zero.

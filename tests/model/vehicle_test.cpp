@@ -13,8 +13,8 @@
 namespace cartrailer {
 namespace {
 
-using testing::Catmobile;
-using testing::Deg;
+using test_support::Catmobile;
+using test_support::Deg;
 
 // Central-difference step and the tolerance it implies: truncation ~ h^2
 // times third derivatives (O(1) here), rounding ~ eps / h.

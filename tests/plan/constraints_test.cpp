@@ -11,9 +11,9 @@
 namespace cartrailer {
 namespace {
 
-using testing::Catmobile;
-using testing::Deg;
-using testing::kInch;
+using test_support::Catmobile;
+using test_support::Deg;
+using test_support::kInch;
 
 PlanProblem DockProblem() {
   PlanProblem p;

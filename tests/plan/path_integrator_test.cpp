@@ -12,7 +12,7 @@
 namespace cartrailer {
 namespace {
 
-using testing::Catmobile;
+using test_support::Catmobile;
 
 Eigen::VectorXd RandomCoefficients(int M, std::mt19937* rng, double scale) {
   std::normal_distribution<double> n(0.0, 1.0);

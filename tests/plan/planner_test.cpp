@@ -16,8 +16,8 @@
 namespace cartrailer {
 namespace {
 
-using testing::Catmobile;
-using testing::Deg;
+using test_support::Catmobile;
+using test_support::Deg;
 
 PlanProblem FreeSpaceProblem() {
   PlanProblem p;

@@ -1,6 +1,7 @@
 // Trajectory generation (paper IV-B): each test builds a synthetic path by
 // integrating a known input u(s) with fine RK4, and checks a property of the
 // set points against that known path or against physics.
+#include "../common/catmobile.h"
 #include "trajectory/trajectory.h"
 
 #include <gtest/gtest.h>
@@ -18,19 +19,8 @@ constexpr double kInch = 0.0254;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// The CATmobile (../shared/paper-experiments.md) in metres.
-Vehicle CatMobile(int num_trailers) {
-  VehicleParams p;
-  p.wheelbase = 26.5 * kInch;
-  p.rear_overhang = 9.0 * kInch;
-  p.front_overhang = 12.5 * kInch;
-  p.width = 18.5 * kInch;
-  const double hitch_offsets[2] = {9.0 * kInch, 6.0 * kInch};
-  for (int i = 0; i < num_trailers; ++i) {
-    p.trailers.push_back({hitch_offsets[i], 33.0 * kInch, 6.0 * kInch, 22.5 * kInch});
-  }
-  return Vehicle(p);
-}
+// The CATmobile of paper-experiments.md (tests/common/catmobile.h).
+Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
 struct Path {
   Eigen::MatrixXd nodes;   // n x (N+1)
