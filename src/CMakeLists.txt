@@ -7,6 +7,12 @@ function(ct_library name folder)
     add_library(${name} ${srcs})
     target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PUBLIC ${ARGN})
+    # Eigen dominates compile time: one precompiled header for every library.
+    if(name STREQUAL "ct_model")
+      target_precompile_headers(${name} PRIVATE <Eigen/Dense> <vector> <string> <algorithm>)
+    else()
+      target_precompile_headers(${name} REUSE_FROM ct_model)
+    endif()
   else()
     add_library(${name} INTERFACE)
     target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,10 +33,7 @@ file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(cartrailer ${CT_CLI_SOURCES})
 target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
 
-# The report inlines the vendored uPlot from the source tree.
-if(TARGET ct_report)
-  get_target_property(_ct_report_type ct_report TYPE)
-  if(NOT _ct_report_type STREQUAL "INTERFACE_LIBRARY")
-    target_compile_definitions(ct_report PRIVATE CT_REPORT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/third_party/uplot")
-  endif()
-endif()
+# The report inlines the vendored uPlot from the source tree (a per-file
+# definition, so that ct_report can reuse ct_model's precompiled header).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cpp PROPERTIES
+  COMPILE_DEFINITIONS CT_REPORT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/third_party/uplot")

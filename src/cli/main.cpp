@@ -9,6 +9,8 @@
 #include <filesystem>
 
 #include "control/tracking.h"
+#include "cli/modes.h"
+#include "cli/report_command.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
 #include "io/sim_io.h"
@@ -75,7 +77,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
-                unsigned seed, bool json) {
+                unsigned seed, bool json, bool realtime) {
   const auto t_all = std::chrono::steady_clock::now();
   const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   const ct::SimProfile profile = ct::ProfileByName(profile_name);
@@ -112,6 +114,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   t0 = std::chrono::steady_clock::now();
   ct::AutonomousOptions options;
   options.seed = seed;
+  if (realtime) options.runtime.clock = ct::ClockMode::kWallClock;  // a key on stdin is an e-stop
   // As on the real car (paper IV-D), a run with mismatches starts with the
   // calibration drive, whose estimate of the initial steering angle the
   // controller then believes.
@@ -129,6 +132,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   }
   const ct::AutonomousLog log = ct::RunAutonomous(s.problem.vehicle, trajectory, gains, profile, options);
   const double simulate_ms = MsSince(t0);
+  if (realtime) std::cerr << ct::FormatRuntimeReport(log.runtime, options.lower.period) << "\n";
   const ct::io::SimulationSummary summary = ct::io::Summarize(s, log);
 
   nlohmann::json j = ct::io::SummaryJson(s, summary);
@@ -193,6 +197,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"nominal", "realistic"}));
   simulate->add_option("--seed", seed, "Seed of the simulator's random slip");
   simulate->add_flag("--json", json, "Print summary.json to standard output instead of the summary");
+  bool realtime = false;
+  simulate->add_flag("--realtime", realtime,
+                     "Drive in wall-clock time, the lower level on its own 5 ms thread; a key (or a line) on "
+                     "standard input is an emergency stop");
+
+  std::function<int()> run_command;
+  ct::cli::AddReportCommand(app, &run_command);
+  ct::cli::AddModeCommands(app, &run_command);
 
   try {
     app.parse(argc, argv);
@@ -200,8 +212,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (run_command) return run_command();
     if (*plan) return RunPlan(scenario, out_dir, json, initial);
-    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json);
+    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json, realtime);
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

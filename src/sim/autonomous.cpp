@@ -1,5 +1,6 @@
 #include "sim/autonomous.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/tracking.h"
@@ -28,69 +29,89 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
   Eigen::VectorXd believed = options.believed_start.size() == n ? options.believed_start : x_start;
   believed[StateIndex::kSteer] += options.believed_steer_offset;
   LowerLevel lower(vehicle, options.lower, believed, car.ReadEncoders());
-  const double r_nominal = options.lower.encoders.wheel_radius;
-  const double shaft0_belief = believed[StateIndex::kSteer];
 
   const int total_ticks =
       static_cast<int>(std::ceil((trajectory.duration + options.settle_time) / period - 1e-9));
+  RuntimeOptions runtime = options.runtime;
+  runtime.steer_limit = std::min(runtime.steer_limit, profile.steer_hard_stop);
+  runtime.Validate();
+  // Room for the run and, after an e-stop late in it, the longest controlled
+  // stop (from twice the fastest feedforward speed, plus the hold).
+  const double fastest = 2.0 * trajectory.u_ff.row(InputIndex::kSpeed).cwiseAbs().maxCoeff() + 0.05;
+  const int capacity =
+      total_ticks + 1 + static_cast<int>(std::ceil((fastest / runtime.stop_deceleration + runtime.stop_hold) / period)) + 2;
   AutonomousLog log;
-  log.t.reserve(total_ticks + 1);
-  log.x_desired.resize(n, total_ticks + 1);
-  log.x_estimated.resize(n, total_ticks + 1);
-  log.x_true.resize(n, total_ticks + 1);
-  log.commands.resize(6, total_ticks + 1);
-  log.counts.resize(4 + vehicle.num_trailers(), total_ticks + 1);
+  log.t.reserve(capacity);
+  log.x_estimated.resize(n, capacity);
+  log.x_true.resize(n, capacity);
+  log.commands.resize(6, capacity);
+  log.counts.resize(4 + vehicle.num_trailers(), capacity);
 
-  Setpoints sp;
-  sp.steer = believed[StateIndex::kSteer];
-  Eigen::Vector2d u = Eigen::Vector2d::Zero();
-  Eigen::VectorXd x_d(n);
+  // Upper level, at each set point: eq. (17) from the estimate the lower
+  // level published at its last tick.
+  Setpoints initial;
+  initial.steer = believed[StateIndex::kSteer];
+  Eigen::VectorXd x_hat(n), x_d(n), unused(n);
   Eigen::Vector2d u_ff;
-  MotorCommand cmd;
-  for (int tick = 0; tick <= total_ticks; ++tick) {
-    const double t = tick * period;
-    // Upper level, at each set point: eq. (17) from the estimate.
-    if (tick % ticks_per_setpoint == 0) {
-      if (t <= trajectory.duration + 1e-9) {
-        const int k = std::min(tick / ticks_per_setpoint, trajectory.num_points() - 1);
-        x_d = trajectory.x_d.col(k);
-        // The set points move at u over the whole interval [t_k, t_k + dt]:
-        // the feedforward of the interval is u_ff at its midpoint
-        // (second-order accurate, where u_ff(t_k) would drift at first order).
-        Eigen::VectorXd unused(n);
-        EvaluateTrajectory(trajectory, t + 0.5 * dt_sp, &unused, &u_ff);
-        const int kk = std::min(k, static_cast<int>(trajectory.num_points()) - 2);
-        u = options.feedforward_only ? u_ff : TrackingLaw(lower.estimate(), x_d, u_ff, gains.K[kk]);
-        if (k == trajectory.num_points() - 1) u.setZero();
-      } else {
-        u.setZero();  // settle: hold the final set points
+  UpperLevel upper;
+  upper.interval = ticks_per_setpoint * period;
+  upper.update = [&](double t, const LowerSnapshot& latest, SharedState& shared) {
+    Eigen::Vector2d u = Eigen::Vector2d::Zero();
+    if (t <= trajectory.duration + 1e-9) {
+      const int k = std::min(static_cast<int>(std::lround(t / dt_sp)), trajectory.num_points() - 1);
+      x_d = trajectory.x_d.col(k);
+      // The set points move at u over the whole interval [t_k, t_k + dt]:
+      // the feedforward of the interval is u_ff at its midpoint
+      // (second-order accurate, where u_ff(t_k) would drift at first order).
+      EvaluateTrajectory(trajectory, t + 0.5 * dt_sp, &unused, &u_ff);
+      const int kk = std::min(k, static_cast<int>(trajectory.num_points()) - 2);
+      latest.CopyEstimate(&x_hat);
+      u = options.feedforward_only ? u_ff : TrackingLaw(x_hat, x_d, u_ff, gains.K[kk]);
+      if (k == trajectory.num_points() - 1) u.setZero();
+    }  // else settle: hold the final set points
+    SetpointCommand command;
+    command.setpoints.drive_rate = u[InputIndex::kSpeed];
+    command.setpoints.steer_rate = u[InputIndex::kSteerRate];
+    shared.Send(command);
+  };
+  const bool growable = runtime.clock == ClockMode::kSimulated;
+  auto observe = [&](const TickRecord& r) {
+    const int col = static_cast<int>(r.tick);
+    if (col >= log.x_true.cols()) {
+      if (!growable) {
+        ++log.dropped_rows;  // never allocate on the lower level's thread
+        return;
       }
-      sp.drive_rate = u[InputIndex::kSpeed];
-      sp.steer_rate = u[InputIndex::kSteerRate];
+      const int more = 2 * static_cast<int>(log.x_true.cols());
+      log.x_estimated.conservativeResize(Eigen::NoChange, more);
+      log.x_true.conservativeResize(Eigen::NoChange, more);
+      log.commands.conservativeResize(Eigen::NoChange, more);
+      log.counts.conservativeResize(Eigen::NoChange, more);
     }
-    EvaluateTrajectory(trajectory, t, &x_d, &u_ff);
-    // Lower level: read, estimate, PID, write.
-    const EncoderCounts counts = car.ReadEncoders();
-    cmd = lower.Tick(counts, sp);
-    car.WriteMotors(cmd);
-    // Log this period.
-    log.t.push_back(t);
-    log.x_desired.col(tick) = x_d;
-    log.x_estimated.col(tick) = lower.estimate();
-    log.x_true.col(tick) = car.truth().x;
-    log.commands.col(tick) << cmd.drive, cmd.steer, sp.drive_position, sp.steer, u[0], u[1];
-    log.counts(0, tick) = counts.drive;
-    log.counts(1, tick) = counts.steer;
-    log.counts(2, tick) = counts.front_left;
-    log.counts(3, tick) = counts.front_right;
-    for (int i = 0; i < vehicle.num_trailers(); ++i) log.counts(4 + i, tick) = counts.jackknife[i];
-    if (tick == total_ticks) break;
-    // The set points move on at their rates over the next period; the
-    // steering set point stays inside the hard stops.
-    sp.drive_position += sp.drive_rate * period;
-    sp.steer = std::clamp(sp.steer + sp.steer_rate * period, -profile.steer_hard_stop, profile.steer_hard_stop);
-    if (profile.ideal_actuators) car.SetIdealTargets(sp.drive_position / r_nominal, sp.steer - shaft0_belief);
-    car.Advance(period);
+    log.t.push_back(r.t);
+    log.x_estimated.col(col) = r.lower->estimate();
+    log.x_true.col(col) = car.truth().x;
+    log.commands.col(col) << r.command.drive, r.command.steer, r.setpoints.drive_position, r.setpoints.steer,
+        r.setpoints.drive_rate, r.setpoints.steer_rate;
+    const EncoderCounts& counts = *r.counts;
+    log.counts(0, col) = counts.drive;
+    log.counts(1, col) = counts.steer;
+    log.counts(2, col) = counts.front_left;
+    log.counts(3, col) = counts.front_right;
+    for (int i = 0; i < vehicle.num_trailers(); ++i) log.counts(4 + i, col) = counts.jackknife[i];
+  };
+  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, believed[StateIndex::kSteer]);
+  log.runtime = RunRuntime(lower, plant, initial, upper, observe, total_ticks + 1, runtime);
+
+  const int rows = log.rows();
+  log.x_estimated.conservativeResize(Eigen::NoChange, rows);
+  log.x_true.conservativeResize(Eigen::NoChange, rows);
+  log.commands.conservativeResize(Eigen::NoChange, rows);
+  log.counts.conservativeResize(Eigen::NoChange, rows);
+  log.x_desired.resize(n, rows);
+  for (int r = 0; r < rows; ++r) {
+    EvaluateTrajectory(trajectory, log.t[r], &x_d, &u_ff);
+    log.x_desired.col(r) = x_d;
   }
   return log;
 }

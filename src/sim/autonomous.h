@@ -3,13 +3,17 @@
 // controller (upper level, every set-point interval) computes
 // u = u_ff - K_k (x_hat - x_d) (eq. 17) from the dead-reckoning estimate and
 // turns it into drive and steering position set points for the lower level,
-// which runs every 5 ms against the simulated CATmobile.
+// which runs every 5 ms against the simulated CATmobile. Both run on the
+// runtime (sim/runtime.h): in simulated time by default (deterministic), or
+// in wall-clock time with the lower level on its own thread
+// (options.runtime.clock), where a key on standard input is an e-stop.
 #include <Eigen/Dense>
 #include <vector>
 
 #include "control/lqr.h"
 #include "sim/catmobile.h"
 #include "sim/lower_level.h"
+#include "sim/runtime.h"
 #include "trajectory/trajectory.h"
 
 namespace cartrailer {
@@ -32,6 +36,12 @@ struct AutonomousOptions {
   // x_d(0) (believed_steer_offset is still added).
   Eigen::VectorXd believed_start;
   unsigned seed = 1;
+  // The clock, the e-stop (keys to watch; the controlled stop's
+  // deceleration and hold) and the steering set-point limit (the smaller of
+  // runtime.steer_limit and the profile's hard stops is used). After an
+  // e-stop the run ends once the car has stopped, before or after the
+  // trajectory's end.
+  RuntimeOptions runtime;
 };
 
 // One row per lower-level period.
@@ -42,11 +52,17 @@ struct AutonomousLog {
   Eigen::MatrixXd commands;
   // Rows: drive, steer, front_left, front_right, jackknife1.. counts.
   Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic> counts;
+  // The runtime's account: ticks, the e-stop if any, and in wall-clock time
+  // the jitter and deadline misses.
+  RuntimeReport runtime;
+  // Wall clock only: periods not logged because the log's preallocated
+  // room (the run plus the longest controlled stop) was full. Normally 0.
+  std::int64_t dropped_rows = 0;
   int rows() const { return static_cast<int>(t.size()); }
 };
 
 // Runs the closed loop over the trajectory (plus settle_time). Deterministic
-// for a given seed.
+// for a given seed in simulated time.
 AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
                             const FiniteHorizonLqrResult& gains, const SimProfile& profile,
                             const AutonomousOptions& options);

@@ -1,5 +1,6 @@
 #include "sim/calibration_mode.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/error.h"
@@ -23,33 +24,41 @@ CalibrationRun RunCalibration(const Vehicle& vehicle, const SimProfile& profile,
   LowerLevel lower(vehicle, options.lower, x0, car.ReadEncoders());
   const double dt = options.lower.period;
   const int ticks = static_cast<int>(std::lround(options.cycles * options.period / dt));
+  const int rest_ticks = static_cast<int>(1.0 / dt);
   const double w = 2 * M_PI / options.period;
-  Setpoints sp;
-  sp.steer = x0[StateIndex::kSteer];  // hold the steering where it is
-  for (int tick = 0; tick <= ticks; ++tick) {
-    const double t = tick * dt;
-    sp.drive_position = options.amplitude * std::sin(w * t);
-    sp.drive_rate = options.amplitude * w * std::cos(w * t);
-    if (tick == ticks) sp.drive_rate = 0.0;
-    const EncoderCounts counts = car.ReadEncoders();
-    run.t.push_back(t);
-    run.drive_setpoint.push_back(sp.drive_position);
-    run.counts.push_back(counts);
-    car.WriteMotors(lower.Tick(counts, sp));
-    if (profile.ideal_actuators) {
-      car.SetIdealTargets((sp.drive_position + sp.drive_rate * dt) / options.lower.encoders.wheel_radius, 0.0);
-    }
-    car.Advance(dt);
-  }
-  // Let the car come to rest at the start, then read the final counts.
-  sp.drive_position = 0.0;
-  sp.drive_rate = 0.0;
-  for (int tick = 0; tick < static_cast<int>(1.0 / dt); ++tick) {
-    const EncoderCounts counts = car.ReadEncoders();
-    car.WriteMotors(lower.Tick(counts, sp));
-    if (profile.ideal_actuators) car.SetIdealTargets(0.0, 0.0);
-    car.Advance(dt);
-  }
+  run.t.reserve(ticks + 1);
+  run.drive_setpoint.reserve(ticks + 1);
+  run.counts.reserve(ticks + 2);
+  // The test pattern (upper level, every period): the drive position follows
+  // A sin(w t) with its rate, the steering is held where it is; then the car
+  // comes to rest at the start for 1 s.
+  Setpoints initial;
+  initial.steer = x0[StateIndex::kSteer];  // hold the steering where it is
+  UpperLevel upper;
+  upper.interval = dt;
+  upper.update = [&](double t, const LowerSnapshot&, SharedState& shared) {
+    const long tick = std::lround(t / dt);
+    SetpointCommand command;
+    command.set_drive_position = true;
+    if (tick < ticks) {
+      command.setpoints.drive_position = options.amplitude * std::sin(w * t);
+      command.setpoints.drive_rate = options.amplitude * w * std::cos(w * t);
+    } else if (tick == ticks) {
+      command.setpoints.drive_position = options.amplitude * std::sin(w * t);
+    }  // else at rest at the start
+    shared.Send(command);
+  };
+  auto observe = [&](const TickRecord& r) {
+    if (r.tick > ticks) return;
+    run.t.push_back(r.t);
+    run.drive_setpoint.push_back(r.setpoints.drive_position);
+    run.counts.push_back(*r.counts);
+  };
+  RuntimeOptions runtime = options.runtime;
+  runtime.steer_limit = std::max(runtime.steer_limit, std::abs(initial.steer));  // hold it, whatever it is
+  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, x0[StateIndex::kSteer]);
+  run.runtime = RunRuntime(lower, plant, initial, upper, observe, ticks + 1 + rest_ticks, runtime);
+  // The final counts, at rest.
   run.counts.push_back(car.ReadEncoders());
   run.end_truth = car.truth().x;
   SteeringGeometry geometry;

@@ -4,13 +4,15 @@
 // sinusoidally; the total distances rolled by the two front wheels (front
 // road-wheel encoders) give S_l/S_r, and the inverse of eq. (22) (a lookup
 // table on [-15, 15] deg) the initial virtual steering angle. The drive is
-// driftless: the car ends where it started (up to wheel slip).
+// driftless: the car ends where it started (up to wheel slip). The drive is
+// the calibration mode's upper level on the runtime (sim/runtime.h).
 #include <Eigen/Dense>
 #include <vector>
 
 #include "estimate/steering_calibration.h"
 #include "sim/catmobile.h"
 #include "sim/lower_level.h"
+#include "sim/runtime.h"
 
 namespace cartrailer {
 
@@ -22,6 +24,9 @@ struct CalibrationOptions {
   double period = 4.0;
   int cycles = 3;
   unsigned seed = 1;
+  // The clock and the e-stop (sim/runtime.h). The drive runs in simulated
+  // time by default; the steering set point is held whatever steer_limit is.
+  RuntimeOptions runtime;
   void Validate() const;
 };
 
@@ -33,7 +38,8 @@ struct CalibrationRun {
   Eigen::VectorXd end_truth;
   std::vector<double> t;             // log: time, drive set point, front wheel counts
   std::vector<double> drive_setpoint;
-  std::vector<EncoderCounts> counts;
+  std::vector<EncoderCounts> counts;  // one per drive period, then the final counts at rest
+  RuntimeReport runtime;
 };
 
 // x0: the true configuration before the drive, with x0[steer] the angle the
