@@ -77,7 +77,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
-                unsigned seed, bool json, bool realtime) {
+                unsigned seed, bool json, bool realtime, const std::string& calibration_file) {
   const auto t_all = std::chrono::steady_clock::now();
   const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   const ct::SimProfile profile = ct::ProfileByName(profile_name);
@@ -119,7 +119,16 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   // calibration drive, whose estimate of the initial steering angle the
   // controller then believes.
   double calibration_error_deg = 0.0, calibration_estimate_deg = 0.0;
-  if (!profile.ideal_actuators) {
+  if (!calibration_file.empty()) {
+    // An earlier `calibrate -o DIR` result: the controller believes its
+    // estimate, and the simulated car's true angle is the one calibrated.
+    const ct::cli::CalibrationFile f = ct::cli::ReadCalibrationFile(calibration_file);
+    options.believed_steer_offset = f.estimate - trajectory.x_d(ct::StateIndex::kSteer, 0);
+    options.true_start = trajectory.x_d.col(0);
+    options.true_start[ct::StateIndex::kSteer] = f.truth - profile.steer_offset;
+    calibration_estimate_deg = f.estimate * 180 / M_PI;
+    calibration_error_deg = (f.estimate - f.truth) * 180 / M_PI;
+  } else if (!profile.ideal_actuators) {
     ct::CalibrationOptions co;
     co.seed = seed;
     const ct::CalibrationRun cal = ct::RunCalibration(s.problem.vehicle, profile, trajectory.x_d.col(0), co);
@@ -139,7 +148,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   j["profile"] = profile.name;
   j["seed"] = seed;
   j["plan_reused"] = reused;
-  j["calibrated"] = !profile.ideal_actuators;
+  j["calibrated"] = !profile.ideal_actuators || !calibration_file.empty();
   j["calibration_estimate_deg"] = calibration_estimate_deg;
   j["calibration_error_deg"] = calibration_error_deg;
   j["plan_iterations"] = plan.iterations;
@@ -156,6 +165,16 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   out.Add("gains.csv", ct::io::GainsCsv(s, trajectory, gains));
   out.Add("log.csv", ct::io::LogCsv(s, log));
   out.Add("summary.json", j.dump(2) + "\n");
+  if (!profile.ideal_actuators) {
+    // The calibration function of the car (paper Fig. 5), for the report.
+    ct::SteeringGeometry geometry;
+    geometry.wheelbase = s.problem.vehicle.params().wheelbase;
+    std::string csv = "steer_deg,ratio\n";
+    for (const ct::SteeringRatioSample& p : ct::SampleSteeringRatio(geometry)) {
+      csv += std::to_string(p.x3 * 180 / M_PI) + "," + std::to_string(p.ratio) + "\n";
+    }
+    out.Add("calibration.csv", csv);
+  }
   out.Commit(out_dir);
   const double L = s.units.length;
   if (json) {
@@ -198,6 +217,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--seed", seed, "Seed of the simulator's random slip");
   simulate->add_flag("--json", json, "Print summary.json to standard output instead of the summary");
   bool realtime = false;
+  std::string calibration_file;
+  simulate->add_option("--calibration", calibration_file,
+                       "Use this calibration.json (from `calibrate -o DIR`) instead of running the calibration drive");
   simulate->add_flag("--realtime", realtime,
                      "Drive in wall-clock time, the lower level on its own 5 ms thread; a key (or a line) on "
                      "standard input is an emergency stop");
@@ -214,7 +236,7 @@ int main(int argc, char** argv) {
   try {
     if (run_command) return run_command();
     if (*plan) return RunPlan(scenario, out_dir, json, initial);
-    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json, realtime);
+    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json, realtime, calibration_file);
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -54,3 +54,27 @@ TEST(SimulateCli, WritesTrajectoryGainsLogAndSummaryWithTheContractColumns) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimulateCli, TakesTheCalibrationOfAnEarlierCalibrateRun) {
+  const fs::path out = fs::temp_directory_path() / ("cartrailer_simcal_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(RunCli("calibrate --true-steer 1.2 -o " + (out / "cal").string()), 0);
+  ASSERT_EQ(RunCli("simulate " + std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml -o " +
+                   (out / "run").string() + " --profile realistic --calibration " +
+                   (out / "cal" / "calibration.json").string()),
+            0);
+  std::ifstream in(out / "run" / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["calibrated"].get<bool>());
+  EXPECT_NEAR(j["calibration_estimate_deg"].get<double>(), 1.2, 0.1);
+  EXPECT_FALSE(j["collided"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "run" / "calibration.csv"));
+  EXPECT_EQ(RunCli("simulate " + std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml -o " +
+                   (out / "bad").string() + " --calibration /nonexistent.json"),
+            2);
+  fs::remove_all(out);
+}
+
+}  // namespace
