@@ -18,6 +18,11 @@ if(CARTRAILER_WERROR)
 endif()
 if(CARTRAILER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC's flow warnings give false positives under the sanitizers' code
+  # (documented for -Wmaybe-uninitialized; seen in libstdc++'s <regex>).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
