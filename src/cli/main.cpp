@@ -11,6 +11,7 @@
 #include "control/tracking.h"
 #include "cli/modes.h"
 #include "cli/report_command.h"
+#include "io/pipeline.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
 #include "io/sim_io.h"
@@ -27,10 +28,10 @@ int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool j
             const std::string& initial) {
   ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   if (!initial.empty()) s.initial_guess.coefficients_file = initial;
-  const Eigen::VectorXd lambda0 = ct::io::InitialCoefficients(s);
-  const ct::PlanResult r = ct::Plan(s.problem, s.stages, lambda0, s.planner);
-  const ct::PathCheck c = ct::io::CheckPlan(s, r);
-  const nlohmann::json j = ct::io::PlanJson(s, r, c);
+  const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s);
+  const ct::PlanResult& r = sp.result;
+  const ct::PathCheck& c = sp.check;
+  const nlohmann::json& j = sp.json;
   ct::io::OutputSet out;
   out.Add("scenario.yaml", ct::io::ReadText(scenario_file));
   out.Add("path.csv", ct::io::PathCsv(s, r));
