@@ -12,6 +12,7 @@
 #include "cli/modes.h"
 #include "cli/report_command.h"
 #include "io/pipeline.h"
+#include "plan/auto_plan.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
 #include "io/sim_io.h"
@@ -25,10 +26,12 @@ namespace ct = cartrailer;
 namespace {
 
 int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool json,
-            const std::string& initial) {
+            const std::string& initial, double time_limit) {
   ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   if (!initial.empty()) s.initial_guess.coefficients_file = initial;
-  const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s);
+  ct::io::PlanScenarioOptions options;
+  options.time_limit = time_limit;
+  const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s, options);
   const ct::PlanResult& r = sp.result;
   const ct::PathCheck& c = sp.check;
   const nlohmann::json& j = sp.json;
@@ -63,7 +66,13 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
         if (j.value("status", "") == "converged") {
           const Eigen::VectorXd lambda =
               ct::io::ReadCoefficientsCsv((dir / "coefficients.csv").string(), s.planner.num_terms);
-          ct::PlanResult r = ct::Plan(s.problem, s.stages, lambda, s.planner);
+          // The automatic planner with only this start: the same frame and
+          // path as the run that wrote it.
+          ct::AutoPlanOptions only_given;
+          only_given.front_end_levels.clear();
+          only_given.named_guesses = false;
+          only_given.time_limit = s.time_limit;
+          ct::PlanResult r = ct::PlanAuto(s.problem, s.stages, &lambda, s.planner, only_given);
           if (r.status == ct::PlanStatus::kConverged) {
             *reused = true;
             return r;
@@ -74,7 +83,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
       // An unreadable earlier run is simply planned again.
     }
   }
-  return ct::Plan(s.problem, s.stages, ct::io::InitialCoefficients(s), s.planner);
+  return ct::io::PlanScenario(s).result;
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
@@ -205,6 +214,10 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", out_dir, "Output directory")->required();
   plan->add_flag("--json", json, "Print plan.json to standard output instead of the summary");
   plan->add_option("--initial", initial, "Initial guess: a coefficients.csv from an earlier plan");
+  double time_limit = 0;
+  plan->add_option("--time-limit", time_limit,
+                   "Bound on the whole search in seconds (overrides planner.time_limit; default 10)")
+      ->check(CLI::Range(1e-3, 86400.0));
 
   std::string profile = "nominal";
   unsigned seed = 1;
@@ -236,7 +249,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_command) return run_command();
-    if (*plan) return RunPlan(scenario, out_dir, json, initial);
+    if (*plan) return RunPlan(scenario, out_dir, json, initial, time_limit);
     if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json, realtime, calibration_file);
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -194,6 +194,18 @@ nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck&
     stages.push_back(js);
   }
   j["stages"] = stages;
+  json attempts = json::array();
+  for (const PlanAttempt& a : r.attempts) {
+    attempts.push_back({{"kind", a.kind}, {"status", ToString(a.status)}, {"iterations", a.iterations},
+                        {"wall_time_ms", a.wall_time_ms}, {"detail", a.detail}});
+  }
+  j["attempts"] = attempts;
+  j["front_end"] = {{"searches", r.front_end.runs},
+                    {"found", r.front_end.found},
+                    {"nodes_expanded", r.front_end.nodes_expanded},
+                    {"wall_time_ms", r.front_end.wall_time_ms},
+                    {"status", r.front_end.last_status}};
+  if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
 
@@ -209,6 +221,7 @@ std::string Summary(const Scenario& s, const PlanResult& r, const PathCheck& c) 
     for (const IterationRecord& it : r.stages.back().history) best = std::min(best, it.residual_norm);
     m << "; NOT CONVERGED: best residual norm " << Num(best) << ", max violation "
       << Num(PlanJson(s, r, c)["max_violation"].get<double>()) << " (see plan.json)";
+    if (!r.message.empty()) m << ": " << r.message;
   }
   return m.str();
 }

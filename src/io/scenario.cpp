@@ -156,7 +156,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   f.AllowOnly({"fourier_terms", "steps", "max_iterations", "clearance_margin", "initial_guess",
                "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
-               "root_penalty", "polish_threshold", "min_step"});
+               "root_penalty", "polish_threshold", "min_step", "time_limit"});
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
   if (o.num_terms < 1 || o.num_terms % 2 == 0) {
@@ -191,14 +191,23 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   s->problem.clearance_margin = f.Has("clearance_margin")
                                     ? NonNegative(f["clearance_margin"], u.length)
                                     : 0.25 * 0.0254;
+  if (f.Has("time_limit")) {
+    s->time_limit = f["time_limit"].Number();
+    if (!(s->time_limit > 0) || !std::isfinite(s->time_limit) || s->time_limit > 86400) {
+      f["time_limit"].Fail("must be in (0, 86400] seconds; try 10");
+    }
+  }
   const Field g = f["initial_guess"];
-  if (g.defined()) {
+  if (g.defined() && g.IsScalar()) {
+    if (g.String() != "auto") g.Fail("expected 'auto' or {shape: ..., speed_amplitude: ..., ...}");
+    s->initial_guess.shape = "auto";
+  } else if (g.defined()) {
     g.AllowOnly({"shape", "speed_amplitude", "steer_amplitude", "coefficients"});
     s->initial_guess.shape = g["shape"].String(s->initial_guess.shape);
     if (s->initial_guess.shape != "forward_backward_forward" && s->initial_guess.shape != "sinusoidal" &&
-        s->initial_guess.shape != "zero") {
+        s->initial_guess.shape != "zero" && s->initial_guess.shape != "auto") {
       g["shape"].Fail("unknown shape '" + s->initial_guess.shape +
-                      "'; use forward_backward_forward, sinusoidal or zero");
+                      "'; use auto, forward_backward_forward, sinusoidal or zero");
     }
     s->initial_guess.speed_amplitude = g["speed_amplitude"].Number(s->initial_guess.speed_amplitude);
     s->initial_guess.steer_amplitude = g["steer_amplitude"].Number(0.0) * u.angle;
@@ -350,8 +359,13 @@ Eigen::VectorXd InitialCoefficients(const Scenario& s) {
     }
     return ReadCoefficientsCsv(path, s.planner.num_terms);
   }
-  return InitialGuess(s.initial_guess.shape, s.planner.num_terms, s.initial_guess.speed_amplitude,
+  const std::string shape = s.initial_guess.shape == "auto" ? "forward_backward_forward" : s.initial_guess.shape;
+  return InitialGuess(shape, s.planner.num_terms, s.initial_guess.speed_amplitude,
                       s.initial_guess.steer_amplitude);
+}
+
+bool HasGivenGuess(const Scenario& s) {
+  return !s.initial_guess.coefficients_file.empty() || s.initial_guess.shape != "auto";
 }
 
 LqrWeights TrackingSpec::Weights(int state_dim) const {

@@ -22,7 +22,9 @@ struct Units {
 };
 
 struct InitialGuessSpec {
-  std::string shape = "forward_backward_forward";
+  // "auto" (the default): the automatic planner's starts (plan/auto_plan.h);
+  // a named shape or a coefficients file is tried first, then those.
+  std::string shape = "auto";
   double speed_amplitude = 6.0;  // wheelbases per unit s
   double steer_amplitude = 0.0;  // rad
   std::string coefficients_file;  // when set, overrides shape
@@ -47,6 +49,8 @@ struct Scenario {
   PlannerOptions planner;
   std::vector<PlanStage> stages;
   InitialGuessSpec initial_guess;
+  // planner.time_limit: bounds the whole search (seconds).
+  double time_limit = 10.0;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
 };
@@ -60,8 +64,11 @@ Scenario LoadScenario(const std::string& file);
 // The same from YAML text (`file` only names it in messages).
 Scenario ParseScenario(const std::string& text, const std::string& file);
 
-// Initial coefficients for a scenario (a named shape or a coefficients file).
+// Initial coefficients for a scenario (a named shape or a coefficients file;
+// for "auto", the forward-backward-forward shape).
 Eigen::VectorXd InitialCoefficients(const Scenario& scenario);
+// True when the scenario names its own start (a shape or a file).
+bool HasGivenGuess(const Scenario& scenario);
 
 // Conversions between the scenario's units and SI, for whole states.
 Eigen::VectorXd StateToScenario(const Units& u, const Eigen::VectorXd& x);

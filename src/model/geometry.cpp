@@ -59,11 +59,15 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
       throw Error(m.str());
     }
   }
+  // Orientation and tolerances from coordinates relative to the first
+  // vertex: they depend on the polygon's size, not on how far it is from the
+  // origin (a box at 4.5e9 m is as convex as one at 0).
+  const Eigen::Vector2d origin = vertices[0];
   double area2 = 0;
-  for (int i = 0; i < n; ++i) area2 += Cross(vertices[i], vertices[(i + 1) % n]);
+  for (int i = 0; i < n; ++i) area2 += Cross(vertices[i] - origin, vertices[(i + 1) % n] - origin);
   if (area2 < 0) std::reverse(vertices.begin(), vertices.end());
   double scale = 0;
-  for (const auto& v : vertices) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  for (const auto& v : vertices) scale = std::max(scale, (v - origin).cwiseAbs().maxCoeff());
   const double eps = 1e-12 * std::max(1.0, scale * scale);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = vertices[i];
@@ -121,6 +125,12 @@ bool ConvexPolygon::Contains(const Eigen::Vector2d& p) const {
     if (EdgeNormal(i).dot(p) > EdgeOffset(i)) return false;
   }
   return true;
+}
+
+ConvexPolygon ConvexPolygon::Translated(const Eigen::Vector2d& offset) const {
+  ConvexPolygon out = *this;
+  for (auto& v : out.vertices_) v += offset;
+  return out;
 }
 
 ConvexPolygon ConvexPolygon::Scaled(double factor) const {

@@ -34,6 +34,8 @@ class ConvexPolygon {
   double EdgeOffset(int i) const { return EdgeNormal(i).dot(vertices_[i]); }
   bool Contains(const Eigen::Vector2d& p) const;
   ConvexPolygon Scaled(double factor) const;
+  // Every vertex plus `offset`.
+  ConvexPolygon Translated(const Eigen::Vector2d& offset) const;
 
  private:
   std::vector<Eigen::Vector2d> vertices_;

@@ -19,6 +19,8 @@ std::string ToString(PlanStatus status) {
     case PlanStatus::kMaxIterations: return "max_iterations";
     case PlanStatus::kStepTooSmall: return "step_too_small";
     case PlanStatus::kSingular: return "singular";
+    case PlanStatus::kStalled: return "stalled";
+    case PlanStatus::kTimeLimit: return "time_limit";
   }
   return "unknown";
 }
@@ -41,6 +43,8 @@ void PlannerOptions::Validate() const {
   if (penalty_segments < 1) bad("penalty_segments", penalty_segments, "must be >= 1; try 8");
   if (!(polish_threshold >= 0)) bad("polish_threshold", polish_threshold, "must be >= 0");
   if (!(min_step > 0 && min_step <= 1)) bad("min_step", min_step, "must be in (0, 1]");
+  if (stall_window < 0) bad("stall_window", stall_window, "must be >= 0 (0 = never)");
+  if (!(time_limit >= 0) || !std::isfinite(time_limit)) bad("time_limit", time_limit, "must be >= 0 seconds (0 = none)");
 }
 
 Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
@@ -247,7 +251,8 @@ class StageSolver {
 };
 
 StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
-                       const PlannerOptions& options, Eigen::VectorXd* lambda) {
+                       const PlannerOptions& options, Clock::time_point deadline,
+                       Eigen::VectorXd* lambda) {
   const auto t0 = Clock::now();
   StageResult result;
   result.name = stage.name;
@@ -262,6 +267,9 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
   std::vector<int> active;
   Eigen::MatrixXd G_active;
   Eigen::VectorXd target_active;
+  // Best ||psi|| after each iteration, for the stall test (reset when the
+  // rows change form).
+  std::vector<double> best_history;
   for (int it = 0;; ++it) {
     IterationRecord rec;
     rec.residual_norm = psi.norm();
@@ -278,12 +286,24 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       result.status = PlanStatus::kMaxIterations;
       break;
     }
+    best_history.push_back(best_norm);
+    const int window = options.stall_window;
+    if (window > 0 && static_cast<int>(best_history.size()) > window &&
+        best_norm > 0.9 * best_history[best_history.size() - 1 - window]) {
+      result.status = PlanStatus::kStalled;
+      break;
+    }
+    if (options.time_limit > 0 && Clock::now() > deadline) {
+      result.status = PlanStatus::kTimeLimit;
+      break;
+    }
     if (options.root_penalty && !solver.root() && rec.goal_error < options.polish_threshold &&
         violation < options.polish_threshold) {
       solver.set_root(true);
       solver.Evaluate(*lambda, &psi, &G, &violation);
       best_norm = psi.norm();
       best = *lambda;
+      best_history.clear();
     }
     // eq. (10): the minimum-norm least-squares step G^+ psi. Rows of
     // inactive constraint pieces are zero in both psi and G and drop out of
@@ -373,6 +393,8 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
 
   PlanResult result;
   Eigen::VectorXd lambda = initial_coefficients;
+  const Clock::time_point deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit));
   for (const PlanStage& stage : stages) {
     PlanProblem staged = normalized;
     if (!stage.obstacle_mask.empty()) {
@@ -385,10 +407,12 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
     }
     if (stage.clearance_margin >= 0) staged.clearance_margin = stage.clearance_margin / L0;
     if (stage.steer_limit > 0) staged.steer_limit = stage.steer_limit;
-    StageResult sr = SolveStage(staged, stage, options, &lambda);
+    StageResult sr = SolveStage(staged, stage, options, deadline, &lambda);
     result.iterations += sr.iterations;
     result.status = sr.status;
+    const bool give_up = sr.status == PlanStatus::kTimeLimit || sr.status == PlanStatus::kStalled;
     result.stages.push_back(std::move(sr));
+    if (give_up) break;  // later stages would start from a start already given up
   }
   result.coefficients = lambda;
 

@@ -27,6 +27,11 @@ enum class PlanStatus {
   // The Jacobian of the goal residual lost rank (no direction moves the
   // endpoint), or its pseudo-inverse step was not finite.
   kSingular,
+  // ||psi|| fell by less than 10 % over the last stall_window iterations
+  // (only when stall_window > 0): a start that leads nowhere, given up early.
+  kStalled,
+  // The time limit ran out before convergence.
+  kTimeLimit,
 };
 std::string ToString(PlanStatus status);
 
@@ -75,6 +80,11 @@ struct PlannerOptions {
   bool sweep_allowance = true;
   // Smallest line-search step length. (0, 1].
   double min_step = 1e-6;
+  // Give up with kStalled when the best ||psi|| of a stage fell by less than
+  // 10 % over this many iterations. 0 = never (the paper's behaviour).
+  int stall_window = 0;
+  // Wall-clock bound on Plan in seconds (kTimeLimit when reached). 0 = none.
+  double time_limit = 0.0;
   // Checks every field; throws Error naming it.
   void Validate() const;
 };
@@ -110,6 +120,24 @@ struct StageResult {
   std::vector<IterationRecord> history;
 };
 
+// One start tried by the automatic planner (plan/auto_plan.h).
+struct PlanAttempt {
+  std::string kind;    // e.g. "given", "front_end", "front_end_reversed", "forward_backward_forward"
+  PlanStatus status = PlanStatus::kMaxIterations;
+  int iterations = 0;
+  double wall_time_ms = 0;
+  std::string detail;  // what the start was (front-end figures, amplitudes)
+};
+
+// The global front end's figures (plan/front_end.h), summed over its runs.
+struct FrontEndReport {
+  int runs = 0;             // searches run (each direction and resolution)
+  int found = 0;            // searches that found a path
+  int nodes_expanded = 0;
+  double wall_time_ms = 0;
+  std::string last_status;  // status of the last search ("" when none ran)
+};
+
 struct PlanResult {
   // Converged only if the last stage converged.
   PlanStatus status = PlanStatus::kMaxIterations;
@@ -128,6 +156,11 @@ struct PlanResult {
   double goal_error_position = 0;  // |endpoint - goal| of (x, y)
   double goal_error_angle = 0;     // largest |angle error| (rad)
   std::vector<StageResult> stages;
+  // Filled by the automatic planner (plan/auto_plan.h): every start tried,
+  // the front end's figures, and when not converged why, in a sentence.
+  std::vector<PlanAttempt> attempts;
+  FrontEndReport front_end;
+  std::string message;
 };
 
 // Plans a path from problem.start to problem.goal. Throws Error for bad input

@@ -1,0 +1,364 @@
+#include "plan/auto_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "model/error.h"
+#include "model/geometry.h"
+
+namespace cartrailer {
+
+std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
+  FrontEndOptions coarse;
+  FrontEndOptions fine;
+  fine.cell_size = 0.15;
+  fine.primitive_length = 0.35;
+  fine.heading_bins = 96;
+  fine.jackknife_bin = 6.0 * M_PI / 180.0;
+  fine.steer_levels = 7;
+  fine.max_level_change = 2;
+  fine.extra_clearance = 0.01;
+  fine.goal_position_tolerance = 0.25;
+  fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
+  return {coarse, fine};
+}
+
+void AutoPlanOptions::Validate() const {
+  Require(time_limit > 0 && std::isfinite(time_limit),
+          "planner.time_limit = " + std::to_string(time_limit) + " must be > 0 seconds; try 10");
+  Require(stall_window >= 0, "auto planner: stall_window must be >= 0");
+  Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
+  for (const FrontEndOptions& o : front_end_levels) o.Validate();
+}
+
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda) {
+  // phi_0 = 1 and phi_{2k-1} = cos(2 pi k s) are even about s = 1/2, so
+  // -u(1 - s) negates their coefficients; phi_{2k} = sin(2 pi k s) is odd and
+  // keeps them (fourier_basis.h).
+  Eigen::VectorXd out = lambda;
+  const int M = static_cast<int>(lambda.size()) / 2;
+  for (int input = 0; input < 2; ++input) {
+    for (int i = 0; i < M; ++i) {
+      const bool even_about_half = i == 0 || i % 2 == 1;
+      if (even_about_half) out[input * M + i] = -lambda[input * M + i];
+    }
+  }
+  return out;
+}
+
+PlanProblem Translated(const PlanProblem& p, const Eigen::Vector2d& offset) {
+  PlanProblem out = p;
+  out.start.head(2) += offset;
+  out.goal.head(2) += offset;
+  if (out.room) out.room = out.room->Translated(offset);
+  for (Obstacle& o : out.obstacles) {
+    for (ConvexPolygon& piece : o.pieces) piece = piece.Translated(offset);
+  }
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Smallest separating-axis clearance of a configuration to walls and
+// obstacles (the room first), +infinity in free space.
+double EndClearance(const PlanProblem& p, const Eigen::VectorXd& x) {
+  std::vector<Pose> poses;
+  p.vehicle.BodyPoses(x, &poses, nullptr);
+  double c = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < p.vehicle.num_bodies(); ++b) {
+    const Footprint fp = p.vehicle.BodyFootprint(b);
+    if (p.room) c = std::min(c, -FootprintOutside(poses[b], fp, *p.room, nullptr));
+    for (const Obstacle& o : p.obstacles) {
+      for (const ConvexPolygon& piece : o.pieces) c = std::min(c, FootprintGap(poses[b], fp, piece, nullptr));
+    }
+  }
+  return c;
+}
+
+// How far a failed result is from a solution: the best residual norm of its
+// last stage (goal error and penalties, normalized).
+double Badness(const PlanResult& r) {
+  if (r.stages.empty() || r.stages.back().history.empty()) return std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (const IterationRecord& it : r.stages.back().history) best = std::min(best, it.residual_norm);
+  return best;
+}
+
+int Cusps(const std::vector<FrontEndSegment>& segs) {
+  int c = 0;
+  for (size_t i = 1; i < segs.size(); ++i) c += segs[i].direction != segs[i - 1].direction;
+  return c;
+}
+
+class Portfolio {
+ public:
+  Portfolio(const PlanProblem& problem, const PlannerOptions& options, const AutoPlanOptions& a)
+      : options_(options), auto_(a), t0_(Clock::now()) {
+    // The frame centred on the start: only differences of positions matter
+    // to the planner, and they keep their digits there.
+    origin_ = problem.start.head<2>();
+    local_ = Translated(problem, -origin_);
+  }
+
+  double Remaining() const { return auto_.time_limit - Seconds(t0_, Clock::now()); }
+
+  // Runs Plan on the local problem (or its reverse) with the time left.
+  PlanResult Run(const PlanProblem& p, const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda,
+                 bool stall, int max_iterations, const PlannerOptions* with = nullptr) {
+    PlannerOptions o = with ? *with : options_;
+    o.time_limit = std::max(1e-3, Remaining());
+    o.stall_window = stall ? auto_.stall_window : 0;
+    if (max_iterations > 0) o.max_iterations = max_iterations;
+    return Plan(p, stages, lambda, o);
+  }
+
+  // Records an attempt; keeps the result when it is the best so far.
+  // `keep` false: a result of the reversed problem, which is never the best
+  // iterate (it is a path from the goal).
+  bool Record(PlanResult r, const std::string& kind, const std::string& detail, bool keep = true) {
+    PlanAttempt a;
+    a.kind = kind;
+    a.status = r.status;
+    a.iterations = r.iterations;
+    a.wall_time_ms = r.wall_time_ms;
+    a.detail = detail;
+    attempts_.push_back(a);
+    const bool converged = r.status == PlanStatus::kConverged;
+    if (!keep) return false;
+    const double bad = converged ? -1.0 : Badness(r);
+    if (!have_best_ || bad < best_badness_) {
+      best_ = std::move(r);
+      best_badness_ = bad;
+      have_best_ = true;
+    }
+    return converged;
+  }
+
+  // One front-end start: search, fit, polish (and reverse, polish again).
+  bool FrontEnd(bool from_goal, const FrontEndOptions& level, int level_index, double budget) {
+    const PlanProblem& p = local_;
+    PlanProblem rooted = p;
+    if (from_goal) std::swap(rooted.start, rooted.goal);
+    const double L0 = p.vehicle.params().wheelbase;
+    const PlanProblem normalized = rooted.Scaled(1.0 / L0);
+    FrontEndOptions fo = level;
+    fo.time_limit = std::max(1e-3, std::min({level.time_limit, budget, Remaining()}));
+    const FrontEndResult fe = SearchPath(normalized, fo);
+    front_end_.runs += 1;
+    front_end_.nodes_expanded += fe.nodes_expanded;
+    front_end_.wall_time_ms += fe.wall_time_ms;
+    front_end_.last_status = ToString(fe.status);
+    const std::string kind = from_goal ? "front_end_reversed" : "front_end";
+    std::ostringstream detail;
+    detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
+           << " nodes in " << fe.wall_time_ms << " ms";
+    if (fe.status != FrontEndStatus::kFound) {
+      PlanAttempt a;
+      a.kind = kind;
+      a.status = PlanStatus::kMaxIterations;
+      a.wall_time_ms = fe.wall_time_ms;
+      a.detail = detail.str() + "; no rough path, nothing polished";
+      attempts_.push_back(a);
+      return false;
+    }
+    front_end_.found += 1;
+    detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
+    // A towed trailer is unstable in reverse: inputs that follow the rough
+    // path closely still let the hitch angles run away when integrated
+    // backwards, and Newton's sensitivities blow up with them. When the
+    // rough path is mostly reverse, it is replayed the other way round from
+    // the other end (forward motion contracts hitch-angle errors, so the
+    // replay stays close to it), and polished from there.
+    std::vector<FrontEndSegment> segments = fe.segments;
+    bool polish_from_goal = from_goal;
+    double forward = 0, reverse = 0;
+    for (const FrontEndSegment& s : segments) (s.direction > 0 ? forward : reverse) += s.length;
+    if (p.vehicle.num_trailers() > 0 && reverse > forward) {
+      std::reverse(segments.begin(), segments.end());
+      for (FrontEndSegment& s : segments) {
+        s.direction = -s.direction;
+        std::swap(s.steer_start, s.steer_end);
+      }
+      polish_from_goal = !from_goal;
+      detail << ", replayed from the other end";
+    }
+    PlanProblem polish = p;
+    if (polish_from_goal) std::swap(polish.start, polish.goal);
+    segments.front().steer_start = polish.start[StateIndex::kSteer];
+    const Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
+    const std::vector<PlanStage> main(1);
+    PlanResult r = Run(polish, main, lambda, true, auto_.max_iterations);
+    if (!polish_from_goal || r.status != PlanStatus::kConverged) {
+      r.wall_time_ms += fe.wall_time_ms;
+      return Record(std::move(r), kind, detail.str(), !polish_from_goal);
+    }
+    // Reverse the polished path and polish it in the true direction.
+    const double first_ms = r.wall_time_ms + fe.wall_time_ms;
+    const int first_iterations = r.iterations;
+    PlanResult back = Run(p, main, ReverseCoefficients(r.coefficients), true, auto_.max_iterations);
+    back.wall_time_ms += first_ms;
+    back.iterations += first_iterations;
+    detail << ", polished reversed in " << first_iterations << " iterations";
+    return Record(std::move(back), kind, detail.str());
+  }
+
+  struct NamedStart {
+    const char* shape;
+    double speed, steer;
+    bool free_first;
+    double sharpness;      // penalty_sharpness; 0 = the scenario's
+    double max_goal_step;  // 0 = the scenario's
+  };
+
+  bool Named(const NamedStart& n, bool last) {
+    const Eigen::VectorXd lambda = InitialGuess(n.shape, options_.num_terms, n.speed, n.steer);
+    std::vector<PlanStage> stages(1);
+    if (n.free_first && !local_.obstacles.empty()) {
+      PlanStage free;
+      free.name = "without_obstacles";
+      free.obstacle_mask.assign(local_.obstacles.size(), false);
+      stages.insert(stages.begin(), free);
+    }
+    PlannerOptions o = options_;
+    if (n.sharpness > 0) o.penalty_sharpness = n.sharpness;
+    if (n.max_goal_step > 0) o.max_goal_step = n.max_goal_step;
+    PlanResult r = Run(local_, stages, lambda, !last, auto_.max_iterations, &o);
+    std::ostringstream detail;
+    detail << "speed amplitude " << n.speed << ", steer amplitude " << n.steer << ", penalty_sharpness "
+           << o.penalty_sharpness << ", max_goal_step " << o.max_goal_step
+           << (n.free_first ? ", obstacle-free first stage" : "");
+    return Record(std::move(r), n.shape, detail.str());
+  }
+
+  bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
+    PlanResult r = Run(local_, stages, lambda, false, 0);
+    return Record(std::move(r), "given", "the scenario's initial guess and stages");
+  }
+
+  PlanResult Finish() {
+    if (!have_best_) {
+      // Nothing was polished (no rough path, no time left): the best iterate
+      // is one step from the plainest guess, so there is a path to report.
+      PlannerOptions o = options_;
+      o.max_iterations = 1;
+      const std::vector<PlanStage> main(1);
+      best_ = Plan(local_, main, InitialGuess("forward_backward_forward", o.num_terms, 6, 0), o);
+      have_best_ = true;
+    }
+    PlanResult r = std::move(best_);
+    // Back to the problem's frame.
+    r.nodes.row(StateIndex::kX).array() += origin_.x();
+    r.nodes.row(StateIndex::kY).array() += origin_.y();
+    r.midpoints.row(StateIndex::kX).array() += origin_.x();
+    r.midpoints.row(StateIndex::kY).array() += origin_.y();
+    r.attempts = attempts_;
+    r.front_end = front_end_;
+    int total_iterations = 0;
+    for (const PlanAttempt& a : attempts_) total_iterations += a.iterations;
+    r.iterations = r.status == PlanStatus::kConverged ? r.iterations : total_iterations;
+    r.wall_time_ms = 1e3 * Seconds(t0_, Clock::now());
+    if (r.status != PlanStatus::kConverged) {
+      std::ostringstream m;
+      const bool timed_out = Remaining() <= 0;
+      if (front_end_.runs > 0 && front_end_.found == 0) {
+        m << "the front end found no path (" << front_end_.runs << " searches, last: "
+          << front_end_.last_status << ")";
+      } else if (front_end_.runs > 0) {
+        m << "the front end found " << front_end_.found << " rough path(s) but the polish did not converge";
+      } else {
+        m << "the polish did not converge";
+      }
+      m << "; the named guesses did not converge either";
+      if (timed_out) m << "; the time limit (" << auto_.time_limit << " s) ran out";
+      m << "; the best iterate (status " << ToString(r.status) << ") is kept";
+      r.message = m.str();
+    }
+    return r;
+  }
+
+  const PlanProblem& local() const { return local_; }
+
+ private:
+  const PlannerOptions& options_;
+  const AutoPlanOptions& auto_;
+  Clock::time_point t0_;
+  Eigen::Vector2d origin_;
+  PlanProblem local_;
+  std::vector<PlanAttempt> attempts_;
+  FrontEndReport front_end_;
+  PlanResult best_;
+  double best_badness_ = std::numeric_limits<double>::infinity();
+  bool have_best_ = false;
+};
+
+}  // namespace
+
+PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& stages,
+                    const Eigen::VectorXd* given, const PlannerOptions& options,
+                    const AutoPlanOptions& auto_options) {
+  options.Validate();
+  auto_options.Validate();
+  const int n = problem.vehicle.state_dim();
+  Require(problem.start.size() == n && problem.start.allFinite(),
+          "start must be a finite state of size " + std::to_string(n));
+  Require(problem.goal.size() == n && problem.goal.allFinite(),
+          "goal must be a finite state of size " + std::to_string(n));
+  Portfolio run(problem, options, auto_options);
+  auto done = [&] { return run.Remaining() <= 0; };
+  if (given && run.Given(stages, *given)) return run.Finish();
+  // The tighter end first: the search and the polish start where there is
+  // least room, and end in the open where the goal gap is easy to close.
+  const PlanProblem& local = run.local();
+  const bool goal_first = EndClearance(local, local.goal) <= EndClearance(local, local.start);
+  const double inf = std::numeric_limits<double>::infinity();
+  // Cheap starts first (each gives up when it stalls), the expensive fine
+  // search later, the last start without stall detection.
+  using Named = Portfolio::NamedStart;
+  const Named named[] = {
+      {"forward_backward_forward", 6, 0, false, 0, 0},
+      {"sinusoidal", 6, 0.5, true, 0, 0},
+      {"forward_backward_forward", 6, 0, false, 4, inf},
+      {"sinusoidal", 6, 0, false, 10, 0.5},
+      {"sinusoidal", 6, 0.5, true, 10, inf},
+      {"forward_backward_forward", 3, 0, true, 0, 0},
+      {"sinusoidal", 10, 0.5, false, 4, 0.5},
+  };
+  const Named last = {"forward_backward_forward", 10, 0.3, true, 0, 0};
+  const auto& levels = auto_options.front_end_levels;
+  for (size_t level = 0; level < levels.size(); ++level) {
+    if (level == 1 && auto_options.named_guesses) {
+      for (const Named& n : named) {
+        if (done()) return run.Finish();
+        if (run.Named(n, false)) return run.Finish();
+      }
+    }
+    for (bool from_goal : {goal_first, !goal_first}) {
+      if (done()) return run.Finish();
+      // The coarse search gets a short budget per direction: when it fails
+      // quickly the named starts are cheaper than a longer search.
+      const double budget = level == 0 ? 0.1 * auto_options.time_limit : 0.3 * run.Remaining();
+      if (run.FrontEnd(from_goal, levels[level], static_cast<int>(level), budget)) return run.Finish();
+    }
+  }
+  if (auto_options.named_guesses) {
+    if (levels.size() < 2) {
+      for (const Named& n : named) {
+        if (done()) return run.Finish();
+        if (run.Named(n, false)) return run.Finish();
+      }
+    }
+    if (!done()) run.Named(last, true);
+  }
+  return run.Finish();
+}
+
+}  // namespace cartrailer

@@ -1,0 +1,619 @@
+#include "plan/front_end.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+
+#include "model/error.h"
+#include "model/geometry.h"
+#include "plan/fourier_basis.h"
+
+namespace cartrailer {
+
+std::string ToString(FrontEndStatus status) {
+  switch (status) {
+    case FrontEndStatus::kFound: return "found";
+    case FrontEndStatus::kNoPath: return "no_path";
+    case FrontEndStatus::kExpansionLimit: return "expansion_limit";
+    case FrontEndStatus::kTimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+void FrontEndOptions::Validate() const {
+  auto bad = [](const std::string& field, double v, const std::string& want) {
+    std::ostringstream m;
+    m << "front_end." << field << " = " << v << " " << want;
+    throw Error(m.str());
+  };
+  if (!(cell_size > 0) || !std::isfinite(cell_size)) bad("cell_size", cell_size, "must be > 0; try 0.25");
+  if (heading_bins < 8) bad("heading_bins", heading_bins, "must be >= 8; try 72");
+  if (!(jackknife_bin > 0)) bad("jackknife_bin", jackknife_bin, "must be > 0");
+  if (steer_levels < 3 || steer_levels % 2 == 0) bad("steer_levels", steer_levels, "must be odd and >= 3");
+  if (max_level_change < 1) bad("max_level_change", max_level_change, "must be >= 1");
+  if (!(primitive_length > cell_size) || !std::isfinite(primitive_length)) {
+    bad("primitive_length", primitive_length, "must be finite and > cell_size");
+  }
+  if (!(sample_spacing > 0)) bad("sample_spacing", sample_spacing, "must be > 0");
+  if (!(reverse_factor >= 1)) bad("reverse_factor", reverse_factor, "must be >= 1");
+  if (!(cusp_cost >= 0) || !(steer_change_cost >= 0)) bad("cusp_cost", cusp_cost, "costs must be >= 0");
+  if (!(heuristic_weight >= 1)) bad("heuristic_weight", heuristic_weight, "must be >= 1");
+  if (!(extra_clearance >= 0)) bad("extra_clearance", extra_clearance, "must be >= 0");
+  if (!(tighten_angle >= 0)) bad("tighten_angle", tighten_angle, "must be >= 0");
+  if (!(goal_position_tolerance > 0)) bad("goal_position_tolerance", goal_position_tolerance, "must be > 0");
+  if (!(goal_heading_tolerance > 0)) bad("goal_heading_tolerance", goal_heading_tolerance, "must be > 0");
+  if (max_expansions < 1) bad("max_expansions", max_expansions, "must be >= 1");
+  if (!(time_limit > 0)) bad("time_limit", time_limit, "must be > 0");
+}
+
+Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x0,
+                             const FrontEndSegment& seg, int substeps, Eigen::MatrixXd* samples) {
+  const int n = vehicle.state_dim();
+  const double h = seg.length / substeps;
+  const double rate = (seg.steer_end - seg.steer_start) / seg.length;  // per unit distance
+  Eigen::VectorXd x = x0, f1(n), k1(n), k2(n), k3(n), k4(n), xs(n);
+  auto deriv = [&](const Eigen::VectorXd& s, Eigen::VectorXd* k) {
+    vehicle.DriveColumn(s, &f1, nullptr);
+    *k = seg.direction * f1;
+    (*k)[StateIndex::kSteer] = rate;  // d steer / d distance
+  };
+  if (samples) samples->resize(n, substeps);
+  for (int i = 0; i < substeps; ++i) {
+    deriv(x, &k1);
+    xs = x + 0.5 * h * k1;
+    deriv(xs, &k2);
+    xs = x + 0.5 * h * k2;
+    deriv(xs, &k3);
+    xs = x + h * k3;
+    deriv(xs, &k4);
+    x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    if (samples) samples->col(i) = x;
+  }
+  // The steering is linear in distance: exact, whatever RK4 rounded.
+  x[StateIndex::kSteer] = seg.steer_end;
+  if (samples) (*samples)(StateIndex::kSteer, substeps - 1) = seg.steer_end;
+  return x;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// A distance field and per-body heuristic maps on one grid over the region
+// the vehicle can reach.
+class Grid {
+ public:
+  Grid(const PlanProblem& p, double wheelbase) {
+    Eigen::Vector2d lo, hi;
+    if (p.room) {
+      lo = hi = p.room->vertices()[0];
+      for (const auto& v : p.room->vertices()) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+    } else {
+      double reach = 0;
+      const Vehicle& veh = p.vehicle;
+      for (int b = 0; b < veh.num_bodies(); ++b) {
+        const Footprint fp = veh.BodyFootprint(b);
+        reach += fp.front + fp.rear;
+        if (b > 0) reach += veh.params().trailers[b - 1].hitch_offset;
+      }
+      lo = hi = p.start.head(2);
+      lo = lo.cwiseMin(p.goal.head<2>());
+      hi = hi.cwiseMax(p.goal.head<2>());
+      for (const Obstacle& o : p.obstacles) {
+        for (const ConvexPolygon& piece : o.pieces) {
+          for (const auto& v : piece.vertices()) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+          }
+        }
+      }
+      const double pad = 2.0 * reach + 4.0 * wheelbase;
+      lo.array() -= pad;
+      hi.array() += pad;
+    }
+    const double area = (hi - lo).prod();
+    res_ = std::max(0.1 * wheelbase, std::sqrt(area / 250000.0));
+    lo_ = lo;
+    nx_ = std::max(2, static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 1);
+    ny_ = std::max(2, static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 1);
+    field_.assign(static_cast<size_t>(nx_) * ny_, 0.0);
+    for (int j = 0; j < ny_; ++j) {
+      for (int i = 0; i < nx_; ++i) {
+        const Eigen::Vector2d c = Center(i, j);
+        double d = std::numeric_limits<double>::infinity();
+        if (p.room) {
+          for (int e = 0; e < p.room->size(); ++e) {
+            d = std::min(d, p.room->EdgeOffset(e) - p.room->EdgeNormal(e).dot(c));
+          }
+          d = std::max(d, 0.0);
+        }
+        for (const Obstacle& o : p.obstacles) {
+          for (const ConvexPolygon& piece : o.pieces) d = std::min(d, PointDistance(c, piece));
+        }
+        field_[Index(i, j)] = d;
+      }
+    }
+  }
+
+  double res() const { return res_; }
+  bool Inside(const Eigen::Vector2d& q) const {
+    const Eigen::Vector2d r = (q - lo_) / res_;
+    return r.x() >= 0 && r.y() >= 0 && r.x() < nx_ - 1 && r.y() < ny_ - 1;
+  }
+  // Nearest cell (clamped).
+  int CellOf(const Eigen::Vector2d& q) const {
+    const int i = std::clamp(static_cast<int>(std::lround((q.x() - lo_.x()) / res_)), 0, nx_ - 1);
+    const int j = std::clamp(static_cast<int>(std::lround((q.y() - lo_.y()) / res_)), 0, ny_ - 1);
+    return Index(i, j);
+  }
+  // A lower bound on the distance from q to every obstacle and wall.
+  double Clearance(const Eigen::Vector2d& q) const { return field_[CellOf(q)] - 0.7072 * res_; }
+
+  // Shortest 8-connected grid distance to `target` over cells whose
+  // clearance is at least `radius` (blocked cells cost 10x, so that the map
+  // is finite everywhere and never prunes: it only guides).
+  std::vector<double> DistanceMap(const Eigen::Vector2d& target, double radius) const {
+    std::vector<double> dist(field_.size(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    const int t = CellOf(target);
+    dist[t] = 0;
+    open.push({0.0, t});
+    static const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static const int dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!open.empty()) {
+      const auto [d, c] = open.top();
+      open.pop();
+      if (d > dist[c]) continue;
+      const int i = c % nx_, j = c / nx_;
+      for (int k = 0; k < 8; ++k) {
+        const int a = i + di[k], b = j + dj[k];
+        if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+        const int m = Index(a, b);
+        const double step = (k < 4 ? 1.0 : M_SQRT2) * res_ * (field_[m] >= radius ? 1.0 : 10.0);
+        if (d + step < dist[m]) {
+          dist[m] = d + step;
+          open.push({dist[m], m});
+        }
+      }
+    }
+    return dist;
+  }
+
+ private:
+  int Index(int i, int j) const { return j * nx_ + i; }
+  Eigen::Vector2d Center(int i, int j) const { return lo_ + res_ * Eigen::Vector2d(i, j); }
+  static double PointDistance(const Eigen::Vector2d& q, const ConvexPolygon& poly) {
+    double outside = -std::numeric_limits<double>::infinity();
+    for (int e = 0; e < poly.size(); ++e) {
+      outside = std::max(outside, poly.EdgeNormal(e).dot(q) - poly.EdgeOffset(e));
+    }
+    if (outside <= 0) return 0.0;
+    double d = std::numeric_limits<double>::infinity();
+    const auto& v = poly.vertices();
+    for (int e = 0; e < poly.size(); ++e) {
+      const Eigen::Vector2d a = v[e], b = v[(e + 1) % poly.size()];
+      const Eigen::Vector2d ab = b - a;
+      const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (a + t * ab - q).norm());
+    }
+    return d;
+  }
+
+  Eigen::Vector2d lo_;
+  double res_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> field_;
+};
+
+struct Node {
+  Eigen::VectorXd x;
+  double g = 0;
+  int parent = -1;
+  int level = -1;  // steering level; -1 for the start's own angle
+  int direction = 0;
+  FrontEndSegment segment;
+};
+
+class Search {
+ public:
+  Search(const PlanProblem& p, const FrontEndOptions& o)
+      : p_(p), o_(o), veh_(p.vehicle), wb_(p.vehicle.params().wheelbase), grid_(p, wb_) {
+    nb_ = veh_.num_bodies();
+    const double steer_max = std::max(1e-3, p.steer_limit - o.tighten_angle);
+    const double limit = std::isfinite(p.steer_limit) ? steer_max : 35.0 * M_PI / 180.0;
+    for (int l = 0; l < o.steer_levels; ++l) {
+      levels_.push_back(limit * (2.0 * l / (o.steer_levels - 1) - 1.0));
+    }
+    for (int t = 1; t < nb_; ++t) {
+      const double lim = p.JackknifeLimit(t);
+      jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
+    }
+    r_min_ = wb_ / std::tan(limit);
+    for (int b = 0; b < nb_; ++b) {
+      fp_.push_back(veh_.BodyFootprint(b));
+      const Footprint& fp = fp_.back();
+      half_len_.push_back(0.5 * (fp.front + fp.rear));
+      offset_.push_back(0.5 * (fp.front - fp.rear));
+      radius_.push_back(std::hypot(0.5 * (fp.front + fp.rear), 0.5 * fp.width));
+    }
+    for (const Obstacle& ob : p.obstacles) {
+      for (const ConvexPolygon& piece : ob.pieces) {
+        pieces_.push_back(&piece);
+        Eigen::Vector2d lo = piece.vertices()[0], hi = lo;
+        for (const auto& v : piece.vertices()) {
+          lo = lo.cwiseMin(v);
+          hi = hi.cwiseMax(v);
+        }
+        boxes_.push_back({lo, hi});
+      }
+    }
+    // The extra clearance only where both ends allow it.
+    // Where an end has less separating-axis clearance than the margin (the
+    // measure is a lower bound on the distance the scenario was checked
+    // with), the search keeps what the end has; the polish meets the margin.
+    const double end_clear = std::min(ExactClearance(p.start), ExactClearance(p.goal));
+    margin_ = std::min(p.clearance_margin, 0.999 * end_clear) +
+              std::clamp(0.5 * (end_clear - p.clearance_margin), 0.0, o.extra_clearance * wb_);
+    // Heuristic maps: each body's axle to its goal position.
+    veh_.BodyPoses(p.goal, &goal_poses_, nullptr);
+    for (int b = 0; b < nb_; ++b) {
+      const double r = std::min({0.5 * fp_[b].width, fp_[b].front, fp_[b].rear}) + p.clearance_margin -
+                       grid_.res();
+      maps_.push_back(grid_.DistanceMap(goal_poses_[b].position, std::max(0.0, r)));
+    }
+    // The goal region never holds the start: when the ends are close (a
+    // small lateral shift) it shrinks to 30 % of their distance.
+    {
+      double dp = 0, da = 0;
+      GoalGap(p.start, &dp, &da);
+      pos_tol_ = std::max(0.02 * wb_, std::min(o.goal_position_tolerance * wb_, 0.3 * dp));
+      ang_tol_ = std::max(1.0 * M_PI / 180, std::min(o.goal_heading_tolerance, 0.3 * da));
+      if (dp < 0.5 * o.goal_position_tolerance * wb_) ang_tol_ = std::min(ang_tol_, 3.0 * M_PI / 180);
+    }
+    // Heading cells no coarser than half the turn of a full primitive at the
+    // steering limit (a 12-degree car turns 7 degrees in 0.6 wheelbases), and
+    // no finer than 1.5 degrees.
+    const double turn = o.primitive_length * std::tan(limit);
+    const double bin = std::clamp(0.5 * turn, 1.5 * M_PI / 180, 2 * M_PI / o.heading_bins);
+    heading_bins_ = static_cast<int>(std::ceil(2 * M_PI / bin));
+  }
+
+  FrontEndResult Run() {
+    const auto t0 = Clock::now();
+    FrontEndResult out;
+    Node root;
+    root.x = p_.start;
+    nodes_.push_back(root);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    open.push({Heuristic(root.x), 0});
+    // Per closed-set cell: the lowest cost reached, and whether expanded.
+    struct Cell {
+      double g = std::numeric_limits<double>::infinity();
+      bool closed = false;
+    };
+    std::unordered_map<uint64_t, Cell> cells;
+    cells.reserve(1 << 16);
+    int goal_node = -1;
+    while (goal_node < 0 && !open.empty()) {
+      if (out.nodes_expanded >= o_.max_expansions) {
+        out.status = FrontEndStatus::kExpansionLimit;
+        break;
+      }
+      if ((out.nodes_expanded & 63) == 0 &&
+          std::chrono::duration<double>(Clock::now() - t0).count() > o_.time_limit) {
+        out.status = FrontEndStatus::kTimeLimit;
+        break;
+      }
+      const int id = open.top().second;
+      open.pop();
+      Cell& cell = cells[Key(nodes_[id])];
+      if (id != 0 && cell.closed) continue;
+      cell.closed = true;
+      ++out.nodes_expanded;
+      const Node current = nodes_[id];
+      for (int dir : {1, -1}) {
+        for (int to = 0; to < o_.steer_levels; ++to) {
+          if (current.level >= 0 && std::abs(to - current.level) > o_.max_level_change) continue;
+          if (current.level < 0 &&
+              std::abs(levels_[to] - current.x[StateIndex::kSteer]) >
+                  o_.max_level_change * (levels_[1] - levels_[0]) + 1e-12) {
+            continue;
+          }
+          Node next;
+          // Shortened primitives where the full one collides: tight slots
+          // need small moves.
+          bool ok = false;
+          for (double fraction : {1.0, 0.5, 0.25}) {
+            next.segment = {dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
+            if (Drive(current.x, next.segment, &next.x)) {
+              ok = true;
+              break;
+            }
+          }
+          if (!ok) continue;
+          next.parent = id;
+          next.level = to;
+          next.direction = dir;
+          next.g = current.g + next.segment.length * (dir < 0 ? o_.reverse_factor : 1.0) +
+                   (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
+                   (current.level >= 0 ? std::abs(to - current.level) : 1) * o_.steer_change_cost * wb_;
+          Cell& c = cells[Key(next)];
+          if (c.closed || c.g <= next.g) continue;
+          c.g = next.g;
+          nodes_.push_back(next);
+          ++out.nodes_generated;
+          const int nid = static_cast<int>(nodes_.size()) - 1;
+          if (InGoal(next.x)) {
+            goal_node = nid;
+            break;
+          }
+          open.push({next.g + o_.heuristic_weight * Heuristic(next.x), nid});
+        }
+        if (goal_node >= 0) break;
+      }
+    }
+    if (goal_node >= 0) {
+      out.status = FrontEndStatus::kFound;
+      std::vector<int> chain;
+      for (int id = goal_node; id > 0; id = nodes_[id].parent) chain.push_back(id);
+      std::reverse(chain.begin(), chain.end());
+      out.states.resize(veh_.state_dim(), static_cast<int>(chain.size()) + 1);
+      out.states.col(0) = p_.start;
+      for (size_t i = 0; i < chain.size(); ++i) {
+        out.segments.push_back(nodes_[chain[i]].segment);
+        out.states.col(static_cast<int>(i) + 1) = nodes_[chain[i]].x;
+      }
+      const Eigen::VectorXd end = out.states.rightCols(1);
+      GoalGap(end, &out.goal_gap_position, &out.goal_gap_angle);
+    } else if (out.status == FrontEndStatus::kNoPath && !open.empty()) {
+      out.status = FrontEndStatus::kExpansionLimit;
+    }
+    out.wall_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return out;
+  }
+
+ private:
+  // Drives a primitive, checking every sample; false when it violates.
+  // RK4 steps of twice the sample spacing; the state half-way (x + h/2 k1,
+  // second order) is checked too, so samples are sample_spacing apart.
+  bool Drive(const Eigen::VectorXd& x0, const FrontEndSegment& seg, Eigen::VectorXd* end) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(seg.length / (2 * o_.sample_spacing * wb_))));
+    const double h = seg.length / steps;
+    const double rate = (seg.steer_end - seg.steer_start) / seg.length;
+    auto deriv = [&](const Eigen::VectorXd& s, Eigen::VectorXd* k) {
+      veh_.DriveColumn(s, &f1_, nullptr);
+      *k = seg.direction * f1_;
+      (*k)[StateIndex::kSteer] = rate;
+    };
+    x_ = x0;
+    for (int i = 0; i < steps; ++i) {
+      deriv(x_, &k1_);
+      xs_ = x_ + 0.5 * h * k1_;
+      if (!Valid(xs_)) return false;
+      deriv(xs_, &k2_);
+      xs_ = x_ + 0.5 * h * k2_;
+      deriv(xs_, &k3_);
+      xs_ = x_ + h * k3_;
+      deriv(xs_, &k4_);
+      x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+      if (i + 1 == steps) x_[StateIndex::kSteer] = seg.steer_end;
+      if (!Valid(x_)) return false;
+    }
+    *end = x_;
+    return true;
+  }
+
+  bool Valid(const Eigen::VectorXd& x) {
+    for (int t = 1; t < nb_; ++t) {
+      if (std::abs(Vehicle::Jackknife(x, t)) > jk_limit_[t - 1]) return false;
+    }
+    veh_.BodyPoses(x, &poses_, nullptr);
+    for (int b = 0; b < nb_; ++b) {
+      const Pose& pose = poses_[b];
+      const Eigen::Vector2d axis(std::cos(pose.heading), std::sin(pose.heading));
+      const Eigen::Vector2d c = pose.position + offset_[b] * axis;
+      if (p_.room && !grid_.Inside(c)) return false;
+      if (grid_.Clearance(c) >= radius_[b] + margin_) continue;  // clear by the field
+      if (p_.room && FootprintOutside(pose, fp_[b], *p_.room, nullptr) > -margin_) return false;
+      const double reach = radius_[b] + margin_;
+      for (size_t k = 0; k < pieces_.size(); ++k) {
+        const auto& [lo, hi] = boxes_[k];
+        if (c.x() + reach < lo.x() || c.x() - reach > hi.x() || c.y() + reach < lo.y() ||
+            c.y() - reach > hi.y()) {
+          continue;
+        }
+        if (FootprintGap(pose, fp_[b], *pieces_[k], nullptr) < margin_) return false;
+      }
+    }
+    return true;
+  }
+
+  double ExactClearance(const Eigen::VectorXd& x) {
+    veh_.BodyPoses(x, &poses_, nullptr);
+    double c = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < nb_; ++b) {
+      if (p_.room) c = std::min(c, -FootprintOutside(poses_[b], fp_[b], *p_.room, nullptr));
+      for (const ConvexPolygon* piece : pieces_) c = std::min(c, FootprintGap(poses_[b], fp_[b], *piece, nullptr));
+    }
+    return c;
+  }
+
+  double Heuristic(const Eigen::VectorXd& x) {
+    veh_.BodyPoses(x, &poses_, nullptr);
+    double h = 0;
+    for (int b = 0; b < nb_; ++b) {
+      h = std::max(h, maps_[b][grid_.CellOf(poses_[b].position)]);
+    }
+    const double turn = std::abs(WrapAngle(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]));
+    return std::max(h, r_min_ * turn);
+  }
+
+  void GoalGap(const Eigen::VectorXd& x, double* position, double* angle) {
+    veh_.BodyPoses(x, &poses_, nullptr);
+    *position = 0;
+    *angle = 0;
+    for (int b = 0; b < nb_; ++b) {
+      *position = std::max(*position, (poses_[b].position - goal_poses_[b].position).norm());
+      *angle = std::max(*angle, std::abs(WrapAngle(poses_[b].heading - goal_poses_[b].heading)));
+    }
+  }
+
+  bool InGoal(const Eigen::VectorXd& x) {
+    double pos, ang;
+    GoalGap(x, &pos, &ang);
+    return pos <= pos_tol_ && ang <= ang_tol_;
+  }
+
+  // Near walls and obstacles the closed set is finer (cells 0.4x, headings
+  // 3x): squeezing out of a slot takes moves far smaller than the open-space
+  // cell, which a uniform grid would merge into one cell and prune.
+  bool Tight(const Eigen::VectorXd& x) const {
+    const Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
+    const Eigen::Vector2d c = x.head<2>() + offset_[0] * axis;
+    return grid_.Clearance(c) < radius_[0] + margin_ + 0.5 * wb_;
+  }
+
+  uint64_t Key(const Node& n) const {
+    const Eigen::VectorXd& x = n.x;
+    const bool tight = Tight(x);
+    const double cell = o_.cell_size * wb_ * (tight ? 0.2 : 1.0);
+    const int bins = heading_bins_ * (tight ? 6 : 1);
+    const uint64_t ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
+    const uint64_t iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
+    const double th = WrapAngle(x[StateIndex::Heading(0)]) + M_PI;
+    const uint64_t ih = static_cast<uint64_t>(std::floor(th / (2 * M_PI) * bins)) % bins;
+    uint64_t key = ix | (iy << 16) | (ih << 32);
+    key = key * 2 + (tight ? 1 : 0);
+    key = key * 16 + static_cast<uint64_t>(n.level + 1);
+    key = key * 3 + static_cast<uint64_t>(n.direction + 1);
+    for (int t = 1; t < nb_; ++t) {
+      const uint64_t ij = static_cast<uint64_t>(std::floor((Vehicle::Jackknife(x, t) + M_PI) / o_.jackknife_bin));
+      key = key * 64 + (ij & 63);
+    }
+    return key;
+  }
+
+  const PlanProblem& p_;
+  const FrontEndOptions& o_;
+  const Vehicle& veh_;
+  double wb_;
+  Grid grid_;
+  int nb_ = 1;
+  int heading_bins_ = 72;
+  double pos_tol_ = 0, ang_tol_ = 0;
+  double margin_ = 0;
+  double r_min_ = 1;
+  std::vector<double> levels_, jk_limit_;
+  std::vector<Footprint> fp_;
+  std::vector<double> half_len_, offset_, radius_;
+  std::vector<const ConvexPolygon*> pieces_;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boxes_;
+  std::vector<Pose> poses_, goal_poses_;
+  std::vector<std::vector<double>> maps_;
+  std::vector<Node> nodes_;
+  Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
+};
+
+}  // namespace
+
+FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& options) {
+  options.Validate();
+  const int n = problem.vehicle.state_dim();
+  Require(problem.start.size() == n && problem.start.allFinite(), "front end: start must be a finite state");
+  Require(problem.goal.size() == n && problem.goal.allFinite(), "front end: goal must be a finite state");
+  Search search(problem, options);
+  return search.Run();
+}
+
+namespace {
+
+// Runs of one direction: [first, last) segment indices, length, s share.
+struct Run {
+  int first = 0, last = 0;
+  int direction = 1;
+  double length = 0;
+  double s0 = 0, ds = 0;
+};
+
+std::vector<Run> Runs(const std::vector<FrontEndSegment>& segs) {
+  std::vector<Run> runs;
+  for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
+    if (runs.empty() || runs.back().direction != segs[i].direction) {
+      runs.push_back({i, i, segs[i].direction, 0.0, 0.0, 0.0});
+    }
+    runs.back().last = i + 1;
+    runs.back().length += segs[i].length;
+  }
+  double total = 0;
+  for (const Run& r : runs) total += r.length;
+  // Every run gets at least a little of s, so that short reversals are
+  // still resolved by the series.
+  const double floor_share = runs.empty() ? 0.0 : 0.15 * total / runs.size();
+  double sum = 0;
+  for (const Run& r : runs) sum += r.length + floor_share;
+  double s = 0;
+  for (Run& r : runs) {
+    r.s0 = s;
+    r.ds = (r.length + floor_share) / sum;
+    s += r.ds;
+  }
+  return runs;
+}
+
+}  // namespace
+
+Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s) {
+  const std::vector<Run> runs = Runs(segs);
+  if (runs.empty()) return Eigen::Vector2d::Zero();
+  int r = 0;
+  while (r + 1 < static_cast<int>(runs.size()) && s >= runs[r + 1].s0) ++r;
+  const Run& run = runs[r];
+  const double sigma = std::clamp((s - run.s0) / run.ds, 0.0, 1.0);
+  const double dist = run.length * (sigma - std::sin(2 * M_PI * sigma) / (2 * M_PI));
+  const double speed = run.length * (1 - std::cos(2 * M_PI * sigma)) / run.ds;  // d dist / ds
+  double acc = 0;
+  int k = run.first;
+  while (k + 1 < run.last && dist > acc + segs[k].length) {
+    acc += segs[k].length;
+    ++k;
+  }
+  const double steer_per_dist = (segs[k].steer_end - segs[k].steer_start) / segs[k].length;
+  return Eigen::Vector2d(run.direction * speed, steer_per_dist * speed);
+}
+
+Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int num_terms) {
+  FourierBasis basis(num_terms);
+  Require(!segs.empty(), "FitCoefficients: the path has no segments");
+  for (const FrontEndSegment& sg : segs) {
+    Require(sg.length > 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
+            "FitCoefficients: every segment needs a positive length and a direction of +1 or -1");
+  }
+  const int K = std::max(4096, 32 * num_terms);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);
+  Eigen::VectorXd phi(num_terms), norm = Eigen::VectorXd::Zero(num_terms);
+  for (int j = 0; j < K; ++j) {
+    const double s = (j + 0.5) / K;
+    basis.Evaluate(s, phi);
+    const Eigen::Vector2d u = SegmentInputs(segs, s);
+    lambda.head(num_terms) += u[0] * phi;
+    lambda.tail(num_terms) += u[1] * phi;
+    norm += phi.cwiseAbs2();
+  }
+  lambda.head(num_terms).array() /= norm.array();
+  lambda.tail(num_terms).array() /= norm.array();
+  return lambda;
+}
+
+}  // namespace cartrailer

@@ -1,0 +1,289 @@
+// The global front end and the automatic planner: primitives are exact
+// solutions of the model, the Fourier fit reproduces a rough path, reversal
+// in coefficient space is exact, the search finds clear paths and reports
+// enclosed goals, and the automatic planner solves the paper's experiments
+// with no planner settings, deterministically, within its time limit, and
+// far from the origin.
+#include "plan/front_end.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "../common/catmobile.h"
+#include "io/pipeline.h"
+#include "io/scenario.h"
+#include "plan/auto_plan.h"
+#include "plan/fourier_basis.h"
+#include "plan/path_check.h"
+#include "plan/path_integrator.h"
+
+namespace cartrailer {
+namespace {
+
+using test_support::Catmobile;
+using test_support::Deg;
+
+// Independent integration: Vehicle::Derivative with many explicit midpoint
+// steps, the steering prescribed in closed form.
+Eigen::VectorXd DriveByMidpoint(const Vehicle& v, Eigen::VectorXd x, const FrontEndSegment& s, int steps) {
+  const double h = s.length / steps;
+  const double rate = (s.steer_end - s.steer_start) / s.length;
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector2d u(s.direction, rate);  // per unit distance
+    const Eigen::VectorXd mid = x + 0.5 * h * v.Derivative(x, u);
+    x += h * v.Derivative(mid, u);
+  }
+  return x;
+}
+
+TEST(FrontEnd, PrimitiveOnConstantSteeringIsACircleArc) {
+  const Vehicle car = Catmobile(0);
+  const double L = car.params().wheelbase;
+  const double steer = Deg(12);
+  const FrontEndSegment seg{1, 0.8 * L, steer, steer};
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(4);
+  x0[StateIndex::kSteer] = steer;
+  const Eigen::VectorXd x = DriveSegment(car, x0, seg, 16);
+  const double R = L / std::tan(steer);
+  const double phi = seg.length / R;
+  EXPECT_NEAR(x[StateIndex::kX], R * std::sin(phi), 1e-9);
+  EXPECT_NEAR(x[StateIndex::kY], R * (1 - std::cos(phi)), 1e-9);
+  EXPECT_NEAR(x[StateIndex::Heading(0)], phi, 1e-12);
+}
+
+TEST(FrontEnd, PrimitiveEndpointsMatchAnIndependentIntegration) {
+  for (int trailers = 0; trailers <= 3; ++trailers) {
+    const Vehicle v = Catmobile(trailers);
+    const double L = v.params().wheelbase;
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+    x0[StateIndex::kSteer] = Deg(-5);
+    for (int t = 1; t <= trailers; ++t) x0[StateIndex::Heading(t)] = Deg(4.0 * t);
+    for (int dir : {1, -1}) {
+      const FrontEndSegment seg{dir, 0.6 * L, Deg(-5), Deg(10)};
+      const Eigen::VectorXd a = DriveSegment(v, x0, seg, 8);
+      const Eigen::VectorXd b = DriveByMidpoint(v, x0, seg, 20000);
+      EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-7) << trailers << " trailers, direction " << dir;
+      EXPECT_DOUBLE_EQ(a[StateIndex::kSteer], Deg(10));
+    }
+  }
+}
+
+std::vector<FrontEndSegment> ThreeRunPath(double L) {
+  // Forward with a left turn, back straightening, forward again: 2 cusps.
+  return {{1, 0.6 * L, 0.0, Deg(10)}, {1, 0.6 * L, Deg(10), Deg(10)}, {-1, 0.5 * L, Deg(10), Deg(-5)},
+          {-1, 0.5 * L, Deg(-5), Deg(-5)}, {1, 0.6 * L, Deg(-5), 0.0}};
+}
+
+TEST(FrontEnd, SegmentInputsCoverEachRunAndStopAtCusps) {
+  const std::vector<FrontEndSegment> segs = ThreeRunPath(1.0);
+  const int K = 200000;
+  double travel = 0, forward = 0, reverse = 0, steer = 0;
+  for (int j = 0; j < K; ++j) {
+    const Eigen::Vector2d u = SegmentInputs(segs, (j + 0.5) / K);
+    travel += u[0] / K;
+    (u[0] > 0 ? forward : reverse) += std::abs(u[0]) / K;
+    steer += u[1] / K;
+  }
+  EXPECT_NEAR(forward, 1.8, 1e-6);
+  EXPECT_NEAR(reverse, 1.0, 1e-6);
+  EXPECT_NEAR(travel, 0.8, 1e-6);
+  EXPECT_NEAR(steer, 0.0, 1e-6);  // back to straight
+  // Zero speed at both ends (the series is periodic) and at the cusps.
+  EXPECT_NEAR(SegmentInputs(segs, 0.0)[0], 0.0, 1e-12);
+  EXPECT_NEAR(SegmentInputs(segs, 1.0)[0], 0.0, 1e-12);
+}
+
+TEST(FrontEnd, FittedCoefficientsReproduceTheRoughPath) {
+  // Stated tolerance: with 51 terms a three-run path is reproduced within
+  // 2 % of a wheelbase in position and 1 degree in every angle (the polish
+  // closes the rest).
+  for (int trailers : {0, 1}) {
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const std::vector<FrontEndSegment> segs = ThreeRunPath(1.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+    for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
+    const int M = 51;
+    const Eigen::VectorXd lambda = FitCoefficients(segs, M);
+    FourierBasis basis(M);
+    PathIntegrator integrator(v, basis, 800);
+    Eigen::MatrixXd nodes;
+    integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
+    const Eigen::VectorXd end = nodes.rightCols(1);
+    EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers";
+    EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1)) << trailers << " trailers";
+  }
+}
+
+TEST(FrontEnd, ReversedCoefficientsDriveThePathBackwards) {
+  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  const int M = 21;
+  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", M, 3.0, 0.3);
+  FourierBasis basis(M);
+  PathIntegrator integrator(v, basis, 2000);
+  Eigen::MatrixXd forward, backward;
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+  integrator.Integrate(x0, lambda, &forward);
+  const Eigen::VectorXd reversed = ReverseCoefficients(lambda);
+  EXPECT_EQ(ReverseCoefficients(reversed), lambda);
+  integrator.Integrate(forward.rightCols(1), reversed, &backward);
+  const int N = static_cast<int>(forward.cols()) - 1;
+  for (int k = 0; k <= N; k += 100) {
+    EXPECT_LT((backward.col(k) - forward.col(N - k)).cwiseAbs().maxCoeff(), 1e-9) << "node " << k;
+  }
+}
+
+PlanProblem Courtyard() {
+  // The car (normalized: wheelbase 1) in a walled yard with a block in the
+  // middle; the goal is behind the block, turned around.
+  PlanProblem p;
+  p.vehicle = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  p.start = Eigen::VectorXd::Zero(5);
+  p.goal = Eigen::VectorXd::Zero(5);
+  p.goal << 7.0, 0.0, 0.0, M_PI, M_PI;
+  p.steer_limit = Deg(30);
+  p.jackknife_limits = {Deg(60)};
+  p.room = ConvexPolygon::Box(-4, 11, -6, 6, "room");
+  p.obstacles.push_back({"block", {ConvexPolygon::Box(2.5, 4.0, -1.5, 1.5, "block")}});
+  p.clearance_margin = 0.05;
+  return p;
+}
+
+TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
+  const PlanProblem p = Courtyard();
+  FrontEndOptions o;
+  const FrontEndResult r = SearchPath(p, o);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+  // Re-drive the path finely and check it with the exact geometry.
+  Eigen::VectorXd x = p.start;
+  std::vector<Eigen::VectorXd> samples;
+  for (const FrontEndSegment& s : r.segments) {
+    Eigen::MatrixXd fine;
+    x = DriveSegment(p.vehicle, x, s, 40, &fine);
+    for (int i = 0; i < fine.cols(); ++i) samples.push_back(fine.col(i));
+  }
+  Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
+  for (size_t i = 0; i < samples.size(); ++i) all.col(static_cast<int>(i)) = samples[i];
+  const PathCheck check = CheckPath(p, all);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, p.clearance_margin - 0.01);  // samples 0.08 apart, corners move < 0.01 between
+  EXPECT_LE(check.steer_excess, 0.0);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+  EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-9);
+  EXPECT_LE(r.goal_gap_position, o.goal_position_tolerance);
+  EXPECT_LE(r.goal_gap_angle, o.goal_heading_tolerance);
+}
+
+TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
+  PlanProblem p = Courtyard();
+  // A ring of four walls around the goal.
+  p.goal << 7.0, 0.0, 0.0, 0.0, 0.0;
+  p.obstacles = {{"n", {ConvexPolygon::Box(4.5, 9.5, 2.5, 3.0, "n")}},
+                 {"s", {ConvexPolygon::Box(4.5, 9.5, -3.0, -2.5, "s")}},
+                 {"w", {ConvexPolygon::Box(4.5, 5.0, -2.5, 2.5, "w")}},
+                 {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
+  FrontEndOptions o;
+  o.max_expansions = 20000;
+  const FrontEndResult r = SearchPath(p, o);
+  EXPECT_NE(r.status, FrontEndStatus::kFound);
+  EXPECT_TRUE(r.segments.empty());
+  EXPECT_LE(r.nodes_expanded, o.max_expansions);
+}
+
+io::Scenario WithoutPlanner(const std::string& name) {
+  std::ifstream in(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  // Delete the planner: section (up to the next top-level key or rule).
+  const std::string t = text.str();
+  const size_t a = t.find("\nplanner:");
+  EXPECT_NE(a, std::string::npos);
+  size_t b = a + 1;
+  while (true) {
+    b = t.find('\n', b);
+    if (b == std::string::npos || (b + 1 < t.size() && t[b + 1] != ' ' && t[b + 1] != '\n')) break;
+    ++b;
+  }
+  const std::string stripped = t.substr(0, a + 1) + (b == std::string::npos ? "" : t.substr(b + 1));
+  EXPECT_EQ(stripped.find("initial_guess"), std::string::npos);
+  return io::ParseScenario(stripped, name + "_without_planner.yaml");
+}
+
+class PaperWithoutPlanner : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperWithoutPlanner, ConvergesWithDefaultSettings) {
+  const io::Scenario s = WithoutPlanner(GetParam());
+  const io::ScenarioPlan r = io::PlanScenario(s);
+  ASSERT_TRUE(r.converged()) << r.result.message;
+  EXPECT_FALSE(r.check.collided);
+  EXPECT_GE(r.check.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(r.check.steer_excess, 0.0);
+  EXPECT_LE(r.check.jackknife_excess, 0.0);
+  EXPECT_LT(r.result.goal_error_position, 1e-5 * s.problem.vehicle.params().wheelbase * 2);
+  ASSERT_FALSE(r.result.attempts.empty());
+  EXPECT_EQ(r.result.attempts.back().status, PlanStatus::kConverged);
+  EXPECT_TRUE(r.json.contains("attempts"));
+  EXPECT_TRUE(r.json.contains("front_end"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperWithoutPlanner,
+                         ::testing::Values("parallel_park", "parallel_park_35deg", "dock_trailer",
+                                           "double_trailer_park"));
+
+TEST(AutoPlan, IsDeterministic) {
+  const io::Scenario s = WithoutPlanner("dock_trailer");
+  const io::ScenarioPlan a = io::PlanScenario(s);
+  const io::ScenarioPlan b = io::PlanScenario(s);
+  ASSERT_EQ(a.result.status, b.result.status);
+  EXPECT_EQ(a.result.coefficients, b.result.coefficients);
+  EXPECT_EQ(a.result.attempts.size(), b.result.attempts.size());
+}
+
+TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
+  // Coordinates of 1e9 m, as geodetic frames give: the planner works in a
+  // frame centred on the start, so the path is the same shifted.
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const Eigen::Vector2d far(1e9, -2.5e9);
+  const PlanProblem shifted = Translated(s.problem, far);
+  const Eigen::VectorXd given = io::InitialCoefficients(s);
+  AutoPlanOptions a;
+  const PlanResult near_result = PlanAuto(s.problem, s.stages, &given, s.planner, a);
+  const PlanResult far_result = PlanAuto(shifted, s.stages, &given, s.planner, a);
+  ASSERT_EQ(near_result.status, PlanStatus::kConverged);
+  ASSERT_EQ(far_result.status, PlanStatus::kConverged);
+  EXPECT_EQ(near_result.iterations, far_result.iterations);
+  Eigen::MatrixXd moved = far_result.nodes;
+  moved.row(StateIndex::kX).array() -= far.x();
+  moved.row(StateIndex::kY).array() -= far.y();
+  // The shift itself rounds positions to 1e9 * 2^-52 ~ 2e-7 m.
+  EXPECT_LT((moved - near_result.nodes).cwiseAbs().maxCoeff(), 1e-5);
+  // And a box that far away is accepted as convex.
+  EXPECT_NO_THROW(ConvexPolygon::Box(4.5e9, 4.5e9 + 0.6, 1e9, 1e9 + 0.6, "box"));
+}
+
+TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
+  PlanProblem p = Courtyard();
+  p.goal << 7.0, 0.0, 0.0, 0.0, 0.0;
+  p.obstacles = {{"n", {ConvexPolygon::Box(4.5, 9.5, 2.5, 3.0, "n")}},
+                 {"s", {ConvexPolygon::Box(4.5, 9.5, -3.0, -2.5, "s")}},
+                 {"w", {ConvexPolygon::Box(4.5, 5.0, -2.5, 2.5, "w")}},
+                 {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
+  AutoPlanOptions a;
+  a.time_limit = 1.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult r = PlanAuto(p, {PlanStage{}}, nullptr, PlannerOptions{}, a);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(r.status, PlanStatus::kConverged);
+  // The limit bounds every start; the one running when it expires stops at
+  // its next iteration.
+  EXPECT_LT(seconds, a.time_limit + 1.0);
+  EXPECT_NE(r.message.find("front end found no path"), std::string::npos) << r.message;
+  EXPECT_GT(r.nodes.cols(), 1);  // a best iterate to write
+  EXPECT_FALSE(r.attempts.empty());
+}
+
+}  // namespace
+}  // namespace cartrailer
