@@ -278,7 +278,7 @@ class Search {
       double dp = 0, da = 0;
       GoalGap(p.start, &dp, &da);
       pos_tol_ = std::max(0.02 * wb_, std::min(o.goal_position_tolerance * wb_, 0.3 * dp));
-      ang_tol_ = std::max(1.0 * M_PI / 180, std::min(o.goal_heading_tolerance, 0.3 * da));
+      ang_tol_ = o.goal_heading_tolerance;
       if (dp < 0.5 * o.goal_position_tolerance * wb_) ang_tol_ = std::min(ang_tol_, 3.0 * M_PI / 180);
     }
     // Heading cells no coarser than half the turn of a full primitive at the
@@ -479,27 +479,38 @@ class Search {
   // Near walls and obstacles the closed set is finer (cells 0.4x, headings
   // 3x): squeezing out of a slot takes moves far smaller than the open-space
   // cell, which a uniform grid would merge into one cell and prune.
-  bool Tight(const Eigen::VectorXd& x) const {
+  // 0 in the open, 1 near a wall or obstacle, 2 where the car's bounding
+  // circle touches one (the car may still be clear: it is not a circle).
+  int Tightness(const Eigen::VectorXd& x) const {
     const Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
     const Eigen::Vector2d c = x.head<2>() + offset_[0] * axis;
-    return grid_.Clearance(c) < radius_[0] + margin_ + 0.5 * wb_;
+    const double slack = grid_.Clearance(c) - radius_[0] - margin_;
+    return slack < 0 ? 2 : (slack < 0.3 * wb_ ? 1 : 0);
   }
 
   uint64_t Key(const Node& n) const {
     const Eigen::VectorXd& x = n.x;
-    const bool tight = Tight(x);
-    const double cell = o_.cell_size * wb_ * (tight ? 0.2 : 1.0);
-    const int bins = heading_bins_ * (tight ? 6 : 1);
+    const int tight = Tightness(x);
+    static constexpr double kCellFactor[3] = {1.0, 0.5, 0.2};
+    static constexpr int kHeadingFactor[3] = {1, 2, 6};
+    const double cell = o_.cell_size * wb_ * kCellFactor[tight];
+    const int bins = heading_bins_ * kHeadingFactor[tight];
     const uint64_t ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
     const uint64_t iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
     const double th = WrapAngle(x[StateIndex::Heading(0)]) + M_PI;
     const uint64_t ih = static_cast<uint64_t>(std::floor(th / (2 * M_PI) * bins)) % bins;
     uint64_t key = ix | (iy << 16) | (ih << 32);
-    key = key * 2 + (tight ? 1 : 0);
-    key = key * 16 + static_cast<uint64_t>(n.level + 1);
-    key = key * 3 + static_cast<uint64_t>(n.direction + 1);
+    key = key * 3 + static_cast<uint64_t>(tight);
+    // In the open the steering level and direction stay out of the key
+    // (as in Dolgov et al.): otherwise every basin of the heuristic is
+    // filled fifteen times over. Near obstacles they are in it.
+    if (tight > 0) {
+      key = key * 16 + static_cast<uint64_t>(n.level + 1);
+      key = key * 3 + static_cast<uint64_t>(n.direction + 1);
+    }
+    const double jk_bin = o_.jackknife_bin * (tight > 0 ? 1.0 : 2.0);
     for (int t = 1; t < nb_; ++t) {
-      const uint64_t ij = static_cast<uint64_t>(std::floor((Vehicle::Jackknife(x, t) + M_PI) / o_.jackknife_bin));
+      const uint64_t ij = static_cast<uint64_t>(std::floor((Vehicle::Jackknife(x, t) + M_PI) / jk_bin));
       key = key * 64 + (ij & 63);
     }
     return key;

@@ -64,7 +64,7 @@ TEST(FrontEnd, PrimitiveEndpointsMatchAnIndependentIntegration) {
     for (int t = 1; t <= trailers; ++t) x0[StateIndex::Heading(t)] = Deg(4.0 * t);
     for (int dir : {1, -1}) {
       const FrontEndSegment seg{dir, 0.6 * L, Deg(-5), Deg(10)};
-      const Eigen::VectorXd a = DriveSegment(v, x0, seg, 8);
+      const Eigen::VectorXd a = DriveSegment(v, x0, seg, 64);
       const Eigen::VectorXd b = DriveByMidpoint(v, x0, seg, 20000);
       EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-7) << trailers << " trailers, direction " << dir;
       EXPECT_DOUBLE_EQ(a[StateIndex::kSteer], Deg(10));
@@ -81,9 +81,10 @@ std::vector<FrontEndSegment> ThreeRunPath(double L) {
 TEST(FrontEnd, SegmentInputsCoverEachRunAndStopAtCusps) {
   const std::vector<FrontEndSegment> segs = ThreeRunPath(1.0);
   const int K = 200000;
-  double travel = 0, forward = 0, reverse = 0, steer = 0;
+  double travel = 0, forward = 0, reverse = 0, steer = 0, max_rate = 0;
   for (int j = 0; j < K; ++j) {
     const Eigen::Vector2d u = SegmentInputs(segs, (j + 0.5) / K);
+    max_rate = std::max(max_rate, std::abs(u[1]));
     travel += u[0] / K;
     (u[0] > 0 ? forward : reverse) += std::abs(u[0]) / K;
     steer += u[1] / K;
@@ -91,7 +92,9 @@ TEST(FrontEnd, SegmentInputsCoverEachRunAndStopAtCusps) {
   EXPECT_NEAR(forward, 1.8, 1e-6);
   EXPECT_NEAR(reverse, 1.0, 1e-6);
   EXPECT_NEAR(travel, 0.8, 1e-6);
-  EXPECT_NEAR(steer, 0.0, 1e-6);  // back to straight
+  // Back to straight. The steering rate jumps where segments meet inside a
+  // run (4 places): the midpoint rule errs by at most a jump times 1/K there.
+  EXPECT_NEAR(steer, 0.0, 4 * 2 * max_rate / K);
   // Zero speed at both ends (the series is periodic) and at the cusps.
   EXPECT_NEAR(SegmentInputs(segs, 0.0)[0], 0.0, 1e-12);
   EXPECT_NEAR(SegmentInputs(segs, 1.0)[0], 0.0, 1e-12);
