@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "control/tracking.h"
+#include "cli/generate_command.h"
 #include "cli/modes.h"
 #include "cli/report_command.h"
 #include "io/pipeline.h"
@@ -228,6 +229,8 @@ int main(int argc, char** argv) {
   std::function<int()> run_command;
   ct::cli::AddReportCommand(app, &run_command);
   ct::cli::AddModeCommands(app, &run_command);
+  ct::cli::AddGenerateCommand(app, &run_command);
+  ct::cli::AddBenchmarkCommand(app, &run_command);
 
   try {
     app.parse(argc, argv);

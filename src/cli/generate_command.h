@@ -1,0 +1,16 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace cartrailer::cli {
+
+// Registers `generate FAMILY --count N --seed S -o DIR [--witness]`; when it
+// is the chosen subcommand, parsing sets *run to the function that does the
+// work (errors as cartrailer::Error).
+void AddGenerateCommand(CLI::App& app, std::function<int()>* run);
+
+// Registers `benchmark DIR [--json] [-o FILE] [--time-limit S]`
+// (benchmark_command.cpp), the same way.
+void AddBenchmarkCommand(CLI::App& app, std::function<int()>* run);
+
+}  // namespace cartrailer::cli

@@ -1,0 +1,247 @@
+// The generated benchmark families: every instance is feasible by
+// construction. Each test checks one property of that claim against the
+// scenario as the planner loads it, with the project's exact checks.
+#include "io/generate.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+
+#include "io/scenario.h"
+#include "model/error.h"
+#include "model/geometry.h"
+#include "plan/path_check.h"
+
+namespace cartrailer::io {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+const std::vector<std::string> kConcrete = {"parallel_park", "dock", "corridor", "parking_lot", "cluttered"};
+
+struct Instance {
+  GeneratedScenario g;
+  Scenario s;
+};
+
+// Ten instances of each family (and of mixed), generated once.
+const std::vector<Instance>& Instances() {
+  static const std::vector<Instance> all = [] {
+    std::vector<Instance> out;
+    for (const std::string& f : GeneratorFamilies()) {
+      for (int i = 0; i < 10; ++i) {
+        Instance in;
+        in.g = GenerateScenario(f, i, 2024);
+        in.s = ParseScenario(in.g.yaml, in.g.name + ".yaml");
+        out.push_back(std::move(in));
+      }
+    }
+    return out;
+  }();
+  return all;
+}
+
+// Independent of the generator's own figure: the largest corner displacement
+// between consecutive witness columns.
+double CornerMotion(const Vehicle& v, const Eigen::MatrixXd& w) {
+  double worst = 0;
+  std::vector<Pose> a, b;
+  for (int k = 0; k + 1 < w.cols(); ++k) {
+    v.BodyPoses(w.col(k), &a, nullptr);
+    v.BodyPoses(w.col(k + 1), &b, nullptr);
+    for (int i = 0; i < v.num_bodies(); ++i) {
+      const auto ca = FootprintCorners(a[i], v.BodyFootprint(i));
+      const auto cb = FootprintCorners(b[i], v.BodyFootprint(i));
+      for (int c = 0; c < 4; ++c) worst = std::max(worst, (ca[c] - cb[c]).norm());
+    }
+  }
+  return worst;
+}
+
+TEST(Generate, EveryWitnessKeepsTheMarginInTheLoadedScenario) {
+  for (const Instance& in : Instances()) {
+    const PlanProblem& p = in.s.problem;
+    const double m = p.clearance_margin;
+    ASSERT_GT(m, 0) << in.g.name;
+    // Samples dense enough that the check at them holds between them.
+    const double motion = CornerMotion(p.vehicle, in.g.witness);
+    EXPECT_LE(motion, 0.1 * m) << in.g.name;
+    const PathCheck c = CheckPath(p, in.g.witness);
+    EXPECT_FALSE(c.collided) << in.g.name;
+    EXPECT_GE(c.min_clearance, m + motion) << in.g.name;
+    EXPECT_LE(c.steer_excess, -in.g.steer_tightening + 1e-12) << in.g.name;
+    if (p.vehicle.num_trailers() > 0) {
+      EXPECT_LE(c.jackknife_excess, -in.g.jackknife_tightening + 1e-12) << in.g.name;
+    }
+  }
+}
+
+TEST(Generate, TheNearestWallOrObstacleIsWithinOneToThreeMargins) {
+  for (const Instance& in : Instances()) {
+    const PathCheck c = CheckPath(in.s.problem, in.g.witness);
+    EXPECT_LE(c.min_clearance, 3 * in.s.problem.clearance_margin) << in.g.name;
+    EXPECT_FALSE(in.s.problem.obstacles.empty()) << in.g.name;
+    EXPECT_TRUE(in.s.problem.room.has_value()) << in.g.name;
+  }
+}
+
+TEST(Generate, WitnessStartsAtTheStartAndEndsAtTheGoal) {
+  for (const Instance& in : Instances()) {
+    const Eigen::MatrixXd& w = in.g.witness;
+    EXPECT_LT((w.col(0) - in.s.problem.start).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
+    EXPECT_LT((w.col(w.cols() - 1) - in.s.problem.goal).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
+    // The loader's own check of the endpoints.
+    EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.start, in.s.problem.clearance_margin), "");
+    EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.goal, in.s.problem.clearance_margin), "");
+  }
+}
+
+// The direction of travel of the car between witness samples.
+std::vector<int> Directions(const Eigen::MatrixXd& w) {
+  std::vector<int> dirs;
+  for (int k = 0; k + 1 < w.cols(); ++k) {
+    const Eigen::Vector2d d = w.col(k + 1).head(2) - w.col(k).head(2);
+    const double h = w(StateIndex::Heading(0), k);
+    dirs.push_back(d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) >= 0 ? 1 : -1);
+  }
+  return dirs;
+}
+
+TEST(Generate, WitnessesAreRealisticManeuvers) {
+  for (const Instance& in : Instances()) {
+    const std::vector<int> dirs = Directions(in.g.witness);
+    int changes = 0;
+    for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
+    EXPECT_GE(changes, 1) << in.g.name;
+    EXPECT_LE(changes, 4) << in.g.name;
+    // A few car lengths, not a wander.
+    double length = 0;
+    for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
+      length += (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
+    }
+    const VehicleParams& vp = in.s.problem.vehicle.params();
+    const double car = vp.wheelbase + vp.front_overhang + vp.rear_overhang;
+    double vehicle = car;
+    for (const TrailerParams& t : vp.trailers) vehicle += t.hitch_to_axle + t.rear_overhang;
+    EXPECT_GT(length, 1.0 * car) << in.g.name;
+    EXPECT_LT(length, 12.0 * vehicle) << in.g.name;
+    // Steering is continuous: no jump between samples beyond the rate bound.
+    for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
+      const double ds = (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
+      const double jump = std::abs(in.g.witness(StateIndex::kSteer, k + 1) - in.g.witness(StateIndex::kSteer, k));
+      ASSERT_LE(jump, 1.5 / vp.wheelbase * ds * 1.01 + 1e-12) << in.g.name << " sample " << k;
+    }
+  }
+}
+
+TEST(Generate, VehiclesAndLimitsAreWithinTheStatedRanges) {
+  const double in = 0.0254;
+  auto within = [](double v, double nominal) { return v >= 0.7 * nominal - 1e-9 && v <= 1.3 * nominal + 1e-9; };
+  for (const Instance& i : Instances()) {
+    const VehicleParams& p = i.s.problem.vehicle.params();
+    const double steer = i.s.problem.steer_limit / kDeg;
+    EXPECT_GE(steer, 10 - 1e-9) << i.g.name;
+    EXPECT_LE(steer, 35 + 1e-9) << i.g.name;
+    for (double jk : i.s.problem.jackknife_limits) {
+      EXPECT_GE(jk / kDeg, 15 - 1e-9) << i.g.name;
+      EXPECT_LE(jk / kDeg, 80 + 1e-9) << i.g.name;
+    }
+    const int n = static_cast<int>(p.trailers.size());
+    const std::string& f = i.g.drawn_family;
+    if (f == "parking_lot") {
+      EXPECT_EQ(i.s.units.length_name, "meter");
+      EXPECT_EQ(n, 0);
+      EXPECT_GE(p.wheelbase, 2.5);
+      EXPECT_LE(p.wheelbase, 3.0);
+      EXPECT_GE(p.wheelbase + p.rear_overhang + p.front_overhang, 4.0);  // full size
+      EXPECT_GE(i.s.problem.clearance_margin, 0.05 - 1e-12);
+      EXPECT_LE(i.s.problem.clearance_margin, 0.1 + 1e-12);
+      continue;
+    }
+    EXPECT_EQ(i.s.units.length_name, "inch") << i.g.name;
+    EXPECT_TRUE(within(p.wheelbase / in, 26.5)) << i.g.name;
+    EXPECT_TRUE(within((p.wheelbase + p.rear_overhang + p.front_overhang) / in, 48)) << i.g.name;
+    EXPECT_TRUE(within(p.width / in, 18.5)) << i.g.name;
+    EXPECT_TRUE(within(p.rear_overhang / in, 9)) << i.g.name;
+    for (const TrailerParams& t : p.trailers) {
+      EXPECT_TRUE(within(t.hitch_offset / in, 9)) << i.g.name;
+      EXPECT_TRUE(within(t.hitch_to_axle / in, 33)) << i.g.name;
+      EXPECT_TRUE(within((t.hitch_to_axle + t.rear_overhang) / in, 39)) << i.g.name;
+      EXPECT_TRUE(within(t.width / in, 22.5)) << i.g.name;
+    }
+    EXPECT_GE(i.s.problem.clearance_margin / in, 0.75 - 1e-12) << i.g.name;
+    EXPECT_LE(i.s.problem.clearance_margin / in, 1.25 + 1e-12) << i.g.name;
+    const int lo = f == "dock" || f == "corridor" ? 1 : 0;
+    const int hi = f == "corridor" ? 3 : 2;
+    EXPECT_GE(n, lo) << i.g.name;
+    EXPECT_LE(n, hi) << i.g.name;
+  }
+}
+
+TEST(Generate, ScenariosCarryNoPlannerSettingBeyondTheMarginAndNoWitness) {
+  for (const Instance& in : Instances()) {
+    const YAML::Node root = YAML::Load(in.g.yaml);
+    ASSERT_TRUE(root["planner"].IsMap());
+    EXPECT_EQ(root["planner"].size(), 1u) << in.g.name;
+    EXPECT_TRUE(root["planner"]["clearance_margin"].IsDefined()) << in.g.name;
+    EXPECT_FALSE(root["trajectory"].IsDefined());
+    EXPECT_EQ(root["name"].as<std::string>(), in.g.name);
+    EXPECT_EQ(in.g.name.rfind(in.g.family + "_", 0), 0u) << in.g.name;
+  }
+}
+
+TEST(Generate, FamiliesUseTheirObstacleKinds) {
+  bool non_convex = false, turned = false;
+  for (const Instance& in : Instances()) {
+    if (in.g.drawn_family == "cluttered") {
+      for (const Obstacle& o : in.s.problem.obstacles) non_convex |= o.pieces.size() > 1;
+    }
+    const double h = in.s.problem.start[StateIndex::Heading(0)];
+    turned |= std::abs(std::remainder(h, 2 * M_PI)) > 5 * kDeg;
+  }
+  EXPECT_TRUE(non_convex) << "cluttered should hold unions of convex pieces";
+  EXPECT_TRUE(turned) << "scenes should be rotated";
+}
+
+TEST(Generate, SameArgumentsGiveTheSameBytesAndOtherSeedsDiffer) {
+  for (const std::string& f : GeneratorFamilies()) {
+    const GeneratedScenario a = GenerateScenario(f, 3, 77);
+    const GeneratedScenario b = GenerateScenario(f, 3, 77);
+    EXPECT_EQ(a.yaml, b.yaml) << f;
+    EXPECT_EQ(WitnessCsv(a), WitnessCsv(b)) << f;
+    EXPECT_NE(a.yaml, GenerateScenario(f, 3, 78).yaml) << f;
+    EXPECT_NE(a.yaml, GenerateScenario(f, 4, 77).yaml) << f;
+  }
+}
+
+TEST(Generate, MixedDrawsSeveralFamilies) {
+  std::set<std::string> drawn;
+  for (const Instance& in : Instances()) {
+    if (in.g.family == "mixed") drawn.insert(in.g.drawn_family);
+  }
+  EXPECT_GE(drawn.size(), 3u);
+}
+
+TEST(Generate, UnknownFamilyOrNegativeIndexThrowsNamingIt) {
+  try {
+    GenerateScenario("garage", 0, 1);
+    FAIL() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("garage"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("parallel_park"), std::string::npos);
+  }
+  EXPECT_THROW(GenerateScenario("dock", -1, 1), Error);
+}
+
+TEST(Generate, WitnessCsvHasOneRowPerSampleInScenarioUnits) {
+  const GeneratedScenario g = GenerateScenario("dock", 0, 5);
+  const std::string csv = WitnessCsv(g);
+  std::string header = "s,x,y,steer";
+  for (int b = 0; b + 3 < g.witness.rows(); ++b) header += ",heading" + std::to_string(b);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header);
+  EXPECT_GE(g.witness.rows(), 5);  // a dock has at least one trailer
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), g.witness.cols() + 1);
+}
+
+}  // namespace
+}  // namespace cartrailer::io
