@@ -347,9 +347,19 @@ bool Slide(const Swept& sw, std::vector<Named*> group, const Vec2& direction, do
 // The box of frame `f` around every swept vertex, `clearance[k]` away on the
 // sides -x, +x, -y, +y (exact: the distance from a convex body to a convex
 // room's boundary is the smallest vertex distance to an edge line).
-Poly RoomAround(const Swept& sw, const Frame& f, const std::array<double, 4>& clearance) {
+// The box also reaches the centroid of every piece of `include`, so that
+// the scene's named obstacles stand in the room (not beyond its wall).
+Poly RoomAround(const Swept& sw, const Frame& f, const std::array<double, 4>& clearance,
+                const std::vector<Named>& include = {}) {
   Aabb box;
   for (const Vec2& p : sw.vertices) box.Add(f.Local(p));
+  for (const Named& o : include) {
+    for (const Poly& piece : o.pieces) {
+      Vec2 c = Vec2::Zero();
+      for (const Vec2& p : piece) c += p / static_cast<double>(piece.size());
+      box.Add(f.Local(c));
+    }
+  }
   return f.Box(box.x0 - clearance[0], box.x1 + clearance[1], box.y0 - clearance[2], box.y1 + clearance[3]);
 }
 
@@ -419,7 +429,7 @@ void ParallelScene(Rng& rng, const Draw& d, const Swept& sw, double parked_lengt
   scene->obstacles = {curb, front, rear};
   std::array<double, 4> c{Loose(rng, d), Loose(rng, d), Loose(rng, d), Loose(rng, d)};
   c[street > 0 ? 3 : 2] = Tight(rng, d) * 1.5;  // the far side of the street
-  scene->room = RoomAround(sw, f, c);
+  scene->room = RoomAround(sw, f, c, scene->obstacles);
   scene->note = "parallel slot";
 }
 
@@ -454,7 +464,7 @@ void DockScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
     return;
   }
   scene->obstacles = {back, left, right};
-  scene->room = RoomAround(sw, f, {Tight(rng, d) + thick + d.margin, Loose(rng, d), Loose(rng, d), Loose(rng, d)});
+  scene->room = RoomAround(sw, f, {Loose(rng, d), Loose(rng, d), Loose(rng, d), Loose(rng, d)}, scene->obstacles);
   scene->note = "dock";
 }
 
@@ -491,7 +501,7 @@ void CorridorScene(Rng& rng, const Draw& d, const Swept& sw, bool l_shaped, Scen
       return;
     }
     scene->obstacles = {left, right};
-    scene->room = RoomAround(sw, f, {Loose(rng, d), Loose(rng, d), Loose(rng, d) + thick, Loose(rng, d) + thick});
+    scene->room = RoomAround(sw, f, {Loose(rng, d), Loose(rng, d), Loose(rng, d), Loose(rng, d)}, scene->obstacles);
     scene->note = "straight corridor";
     return;
   }
@@ -594,7 +604,8 @@ void LotScene(Rng& rng, const Draw& d, const Swept& sw, int kind, bool reverse_i
   if (!Slide(sw, group, toward * normal, Tight(rng, d), reach, tol)) return;
   obstacles.insert(obstacles.end(), opposite.begin(), opposite.end());
   scene->obstacles = obstacles;
-  scene->room = RoomAround(sw, Frame{center, row_angle}, {Loose(rng, d), Loose(rng, d), Loose(rng, d), Loose(rng, d)});
+  scene->room = RoomAround(sw, Frame{center, row_angle}, {Loose(rng, d), Loose(rng, d), Loose(rng, d), Loose(rng, d)},
+                           scene->obstacles);
   scene->note = kind == 0 ? (reverse_in ? "perpendicular slot, reversing in" : "perpendicular slot, forward in")
                           : "angled slot";
 }
@@ -814,7 +825,10 @@ struct Attempt {
 
 // One draw of a concrete family; empty when the witness broke a limit or the
 // scene could not be placed.
-std::optional<Attempt> TryFamily(Rng& rng, const std::string& family) {
+// `variant` in [0, 1) picks the family's variant (straight or L corridor,
+// the kind of parking slot); it is drawn once per instance so that the
+// variants that fail more draws are not under-represented.
+std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double variant) {
   Attempt a;
   Draw& d = a.draw;
   d.family = family;
@@ -837,10 +851,9 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family) {
   bool reverse_in = false, l_shaped = false;
   if (family == "parallel_park") segs = ParallelSegments(rng, d);
   else if (family == "dock") segs = DockSegments(rng, d.params);
-  else if (family == "corridor") segs = CorridorSegments(rng, d.params, l_shaped = rng.Chance(0.5));
+  else if (family == "corridor") segs = CorridorSegments(rng, d.params, l_shaped = variant < 0.5);
   else if (family == "parking_lot") {
-    const double r = rng.Uniform(0, 1);
-    lot_kind = r < 0.4 ? 0 : (r < 0.7 ? 1 : 2);
+    lot_kind = variant < 0.4 ? 0 : (variant < 0.7 ? 1 : 2);
     reverse_in = lot_kind == 0 && rng.Chance(0.5);
     segs = LotSegments(rng, d, lot_kind, reverse_in, rng.Sign());
   } else segs = ClutteredSegments(rng, d.params);
@@ -890,9 +903,10 @@ GeneratedScenario GenerateScenario(const std::string& family, int index, std::ui
   if (index < 0) throw Error("generate: index = " + std::to_string(index) + " must be >= 0");
   Rng rng(SplitMix(SplitMix(seed) ^ HashName(family) ^ SplitMix(static_cast<std::uint64_t>(index) + 1)));
   const std::string name = family + "_" + std::to_string(index);
+  const std::string drawn = family == "mixed" ? families[rng.Int(0, 4)] : family;
+  const double variant = rng.Uniform(0, 1);
   for (int attempt = 1; attempt <= 500; ++attempt) {
-    const std::string drawn = family == "mixed" ? families[rng.Int(0, 4)] : family;
-    std::optional<Attempt> a = TryFamily(rng, drawn);
+    std::optional<Attempt> a = TryFamily(rng, drawn, variant);
     if (!a) continue;
     GeneratedScenario g;
     g.name = name;

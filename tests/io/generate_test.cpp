@@ -203,6 +203,42 @@ TEST(Generate, FamiliesUseTheirObstacleKinds) {
   EXPECT_TRUE(turned) << "scenes should be rotated";
 }
 
+bool HasObstacle(const Scenario& s, const std::string& name) {
+  for (const Obstacle& o : s.problem.obstacles) {
+    if (o.name == name) return true;
+  }
+  return false;
+}
+
+TEST(Generate, FamiliesBuildTheirScenesAndCoverTheirVariants) {
+  std::set<std::string> corridor, lot;
+  for (const Instance& in : Instances()) {
+    const std::string first = in.g.yaml.substr(0, in.g.yaml.find('\n'));
+    const std::string& f = in.g.drawn_family;
+    if (f == "parallel_park") {
+      EXPECT_TRUE(HasObstacle(in.s, "front_car") && HasObstacle(in.s, "rear_car") && HasObstacle(in.s, "curb"))
+          << in.g.name << "\n" << in.g.yaml;
+    }
+    if (f == "dock") {
+      EXPECT_TRUE(HasObstacle(in.s, "back_wall") && HasObstacle(in.s, "left_wall") && HasObstacle(in.s, "right_wall"))
+          << in.g.name << "\n" << in.g.yaml;
+      // Reversing in: the last move is backwards.
+      const Eigen::MatrixXd& w = in.g.witness;
+      const Eigen::Vector2d d = w.col(w.cols() - 1).head(2) - w.col(w.cols() - 2).head(2);
+      const double h = w(StateIndex::Heading(0), w.cols() - 2);
+      EXPECT_LT(d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))), 0) << in.g.name;
+    }
+    if (in.g.family == "corridor") corridor.insert(first.find("L-shaped") != std::string::npos ? "L" : "straight");
+    if (in.g.family == "parking_lot") {
+      for (const char* kind : {"perpendicular", "angled", "parallel"}) {
+        if (first.find(kind) != std::string::npos) lot.insert(kind);
+      }
+    }
+  }
+  EXPECT_EQ(corridor.size(), 2u);
+  EXPECT_GE(lot.size(), 2u);
+}
+
 TEST(Generate, SameArgumentsGiveTheSameBytesAndOtherSeedsDiffer) {
   for (const std::string& f : GeneratorFamilies()) {
     const GeneratedScenario a = GenerateScenario(f, 3, 77);
