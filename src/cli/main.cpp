@@ -154,6 +154,9 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   j["calibration_error_deg"] = calibration_error_deg;
   j["plan_iterations"] = plan.iterations;
   j["duration_s"] = trajectory.duration;
+  j["path_length"] = ct::io::PathLength(plan) / s.units.length;
+  j["cusps"] = ct::io::CountCusps(plan);
+  j["retiming"] = ct::ToString(s.trajectory.retiming);
   j["set_points"] = trajectory.num_points();
   j["wall_time_ms"] = {{"plan", plan_ms}, {"trajectory", trajectory_ms}, {"gains", gains_ms},
                        {"simulate", simulate_ms}, {"total", MsSince(t_all)}};

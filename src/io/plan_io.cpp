@@ -145,6 +145,21 @@ int CountCusps(const PlanResult& r) {
   return cusps;
 }
 
+double PathLength(const PlanResult& r) {
+  const auto xy = [](const Eigen::MatrixXd& m, Eigen::Index k) {
+    return Eigen::Vector2d(m(StateIndex::kX, k), m(StateIndex::kY, k));
+  };
+  double length = 0.0;
+  for (Eigen::Index k = 0; k + 1 < r.nodes.cols(); ++k) {
+    if (k < r.midpoints.cols()) {
+      length += (xy(r.midpoints, k) - xy(r.nodes, k)).norm() + (xy(r.nodes, k + 1) - xy(r.midpoints, k)).norm();
+    } else {
+      length += (xy(r.nodes, k + 1) - xy(r.nodes, k)).norm();
+    }
+  }
+  return length;
+}
+
 nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck& c) {
   using nlohmann::json;
   const double L = s.units.length;
@@ -171,6 +186,7 @@ nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck&
   j["collided"] = c.collided;
   j["max_steer"] = r.nodes.row(StateIndex::kSteer).cwiseAbs().maxCoeff() / A;
   j["cusps"] = CountCusps(r);
+  j["path_length"] = PathLength(r) / L;
   j["fourier_terms"] = r.coefficients.size() / 2;
   j["steps"] = r.nodes.cols() - 1;
   json stages = json::array();

@@ -39,6 +39,11 @@ Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms);
 PathCheck CheckPlan(const Scenario& scenario, const PlanResult& result);
 // Count of direction changes of the car along the path.
 int CountCusps(const PlanResult& result);
+// Arc length of the car's rear-axle midpoint along the path, in the
+// problem's length unit (SI): the polyline through the nodes and the
+// half-way points (2N chords; the path is smooth, so the chords' shortfall
+// is O(1/N^2), far below the scenario's precision at N = 400).
+double PathLength(const PlanResult& result);
 
 nlohmann::json PlanJson(const Scenario& scenario, const PlanResult& result, const PathCheck& check);
 std::string Summary(const Scenario& scenario, const PlanResult& result, const PathCheck& check);

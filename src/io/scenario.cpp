@@ -290,8 +290,19 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   }
   const Field traj = top["trajectory"];
   if (traj.defined()) {
-    traj.AllowOnly({"max_speed", "min_speed", "ramp_fraction", "set_point_interval", "max_steer_rate"});
+    traj.AllowOnly({"max_speed", "min_speed", "ramp_fraction", "set_point_interval", "max_steer_rate",
+                    "retiming", "max_acceleration", "max_jackknife_rate"});
     TrajectoryOptions& t = s.trajectory;
+    if (traj.Has("retiming")) {
+      const std::string r = traj["retiming"].String();
+      if (r != "time_optimal" && r != "uniform") {
+        traj["retiming"].Fail("'" + r + "' is not a retiming; use time_optimal (fastest under every limit) or "
+                              "uniform (the paper's one stretch)");
+      }
+      t.retiming = r == "uniform" ? Retiming::kUniform : Retiming::kTimeOptimal;
+    }
+    if (traj.Has("max_acceleration")) t.max_acceleration = Positive(traj["max_acceleration"], u.length);
+    if (traj.Has("max_jackknife_rate")) t.max_jackknife_rate = Positive(traj["max_jackknife_rate"], u.angle);
     if (traj.Has("max_speed")) t.max_speed = Positive(traj["max_speed"], u.length);
     if (traj.Has("min_speed")) t.min_speed = NonNegative(traj["min_speed"], u.length);
     t.ramp_fraction = traj["ramp_fraction"].Number(t.ramp_fraction);

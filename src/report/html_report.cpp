@@ -108,7 +108,7 @@ std::string UnitOfKey(const std::string& key, const std::string& length, const s
   if (ends("_deg")) return "deg";
   if (ends("_s") || key == "duration") return "s";
   if (has("angle") || has("steer")) return angle;
-  if (has("error") || has("clearance") || has("margin") || has("distance")) return length;
+  if (has("error") || has("clearance") || has("margin") || has("distance") || key == "path_length") return length;
   return "";
 }
 
@@ -556,6 +556,19 @@ json ReportData(const RunData& run, const ReportOptions& options) {
   return d;
 }
 
+// "; path length 265 in, 10 cusps, duration 77.3 s": what the maneuver costs
+// (plan.json's path_length and cusps, summary.json's duration_s), each
+// left out when its file lacks it (runs from older versions).
+std::string ManeuverFigures(const RunData& run, const std::string& length) {
+  std::string out;
+  if (run.plan.contains("path_length") && run.plan["path_length"].is_number())
+    out += "; path length " + FormatValue(run.plan["path_length"]) + " " + XmlEscape(length);
+  if (run.plan.contains("cusps") && run.plan["cusps"].is_number()) out += ", " + FormatValue(run.plan["cusps"]) + " cusps";
+  if (run.summary && run.summary->contains("duration_s") && (*run.summary)["duration_s"].is_number())
+    out += "; duration " + FormatValue((*run.summary)["duration_s"]) + " s";
+  return out;
+}
+
 std::string ReportHtml(const RunData& run, const ReportOptions& options, const ChartAssets& assets) {
   const json data = ReportData(run, options);
   const std::string length = run.scenario.units.length_name;
@@ -579,6 +592,7 @@ std::string ReportHtml(const RunData& run, const ReportOptions& options, const C
     << "</head>\n<body>\n<pre id=\"errors\" hidden></pre>\n"
     << "<header><h1>" << name << "</h1><p class=\"sub\">plan: " << XmlEscape(FormatValue(run.plan["status"]))
     << ", " << XmlEscape(FormatValue(run.plan.value("iterations", json()))) << " iterations"
+    << ManeuverFigures(run, length)
     << (data["has_actual"].get<bool>() ? "; tracked run (log.csv)" : "; plan only (no tracking log)")
     << "; lengths in " << XmlEscape(length) << ", angles in degrees</p></header>\n"
     << "<section id=\"anim-section\"><h2>Maneuver (to scale)</h2>\n"

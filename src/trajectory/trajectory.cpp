@@ -6,6 +6,7 @@
 #include <string>
 
 #include "model/error.h"
+#include "trajectory/time_optimal.h"
 
 namespace cartrailer {
 namespace {
@@ -155,7 +156,151 @@ Trajectory Retime(const Vehicle& vehicle, const HermitePath& path, double S_m,
   return traj;
 }
 
+// Grid points per node interval of the time-optimal profile: the Hermite
+// interpolant's rates vary on the node scale, and 8 samples resolve their
+// extremes to well under 1% (the set-point check below catches the rest).
+constexpr int kGridPerInterval = 8;
+// Cap on ds/dt where no limit binds (the whole path in 1 us), 1/s.
+constexpr double kMaxPathRate = 1e6;
+
+// Largest |d jackknife_i / ds| over the trailers of a path velocity dx.
+double JackknifeSlope(const Vehicle& vehicle, const Eigen::VectorXd& dx) {
+  double worst = 0.0;
+  for (int i = 1; i <= vehicle.num_trailers(); ++i) {
+    worst = std::max(worst, std::abs(dx[StateIndex::Heading(i - 1)] - dx[StateIndex::Heading(i)]));
+  }
+  return worst;
+}
+
+// Steps 7-8 on a time-optimal profile slowed by `slowdown` to `steps`
+// set-point intervals; returns the trajectory with its limit_ratio and in
+// `speedup_ratio` the factor by which the profile is too fast (the
+// velocity ratios, and the square root of the acceleration ratio, since
+// slowing by c divides rates by c and accelerations by c^2).
+Trajectory SampleTimeOptimal(const Vehicle& vehicle, const HermitePath& path,
+                             const SpeedProfileProblem& problem, const SpeedProfile& profile,
+                             double slowdown, int steps, const TrajectoryOptions& options,
+                             double* speedup_ratio) {
+  const int n = vehicle.state_dim();
+  const int K = steps + 1;
+  const double dt = options.set_point_interval;
+  Trajectory traj;
+  traj.retiming = Retiming::kTimeOptimal;
+  traj.dt = dt;
+  traj.duration = steps * dt;
+  traj.seconds_per_unit_s = traj.duration;
+  traj.times.resize(K);
+  traj.s.resize(K);
+  traj.path_rate.resize(K);
+  traj.x_d.resize(n, K);
+  traj.xdot_d.resize(n, K);
+  traj.u_ff.resize(kNumInputs, K);
+  Eigen::VectorXd x(n), dx(n), f1(n);
+  double rate_ratio = 0.0, accel_ratio = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const double t = k * dt;
+    double s = 0.0, rate = 0.0;
+    EvaluateSpeedProfile(problem, profile, slowdown, t, &s, &rate);
+    if (k == K - 1) {
+      s = 1.0;
+      rate = std::sqrt(profile.path_rate_squared[problem.s.size() - 1]) / slowdown;
+    }
+    traj.times[k] = t;
+    traj.s[k] = s;
+    traj.path_rate[k] = rate;
+    path.Evaluate(s, &x, &dx);
+    traj.x_d.col(k) = x;
+    traj.xdot_d.col(k) = dx * rate;
+    const Eigen::Vector2d u = PseudoInverseInput(vehicle, x, traj.xdot_d.col(k), &f1);
+    traj.u_ff.col(k) = u;  // eq. (20)
+    rate_ratio = std::max({rate_ratio, GeneralizedRate(u, options),
+                           JackknifeSlope(vehicle, traj.xdot_d.col(k)) / options.max_jackknife_rate});
+    if (k > 0) {
+      const double dv = traj.u_ff(InputIndex::kSpeed, k) - traj.u_ff(InputIndex::kSpeed, k - 1);
+      accel_ratio = std::max(accel_ratio, std::abs(dv) / dt / options.max_acceleration);
+    }
+  }
+  traj.limit_ratio = std::max(rate_ratio, accel_ratio);
+  *speedup_ratio = std::max(rate_ratio, std::sqrt(accel_ratio));
+  return traj;
+}
+
+// Step 6, time-optimal (../docs/trajectory_and_lqr.md, "Time-optimal
+// retiming"): the first-order limits give the largest ds/dt at each grid
+// point,
+//   ds/dt <= min(max_speed / |u1|, max_steer_rate / |u2|,
+//                max_jackknife_rate / |d jackknife_i / ds|),
+// and TimeOptimalSpeedProfile adds the car's acceleration bound. At a cusp
+// u1 = 0 and the speed bound is void, but the steering rate is u2 ds/dt
+// whatever the car's speed, so the steering-rate term keeps bounding ds/dt
+// while the car stands; the acceleration term bounds it by a / |u1'|.
+Trajectory TimeOptimalRetime(const Vehicle& vehicle, const HermitePath& path,
+                             const TrajectoryOptions& options) {
+  const int n = vehicle.state_dim();
+  const int J = kGridPerInterval * path.num_intervals();
+  SpeedProfileProblem problem;
+  problem.s.resize(J + 1);
+  problem.speed.resize(J + 1);
+  problem.speed_slope.resize(J + 1);
+  problem.max_path_rate.resize(J + 1);
+  problem.max_acceleration = options.max_acceleration;
+  Eigen::VectorXd x(n), dx(n), f1(n);
+  const auto path_input = [&](double s) {
+    path.Evaluate(s, &x, &dx);
+    return PseudoInverseInput(vehicle, x, dx, &f1);
+  };
+  // u1' by a central difference over a thousandth of the grid spacing (one
+  // sided at the ends): the interpolant is C^1, so u1' jumps at nodes and
+  // the difference takes the mean there.
+  const double h = 1e-3 / J;
+  bool moves = false;
+  for (int j = 0; j <= J; ++j) {
+    const double s = j == J ? 1.0 : static_cast<double>(j) / J;
+    const double lo = std::max(0.0, s - h), hi = std::min(1.0, s + h);
+    problem.speed_slope[j] =
+        (path_input(hi)[InputIndex::kSpeed] - path_input(lo)[InputIndex::kSpeed]) / (hi - lo);
+    const Eigen::Vector2d u = path_input(s);
+    const double jk = JackknifeSlope(vehicle, dx);
+    problem.s[j] = s;
+    problem.speed[j] = u[InputIndex::kSpeed];
+    const double S = std::max(GeneralizedRate(u, options), jk / options.max_jackknife_rate);
+    moves = moves || S > 0;
+    problem.max_path_rate[j] = S > 1.0 / kMaxPathRate ? 1.0 / S : kMaxPathRate;
+  }
+  Require(moves,
+          "trajectory: the path does not move (speed and steer_rate are zero at every "
+          "sample); plan a path from start to a different goal");
+  const SpeedProfile profile = TimeOptimalSpeedProfile(problem);
+  Require(profile.status == SpeedProfileStatus::kSuccess && profile.duration > 0,
+          "trajectory: the time-optimal profile " + ToString(profile.status) +
+              " (no motion possible on some grid interval); check the path and the limits");
+
+  // Steps 7-8; T rounded up to whole set-point intervals by a uniform
+  // slowdown, and slowed further while a set point exceeds a limit (the
+  // grid enforces the limits at its points, the set points fall between).
+  const double dt = options.set_point_interval;
+  double slowdown = 1.0, speedup = 0.0;
+  Trajectory traj;
+  for (int round = 0; round < 12; ++round) {
+    const double steps = std::max(1.0, std::ceil(slowdown * profile.duration / dt - 1e-9));
+    Require(steps + 1 <= kMaxSetPoints,
+            "trajectory: the time-optimal path takes " + Num(slowdown * profile.duration) +
+                " s, i.e. " + Num(steps + 1) +
+                " set points; raise set_point_interval or the limits");
+    slowdown = steps * dt / profile.duration;
+    traj = SampleTimeOptimal(vehicle, path, problem, profile, slowdown, static_cast<int>(steps),
+                             options, &speedup);
+    if (traj.limit_ratio <= 1.0) break;
+    slowdown *= speedup * (1.0 + 1e-9);
+  }
+  return traj;
+}
+
 }  // namespace
+
+std::string ToString(Retiming retiming) {
+  return retiming == Retiming::kUniform ? "uniform" : "time_optimal";
+}
 
 void TrajectoryOptions::Validate() const {
   const auto positive = [](double v, const std::string& field, const std::string& hint) {
@@ -167,6 +312,10 @@ void TrajectoryOptions::Validate() const {
            "give the time between set points in s (paper: 0.05)");
   positive(max_steer_rate, "max_steer_rate",
            "give the steering servo's rate limit in rad/s (default 30 deg/s = 0.5236)");
+  positive(max_acceleration, "max_acceleration",
+           "give the car's acceleration limit in m/s^2 (default 6 in/s^2 = 0.1524)");
+  positive(max_jackknife_rate, "max_jackknife_rate",
+           "give the trailers' jackknife-rate limit in rad/s (default 30 deg/s = 0.5236)");
   Require(std::isfinite(min_speed) && min_speed >= 0 && min_speed <= max_speed,
           "trajectory.min_speed = " + Num(min_speed) + " must lie in [0, max_speed = " +
               Num(max_speed) + "] m/s (paper: 0.5 in/s = 0.0127)");
@@ -191,6 +340,7 @@ Trajectory GenerateTrajectory(const Vehicle& vehicle, const Eigen::MatrixXd& nod
           "trajectory: nodes or inputs hold a non-finite value; pass a finished plan");
 
   const HermitePath path(vehicle, nodes, inputs);
+  if (options.retiming == Retiming::kTimeOptimal) return TimeOptimalRetime(vehicle, path, options);
   // Step 5: the path velocity, sampled densely enough (8 per node interval)
   // that its maximum over the set points found later is close; Retime then
   // measures the set points themselves and stretches further if needed.
@@ -215,6 +365,8 @@ Trajectory GenerateTrajectory(const Vehicle& vehicle, const Eigen::MatrixXd& nod
     S_m = traj.seconds_per_unit_s * rho * (1.0 + 1e-12);
     traj = Retime(vehicle, path, S_m, options, &rho);
   }
+  traj.retiming = Retiming::kUniform;
+  traj.limit_ratio = rho;
   return traj;
 }
 

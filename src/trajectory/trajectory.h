@@ -38,22 +38,44 @@
 // standing gets its time from the steering-rate limit. p is an envelope:
 // the speed at the last set point is min_speed only where the path itself
 // is at its fastest there.
+//
+// That uniform stretch is `Retiming::kUniform`. The default,
+// `Retiming::kTimeOptimal` (issue 9), replaces step 6 by the fastest s(t)
+// under the speed, steering-rate, per-trailer jackknife-rate and car
+// acceleration limits (trajectory/time_optimal.h, TOPP-RA on a grid of s):
+// the car starts and ends at rest and stops at every cusp; the ramps are
+// the acceleration limit's. Steps 7-8 are shared.
 #include <Eigen/Dense>
+#include <string>
 
 #include "model/vehicle.h"
 #include "plan/planner.h"
 
 namespace cartrailer {
 
+enum class Retiming {
+  // Fastest profile under every limit (trajectory/time_optimal.h).
+  kTimeOptimal,
+  // The paper's one uniform stretch with a ramp-cruise-ramp envelope
+  // (eqs. 18-19); ignores max_acceleration and max_jackknife_rate.
+  kUniform,
+};
+
+// "time_optimal" / "uniform" (the scenario file's spelling).
+std::string ToString(Retiming retiming);
+
 struct TrajectoryOptions {
+  // How step 6 times the path. Default time-optimal.
+  Retiming retiming = Retiming::kTimeOptimal;
   // Largest |speed| of the car's rear-axle midpoint, m/s. > 0.
   // Default 6 in/s (../shared/paper-experiments.md).
   double max_speed = 6.0 * 0.0254;
-  // Speed envelope at the first and last set point, m/s.
+  // Speed envelope at the first and last set point, m/s (uniform only; the
+  // time-optimal profile starts and ends at rest).
   // 0 <= min_speed <= max_speed. Default 0.5 in/s.
   double min_speed = 0.5 * 0.0254;
   // Fraction of the duration spent ramping the envelope up at the start and
-  // (the same again) down at the end. [0, 0.5]. Default 0.1.
+  // (the same again) down at the end (uniform only). [0, 0.5]. Default 0.1.
   double ramp_fraction = 0.1;
   // dt: time between set points, s. > 0. Default 0.05.
   double set_point_interval = 0.05;
@@ -62,6 +84,14 @@ struct TrajectoryOptions {
   // margin for the feedback on top of the feedforward, half of the
   // servo's ~60 deg/s loaded rate.
   double max_steer_rate = 30.0 * M_PI / 180.0;
+  // Largest |d speed / dt| of the car's rear-axle midpoint, m/s^2 (time
+  // optimal only). > 0. Default 6 in/s^2: full speed in 1 s, which the
+  // CATmobile's drive loop follows well within a set-point interval.
+  double max_acceleration = 6.0 * 0.0254;
+  // Largest |d jackknife_i / dt| of every trailer, rad/s (time optimal
+  // only). > 0. Default 30 deg/s: the steering-rate limit's value, so that a
+  // trailer does not swing faster than the car can steer against it.
+  double max_jackknife_rate = 30.0 * M_PI / 180.0;
   // Checks every field; throws Error naming it.
   void Validate() const;
 };
@@ -85,9 +115,18 @@ struct Trajectory {
   Eigen::MatrixXd u_ff;
   // T = t_{K-1}, s.
   double duration = 0.0;
-  // S' >= S_m: seconds per unit s at the top of the profile (the
+  // Uniform: S' >= S_m, seconds per unit s at the top of the profile (the
   // stretch factor of eq. 19, after T is rounded up to a multiple of dt).
+  // Time-optimal: there is no single stretch; T (the mean over s in [0, 1]).
   double seconds_per_unit_s = 0.0;
+  // The retiming that made it.
+  Retiming retiming = Retiming::kTimeOptimal;
+  // Largest ratio over the set points of a rate to its limit: |speed| /
+  // max_speed, |steer_rate| / max_steer_rate and, time-optimal only,
+  // |d jackknife_i / dt| / max_jackknife_rate and |v_{k+1} - v_k| / dt /
+  // max_acceleration. <= 1 when every limit holds at every set point
+  // (GenerateTrajectory slows the profile until it does, in a few rounds).
+  double limit_ratio = 0.0;
 
   int num_points() const { return static_cast<int>(times.size()); }
 };

@@ -71,12 +71,20 @@ Eigen::Vector2d CuspInput(double s) {
 
 constexpr int kNodes = 400;  // the planner's default num_steps
 
+// This file checks the paper's uniform stretch (eqs. 18-19); the
+// time-optimal default has its own tests (time_optimal_test.cpp).
+TrajectoryOptions UniformOptions() {
+  TrajectoryOptions options;
+  options.retiming = Retiming::kUniform;
+  return options;
+}
+
 }  // namespace
 
 TEST(TrajectoryTest, SetPointsAreUniformInTimeAndRunTheWholePath) {
   const Vehicle vehicle = CatMobile(1);
   const Path path = IntegratePath(vehicle, Start(vehicle), CuspInput, kNodes);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
   const int K = traj.num_points();
   ASSERT_GE(K, 2);
@@ -101,7 +109,7 @@ TEST(TrajectoryTest, SetPointsAreUniformInTimeAndRunTheWholePath) {
 TEST(TrajectoryTest, SpeedAndSteerRateStayWithinLimitsAndTheFastestPointReachesThem) {
   const Vehicle vehicle = CatMobile(1);
   const Path path = IntegratePath(vehicle, Start(vehicle), CuspInput, kNodes);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
   const double v_max = traj.u_ff.row(InputIndex::kSpeed).cwiseAbs().maxCoeff();
   const double w_max = traj.u_ff.row(InputIndex::kSteerRate).cwiseAbs().maxCoeff();
@@ -127,7 +135,7 @@ TEST(TrajectoryTest, FeedforwardIntegratesBackToTheDesiredStates) {
   for (int trailers = 0; trailers <= 2; ++trailers) {
     const Vehicle vehicle = CatMobile(trailers);
     const Path path = IntegratePath(vehicle, Start(vehicle), CuspInput, kNodes);
-    const TrajectoryOptions options;
+    const TrajectoryOptions options = UniformOptions();
     const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
     const int K = traj.num_points();
     const double dt = traj.dt;
@@ -171,7 +179,7 @@ TEST(TrajectoryTest, FeedforwardIntegratesBackToTheDesiredStates) {
 TEST(TrajectoryTest, FeedforwardIsThePseudoInverseOfTheInputMatrixTimesTheVelocity) {
   const Vehicle vehicle = CatMobile(2);
   const Path path = IntegratePath(vehicle, Start(vehicle), CuspInput, kNodes);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
   const int K = traj.num_points();
   const double dt = traj.dt;
@@ -209,7 +217,7 @@ TEST(TrajectoryTest, FeedforwardIsThePseudoInverseOfTheInputMatrixTimesTheVeloci
 TEST(TrajectoryTest, CuspStopsTheCarAndItDoesNotSteerThere) {
   const Vehicle vehicle = CatMobile(1);
   const Path path = IntegratePath(vehicle, Start(vehicle), CuspInput, kNodes);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
   const int K = traj.num_points();
   int cusps = 0;
@@ -243,7 +251,7 @@ TEST(TrajectoryTest, SteeringAtACuspIsTimedByTheSteerRateLimit) {
   // dominates the generalized path speed, so the cruise steers at
   // max_steer_rate throughout, through the stop at the cusp.
   const Vehicle vehicle = CatMobile(1);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const double b = 12.0 * kDeg;  // steer 0 -> 12 deg, rad per unit s
   const double a = 0.25 * b / options.max_steer_rate * options.max_speed;
   const auto input = [&](double s) -> Eigen::Vector2d { return {a * std::sin(2 * M_PI * s), b}; };
@@ -282,7 +290,7 @@ TEST(TrajectoryTest, VelocityProfileRampsFromMinSpeedToMaxSpeedAndBack) {
   const double length = 2.0;  // m, straight ahead
   const auto input = [&](double) -> Eigen::Vector2d { return {length, 0.0}; };
   const Path path = IntegratePath(vehicle, Start(vehicle), input, kNodes);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Trajectory traj = GenerateTrajectory(vehicle, path.nodes, path.inputs, options);
   const int K = traj.num_points();
   const Eigen::VectorXd v = traj.u_ff.row(InputIndex::kSpeed).transpose();
@@ -352,11 +360,17 @@ TEST(TrajectoryTest, OptionsRejectEachBadFieldByName) {
   o = {};
   o.max_steer_rate = std::numeric_limits<double>::quiet_NaN();
   expect_throw_naming(o, "max_steer_rate");
+  o = {};
+  o.max_acceleration = 0;
+  expect_throw_naming(o, "max_acceleration");
+  o = {};
+  o.max_jackknife_rate = -0.1;
+  expect_throw_naming(o, "max_jackknife_rate");
 }
 
 TEST(TrajectoryTest, RejectsAPathOfTheWrongShapeOrThatDoesNotMove) {
   const Vehicle vehicle = CatMobile(1);
-  const TrajectoryOptions options;
+  const TrajectoryOptions options = UniformOptions();
   const Eigen::MatrixXd nodes = Eigen::MatrixXd::Zero(5, 11);
   const Eigen::MatrixXd inputs = Eigen::MatrixXd::Zero(2, 11);
   const auto message = [&](const Eigen::MatrixXd& x, const Eigen::MatrixXd& u) {
