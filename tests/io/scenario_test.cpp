@@ -67,6 +67,21 @@ TEST(Scenario, TheProjectFilesCarryThePaperNumbers) {
   EXPECT_NEAR(w.problem.steer_limit, 35 * M_PI / 180, 1e-12);
 }
 
+TEST(Scenario, TrajectorySectionSelectsTheRetimingAndItsLimitsInSiUnits) {
+  const Scenario d = ParseScenario(kValid, "t.yaml");
+  EXPECT_EQ(d.trajectory.retiming, Retiming::kTimeOptimal);
+  const Scenario s = ParseScenario(
+      std::string(kValid) + "trajectory: {retiming: uniform, max_acceleration: 3, max_jackknife_rate: 20}\n", "t.yaml");
+  EXPECT_EQ(s.trajectory.retiming, Retiming::kUniform);
+  EXPECT_NEAR(s.trajectory.max_acceleration, 3 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.trajectory.max_jackknife_rate, 20 * M_PI / 180, 1e-12);
+  const std::string m = Message(std::string(kValid) + "trajectory: {retiming: fastest}\n");
+  EXPECT_NE(m.find("trajectory.retiming"), std::string::npos) << m;
+  EXPECT_NE(m.find("time_optimal"), std::string::npos) << m;
+  EXPECT_NE(Message(std::string(kValid) + "trajectory: {max_acceleration: -1}\n").find("trajectory.max_acceleration"),
+            std::string::npos);
+}
+
 struct BadCase {
   const char* what;
   const char* from;
