@@ -10,6 +10,7 @@ endif()
 
 option(CARTRAILER_WERROR "Treat warnings as errors" OFF)
 option(CARTRAILER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CARTRAILER_TSAN "Build with ThreadSanitizer (for cartrailer_runtime_tests, see scripts/test)" OFF)
 option(CARTRAILER_BENCH "Build the benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
@@ -24,6 +25,16 @@ if(CARTRAILER_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(CARTRAILER_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # GCC warns that TSan does not model std::atomic_thread_fence (the
+  # seqlock's fences in sim/runtime.h); its payload words are atomics, so
+  # TSan still sees no unsynchronized access.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-tsan)
+  endif()
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

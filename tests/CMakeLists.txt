@@ -14,3 +14,9 @@ target_compile_definitions(cartrailer_tests PRIVATE
   CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CT_CLI="$<TARGET_FILE:cartrailer>")
 add_dependencies(cartrailer_tests cartrailer)
 gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The real-time runtime's tests alone, for the ThreadSanitizer run of
+# scripts/test (sim/runtime.h claims race freedom): one file on ct_sim, so a
+# TSan build compiles only the libraries up to sim.
+add_executable(cartrailer_runtime_tests EXCLUDE_FROM_ALL sim/runtime_test.cpp)
+target_link_libraries(cartrailer_runtime_tests PRIVATE ct_sim GTest::gtest_main)

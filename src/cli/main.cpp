@@ -1,16 +1,23 @@
 // cartrailer: plan, time and track maneuvers of a car with 0, 1 or 2 trailers.
 // Exit status: 0 success, 1 a numerical failure (did not converge; the best
-// iterate is still written), 2 bad input (message on stderr, nothing written).
+// iterate is still written), 2 bad input (message on stderr, nothing written),
+// 3 an internal error: an exception that bad input cannot explain (out of
+// memory, a broken invariant) reached the top; "internal error: <what>" is
+// printed and nothing is written. No exception escapes main (an escaped one
+// would abort with 134 and no message).
 #include <CLI/CLI.hpp>
+#include <yaml-cpp/exceptions.h>
 #include <cstdio>
 #include <iostream>
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "control/tracking.h"
 #include "cli/modes.h"
 #include "cli/report_command.h"
+#include "io/limits.h"
 #include "io/pipeline.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
@@ -25,9 +32,10 @@ namespace ct = cartrailer;
 namespace {
 
 int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool json,
-            const std::string& initial) {
+            const std::string& initial, std::size_t max_memory) {
   ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   if (!initial.empty()) s.initial_guess.coefficients_file = initial;
+  ct::io::CheckPlanMemory(s, max_memory);
   const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s);
   const ct::PlanResult& r = sp.result;
   const ct::PathCheck& c = sp.check;
@@ -37,7 +45,12 @@ int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool j
   out.Add("path.csv", ct::io::PathCsv(s, r));
   out.Add("coefficients.csv", ct::io::CoefficientsCsv(r));
   out.Add("plan.json", j.dump(2) + "\n");
-  out.Commit(out_dir);
+  {
+    // The whole folder is replaced, so a plan that did not converge leaves
+    // nothing of an earlier run beside it.
+    const ct::io::OutputLock lock(out_dir);
+    out.Publish(out_dir);
+  }
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -56,31 +69,40 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
   namespace fs = std::filesystem;
   *reused = false;
   const fs::path dir(out_dir);
-  if (fs::exists(dir / "plan.json") && fs::exists(dir / "coefficients.csv") && fs::exists(dir / "scenario.yaml")) {
-    try {
-      if (ct::io::ReadText((dir / "scenario.yaml").string()) == scenario_text) {
-        const nlohmann::json j = nlohmann::json::parse(ct::io::ReadText((dir / "plan.json").string()));
-        if (j.value("status", "") == "converged") {
-          const Eigen::VectorXd lambda =
-              ct::io::ReadCoefficientsCsv((dir / "coefficients.csv").string(), s.planner.num_terms);
-          ct::PlanResult r = ct::Plan(s.problem, s.stages, lambda, s.planner);
-          if (r.status == ct::PlanStatus::kConverged) {
-            *reused = true;
-            return r;
+  // Read the earlier run under the folder's lock, so its files all come from
+  // one run (another run may be publishing); plan without holding it.
+  std::optional<Eigen::VectorXd> earlier;
+  {
+    const ct::io::OutputLock lock(out_dir);
+    if (fs::exists(dir / "plan.json") && fs::exists(dir / "coefficients.csv") && fs::exists(dir / "scenario.yaml")) {
+      try {
+        if (ct::io::ReadText((dir / "scenario.yaml").string()) == scenario_text) {
+          const nlohmann::json j = nlohmann::json::parse(ct::io::ReadText((dir / "plan.json").string()));
+          if (j.value("status", "") == "converged") {
+            earlier = ct::io::ReadCoefficientsCsv((dir / "coefficients.csv").string(), s.planner.num_terms);
           }
         }
+      } catch (const std::exception&) {
+        // An unreadable earlier run is simply planned again.
       }
-    } catch (const std::exception&) {
-      // An unreadable earlier run is simply planned again.
+    }
+  }
+  if (earlier) {
+    ct::PlanResult r = ct::Plan(s.problem, s.stages, *earlier, s.planner);
+    if (r.status == ct::PlanStatus::kConverged) {
+      *reused = true;
+      return r;
     }
   }
   return ct::Plan(s.problem, s.stages, ct::io::InitialCoefficients(s), s.planner);
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
-                unsigned seed, bool json, bool realtime, const std::string& calibration_file) {
+                unsigned seed, bool json, bool realtime, const std::string& calibration_file,
+                std::size_t max_memory) {
   const auto t_all = std::chrono::steady_clock::now();
   const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
+  ct::io::CheckPlanMemory(s, max_memory);
   const ct::SimProfile profile = ct::ProfileByName(profile_name);
   const std::string scenario_text = ct::io::ReadText(scenario_file);
 
@@ -95,7 +117,10 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
     out.Add("path.csv", ct::io::PathCsv(s, plan));
     out.Add("coefficients.csv", ct::io::CoefficientsCsv(plan));
     out.Add("plan.json", ct::io::PlanJson(s, plan, plan_check).dump(2) + "\n");
-    out.Commit(out_dir);
+    {
+      const ct::io::OutputLock lock(out_dir);
+      out.Publish(out_dir);  // the folder holds exactly this run's files
+    }
     std::cerr << "simulate: the plan did not converge (" << ct::ToString(plan.status)
               << "); its best iterate is in " << out_dir << "; nothing was driven\n";
     return 1;
@@ -103,6 +128,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   t0 = std::chrono::steady_clock::now();
   const ct::Trajectory trajectory = ct::GenerateTrajectory(s.problem.vehicle, plan, s.trajectory);
   const double trajectory_ms = MsSince(t0);
+  ct::io::CheckSimulateMemory(s, trajectory, max_memory);
   t0 = std::chrono::steady_clock::now();
   const ct::FiniteHorizonLqrResult gains =
       ct::ComputeTrackingGains(s.problem.vehicle, trajectory, s.tracking.Weights(s.problem.vehicle.state_dim()));
@@ -172,11 +198,14 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
     geometry.wheelbase = s.problem.vehicle.params().wheelbase;
     std::string csv = "steer_deg,ratio\n";
     for (const ct::SteeringRatioSample& p : ct::SampleSteeringRatio(geometry)) {
-      csv += std::to_string(p.x3 * 180 / M_PI) + "," + std::to_string(p.ratio) + "\n";
+      csv += ct::io::ExactNumber(p.x3 * 180 / M_PI) + "," + ct::io::ExactNumber(p.ratio) + "\n";
     }
     out.Add("calibration.csv", csv);
   }
-  out.Commit(out_dir);
+  {
+    const ct::io::OutputLock lock(out_dir);
+    out.Publish(out_dir);
+  }
   const double L = s.units.length;
   if (json) {
     std::cout << j.dump(2) << "\n";
@@ -205,6 +234,10 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", out_dir, "Output directory")->required();
   plan->add_flag("--json", json, "Print plan.json to standard output instead of the summary");
   plan->add_option("--initial", initial, "Initial guess: a coefficients.csv from an earlier plan");
+  std::string max_memory = "2G";
+  const char* max_memory_help =
+      "Refuse (exit 2) a scenario whose estimated memory is above this, e.g. 512M or 8G (default 2G)";
+  plan->add_option("--max-memory", max_memory, max_memory_help);
 
   std::string profile = "nominal";
   unsigned seed = 1;
@@ -217,6 +250,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"nominal", "realistic"}));
   simulate->add_option("--seed", seed, "Seed of the simulator's random slip");
   simulate->add_flag("--json", json, "Print summary.json to standard output instead of the summary");
+  simulate->add_option("--max-memory", max_memory, max_memory_help);
   bool realtime = false;
   std::string calibration_file;
   simulate->add_option("--calibration", calibration_file,
@@ -230,17 +264,38 @@ int main(int argc, char** argv) {
   ct::cli::AddModeCommands(app, &run_command);
 
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : 2;
+    }
     if (run_command) return run_command();
-    if (*plan) return RunPlan(scenario, out_dir, json, initial);
-    if (*simulate) return RunSimulate(scenario, out_dir, profile, seed, json, realtime, calibration_file);
+    if (*plan) return RunPlan(scenario, out_dir, json, initial, ct::io::ParseByteSize(max_memory, "--max-memory"));
+    if (*simulate) {
+      return RunSimulate(scenario, out_dir, profile, seed, json, realtime, calibration_file,
+                         ct::io::ParseByteSize(max_memory, "--max-memory"));
+    }
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const YAML::Exception& e) {
+    // The loader turns YAML's errors into ct::Error with file:line; one that
+    // still gets here comes from the input all the same.
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const nlohmann::json::parse_error& e) {
+    std::cerr << "error: a JSON input file is not valid JSON: " << e.what() << "\n";
+    return 2;
+  } catch (const CLI::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << " (this is a bug or the machine ran out of resources; "
+              << "please report it with the command line)\n";
+    return 3;
+  } catch (...) {
+    std::cerr << "internal error: an unknown exception (a bug; please report it with the command line)\n";
+    return 3;
   }
   return 2;
 }

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include <sstream>
 
 #include "estimate/steering_calibration.h"
+#include "io/limits.h"
 #include "io/plan_io.h"
 #include "io/scenario.h"
 #include "model/error.h"
@@ -66,10 +69,16 @@ std::string Fixed(double v, int digits) {
 
 // Writes `text` to `path` (throws Error naming it when it cannot).
 void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.close();
-  if (!out) throw Error("cannot write '" + path + "'; check that its directory exists and is writable");
+  errno = 0;
+  std::ofstream out(path, std::ios::binary);
+  if (out) {
+    out << text;
+    out.close();
+  }
+  if (!out) {
+    throw Error("cannot write '" + path + "' (" + (errno != 0 ? std::strerror(errno) : "unknown reason") +
+                "); check that its directory exists and is writable");
+  }
 }
 
 // --- calibrate -------------------------------------------------------------------
@@ -120,7 +129,7 @@ int RunCalibrate(const CalibrateArgs& a) {
     geometry.wheelbase = setup.vehicle->params().wheelbase;
     std::string csv = "steer_deg,ratio\n";
     for (const SteeringRatioSample& s : SampleSteeringRatio(geometry, 181)) {
-      csv += Fixed(s.x3 / kDeg, 6) + "," + Fixed(s.ratio, 9) + "\n";
+      csv += io::ExactNumber(s.x3 / kDeg) + "," + io::ExactNumber(s.ratio) + "\n";
     }
     io::OutputSet out;
     out.Add("calibration.json", j.dump(2) + "\n");
@@ -148,6 +157,7 @@ struct TeleopArgs {
   unsigned seed = 1;
   bool sim_time = false;
   double duration = 300.0;
+  std::string max_memory = "2G";
 };
 
 std::string StatusLine(const TeleopStatus& s, const Setup& setup) {
@@ -214,6 +224,9 @@ int RunTeleopCommand(const TeleopArgs& a) {
   TeleopOptions options;
   options.seed = a.seed;
   options.max_duration = a.duration;
+  // The log is preallocated for --duration: t, estimate and truth, 6 commands.
+  io::CheckRunMemory("--duration", a.duration, options.lower.period, 1 + 2 * setup.vehicle->state_dim() + 6,
+                     io::ParseByteSize(a.max_memory, "--max-memory"));
   options.runtime.clock = a.sim_time ? ClockMode::kSimulated : ClockMode::kWallClock;
   const bool live = !a.sim_time;
   const bool tty = ::isatty(STDERR_FILENO);
@@ -257,6 +270,7 @@ struct TestArgs {
   double period = 2.0, duration = 3.0, delay = 0.1;
   unsigned seed = 1;
   bool json = false, realtime = false;
+  std::string max_memory = "2G";
 };
 
 int RunTestCommand(const TestArgs& a) {
@@ -279,6 +293,9 @@ int RunTestCommand(const TestArgs& a) {
   options.duration = a.duration;
   options.start_delay = a.delay;
   options.seed = a.seed;
+  // Five numbers a period: t, set point, measured, pwm, truth.
+  io::CheckRunMemory("--duration", a.duration, options.lower.period, 5,
+                     io::ParseByteSize(a.max_memory, "--max-memory"));
   if (a.realtime) options.runtime.clock = ClockMode::kWallClock;
   const TestModeResult r = RunTestMode(*setup.vehicle, profile, setup.start, options);
   if (!a.log_file.empty()) {
@@ -381,6 +398,7 @@ void AddModeCommands(CLI::App& app, std::function<int()>* run) {
                     "Keys with timings instead of the keyboard: \"TIME:KEY ...\", e.g. \"0.5:w 1:w 3:a 5:space 6:q\"");
     cmd->add_flag("--sim-time", a->sim_time, "Run the script in simulated time (as fast as it computes)");
     cmd->add_option("--duration", a->duration, "Longest run, s (default 300); the car then stops");
+    cmd->add_option("--max-memory", a->max_memory, "Refuse (exit 2) a --duration whose log would need more memory than this, e.g. 512M (default 2G)");
     cmd->callback([a, run] { *run = [a] { return RunTeleopCommand(*a); }; });
   }
   {
@@ -400,6 +418,7 @@ void AddModeCommands(CLI::App& app, std::function<int()>* run) {
                                      "Amplitude: length unit (drive, default 6 in) or deg (steer, default 5)");
     cmd->add_option("--period", a->period, "Period of ramp, sine and square, s (default 2)");
     cmd->add_option("--duration", a->duration, "Length of the run, s (default 3)");
+    cmd->add_option("--max-memory", a->max_memory, "Refuse (exit 2) a --duration whose log would need more memory than this, e.g. 512M (default 2G)");
     cmd->add_option("--delay", a->delay, "The input starts after this, s (default 0.1)");
     cmd->add_option("--log", a->log_file, "CSV log t,setpoint,measured,pwm,true (default test_mode.csv; '' for none)");
     cmd->add_flag("--json", a->json, "Print the figures as JSON");

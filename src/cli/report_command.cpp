@@ -1,8 +1,11 @@
 // `cartrailer report DIR`: the figures and the interactive report of a run.
 #include "cli/report_command.h"
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "io/plan_io.h"
 #include "report/report.h"
 
 namespace cartrailer::cli {
@@ -15,6 +18,11 @@ void AddReportCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("dir", *dir, "Run directory")->required();
   cmd->callback([dir, run] {
     *run = [dir] {
+      // Under the folder's lock: a run publishing a new folder meanwhile
+      // would leave figures of the old run beside the new one's files.
+      // (Only on a folder that exists: a wrong DIR writes nothing.)
+      std::optional<io::OutputLock> lock;
+      if (std::filesystem::is_directory(*dir)) lock.emplace(std::filesystem::canonical(*dir).string());
       report::WriteReport(*dir);
       std::cout << "report: open " << *dir << "/report.html (figures: " << *dir << "/fig_*.svg)\n";
       return 0;

@@ -1,7 +1,17 @@
 #include "io/plan_io.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <chrono>
+#include <iostream>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +21,62 @@
 
 namespace cartrailer::io {
 
+namespace {
+
+std::string Why() { return std::strerror(errno); }
+
+// Writes `contents` to a new file `path` and fsyncs it; throws Error with
+// strerror (`shown` names the file in the message).
+void WriteAndSync(const std::string& path, const std::string& contents, const std::string& shown) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(shown + ": cannot create the file (" + Why() + ")");
+  const char* p = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? Why() : "no progress";
+      ::close(fd);
+      throw Error(shown + ": cannot write the file (" + why + ")");
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const std::string why = Why();
+    ::close(fd);
+    throw Error(shown + ": cannot flush the file to disk (" + why + ")");
+  }
+  if (::close(fd) != 0) throw Error(shown + ": cannot write the file (" + Why() + ")");
+}
+
+void SyncDirectory(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw Error(dir + ": cannot open the directory to flush it (" + Why() + ")");
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? Why() : "";
+  ::close(fd);
+  if (rc != 0) throw Error(dir + ": cannot flush the directory to disk (" + why + ")");
+}
+
+// `dir` split into its parent (never empty) and its last name, without a
+// trailing slash: "runs/a/" -> ("runs", "a").
+std::pair<std::filesystem::path, std::string> ParentAndName(const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::path p = fs::path(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  const std::string name = p.filename().string();
+  if (name.empty() || name == "." || name == "..") {
+    throw Error(dir + ": give the output folder by its name (e.g. -o runs/park), not '.' or '/'");
+  }
+  fs::path parent = p.parent_path();
+  if (parent.empty()) parent = ".";
+  return {parent, name};
+}
+
+}  // namespace
+
 void OutputSet::Add(const std::string& name, std::string contents) {
   files_.emplace_back(name, std::move(contents));
 }
@@ -19,32 +85,175 @@ void OutputSet::Commit(const std::string& dir) const {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw Error(dir + ": cannot create the output directory: " + ec.message());
+  if (ec) throw Error(dir + ": cannot create the output directory (" + ec.message() + ")");
+  const std::string tag = ".tmp." + std::to_string(::getpid());
   std::vector<std::pair<fs::path, fs::path>> moves;
-  for (const auto& [name, contents] : files_) {
-    const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
-    std::ofstream out(tmp, std::ios::binary);
-    out << contents;
-    out.close();
-    if (!out) {
-      for (const auto& m : moves) fs::remove(m.first, ec);
-      fs::remove(tmp, ec);
-      throw Error((fs::path(dir) / name).string() + ": cannot write the file");
+  auto clean = [&] {
+    for (const auto& m : moves) fs::remove(m.first, ec);
+  };
+  try {
+    for (const auto& [name, contents] : files_) {
+      const fs::path final_path = fs::path(dir) / name;
+      const fs::path tmp = fs::path(dir) / ("." + name + tag);
+      moves.emplace_back(tmp, final_path);
+      WriteAndSync(tmp.string(), contents, final_path.string());
     }
-    moves.emplace_back(tmp, fs::path(dir) / name);
-  }
-  for (const auto& [tmp, final_path] : moves) {
-    fs::rename(tmp, final_path, ec);
-    if (ec) throw Error(final_path.string() + ": cannot move into place: " + ec.message());
+    for (const auto& [tmp, final_path] : moves) {
+      if (::rename(tmp.c_str(), final_path.c_str()) != 0) {
+        throw Error(final_path.string() + ": cannot move into place (" + Why() + ")");
+      }
+    }
+    SyncDirectory(dir);
+  } catch (...) {
+    clean();
+    throw;
   }
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open the file; check the path");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+void OutputSet::Publish(const std::string& dir) const {
+  namespace fs = std::filesystem;
+  const auto [parent, name] = ParentAndName(dir);
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw Error(parent.string() + ": cannot create the output's parent directory (" + ec.message() + ")");
+  const fs::path target = parent / name;
+  const bool replace = fs::exists(fs::symlink_status(target));
+  if (replace && !fs::is_directory(fs::status(target, ec))) {
+    throw Error(dir + ": exists and is not a directory; give a folder name for -o");
+  }
+  // Temporary folders of runs that were killed (the caller holds the lock,
+  // so no other run is writing one now).
+  for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("." + name + ".tmp.", 0) == 0 || n.rfind("." + name + ".old.", 0) == 0) fs::remove_all(e.path(), ec);
+  }
+  std::string tmpl = (parent / ("." + name + ".tmp.XXXXXX")).string();
+  if (::mkdtemp(tmpl.data()) == nullptr) {
+    throw Error(parent.string() + ": cannot create a temporary folder for the output (" + Why() + ")");
+  }
+  const fs::path tmp(tmpl);
+  // mkdtemp makes it private (0700); a run folder gets the usual mode.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::chmod(tmp.c_str(), 0777 & ~mask);
+  try {
+    for (const auto& [file, contents] : files_) WriteAndSync((tmp / file).string(), contents, (target / file).string());
+    SyncDirectory(tmp.string());
+    if (!replace) {
+      if (::rename(tmp.c_str(), target.c_str()) != 0) throw Error(dir + ": cannot move the output into place (" + Why() + ")");
+    } else if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+      if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) {
+        throw Error(dir + ": cannot swap the new output into place (" + Why() + ")");
+      }
+      // No atomic exchange here: the old folder goes aside first, so a
+      // reader sees it whole, or nothing, or the new one.
+      const fs::path aside = parent / ("." + name + ".old." + std::to_string(::getpid()));
+      if (::rename(target.c_str(), aside.c_str()) != 0) throw Error(dir + ": cannot move the old output aside (" + Why() + ")");
+      if (::rename(tmp.c_str(), target.c_str()) != 0) {
+        const std::string why = Why();
+        if (::rename(aside.c_str(), target.c_str()) != 0) {
+          throw Error(dir + ": cannot move the output into place (" + why + "); the old one is in " + aside.string());
+        }
+        throw Error(dir + ": cannot move the output into place (" + why + ")");
+      }
+      fs::rename(aside, tmp, ec);  // deleted below with the temporary name
+    }
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  SyncDirectory(parent.string());
+  // After the exchange the temporary name holds the old folder.
+  fs::remove_all(tmp, ec);
+}
+
+OutputLock::OutputLock(const std::string& dir, double timeout_s) {
+  namespace fs = std::filesystem;
+  const auto [parent, name] = ParentAndName(dir);
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw Error(parent.string() + ": cannot create the output's parent directory (" + ec.message() + ")");
+  const std::string lock = (parent / ("." + name + ".lock")).string();
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(lock + ": cannot open the lock file of " + dir + " (" + Why() + ")");
+  const auto t0 = std::chrono::steady_clock::now();
+  bool said = false;
+  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK && errno != EINTR) {
+      const std::string why = Why();
+      ::close(fd_);
+      throw Error(lock + ": cannot lock (" + why + ")");
+    }
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (waited >= timeout_s) {
+      ::close(fd_);
+      throw Error(dir + ": another cartrailer run has been writing this folder for " +
+                  std::to_string(static_cast<int>(waited)) + " s (lock " + lock + "); try again when it is done");
+    }
+    if (!said) {
+      std::cerr << "waiting for another cartrailer run writing " << dir << " (lock " << lock << ")\n";
+      said = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+}
+
+std::string ReadText(const std::string& path, std::size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(path + ": cannot open the file (" + std::strerror(errno) + "); check the path");
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw Error(path + ": is a directory; give a file");
+  }
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw Error(path + ": cannot read the file (" + std::strerror(errno) + ")");
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
+      throw Error(path + ": longer than " + std::to_string(max_bytes >> 20) +
+                  " MiB, the limit for input files; is it the right file?");
+    }
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+std::string Printable(const std::string& text, std::size_t max_chars) {
+  std::string out;
+  for (const char ch : text) {
+    if (out.size() >= max_chars) {
+      out += "...";
+      break;
+    }
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += ch;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+std::string ExactNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 namespace {
@@ -63,13 +272,13 @@ std::string PathCsv(const Scenario& s, const PlanResult& r) {
   out << ",u1,u2\n";
   const int N = static_cast<int>(r.nodes.cols()) - 1;
   for (int k = 0; k <= N; ++k) {
-    out << Num(static_cast<double>(k) / N);
-    out << "," << Num(r.nodes(StateIndex::kX, k) / s.units.length);
-    out << "," << Num(r.nodes(StateIndex::kY, k) / s.units.length);
-    out << "," << Num(r.nodes(StateIndex::kSteer, k));
-    for (int b = 0; b < bodies; ++b) out << "," << Num(r.nodes(StateIndex::Heading(b), k));
-    out << "," << Num(r.inputs(InputIndex::kSpeed, k) / s.units.length);
-    out << "," << Num(r.inputs(InputIndex::kSteerRate, k)) << "\n";
+    out << ExactNumber(static_cast<double>(k) / N);
+    out << "," << ExactNumber(r.nodes(StateIndex::kX, k) / s.units.length);
+    out << "," << ExactNumber(r.nodes(StateIndex::kY, k) / s.units.length);
+    out << "," << ExactNumber(r.nodes(StateIndex::kSteer, k));
+    for (int b = 0; b < bodies; ++b) out << "," << ExactNumber(r.nodes(StateIndex::Heading(b), k));
+    out << "," << ExactNumber(r.inputs(InputIndex::kSpeed, k) / s.units.length);
+    out << "," << ExactNumber(r.inputs(InputIndex::kSteerRate, k)) << "\n";
   }
   return out.str();
 }
@@ -79,14 +288,13 @@ std::string CoefficientsCsv(const PlanResult& r) {
   const int M = static_cast<int>(r.coefficients.size()) / 2;
   out << "term,speed,steer_rate\n";
   for (int i = 0; i < M; ++i) {
-    out << i << "," << Num(r.coefficients[i]) << "," << Num(r.coefficients[M + i]) << "\n";
+    out << i << "," << ExactNumber(r.coefficients[i]) << "," << ExactNumber(r.coefficients[M + i]) << "\n";
   }
   return out.str();
 }
 
 Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open the coefficients file; check the path");
+  std::istringstream in(ReadText(path));
   std::string line;
   std::getline(in, line);
   if (line.rfind("term,speed,steer_rate", 0) != 0) {
@@ -109,7 +317,7 @@ Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms) {
       vs = std::stod(b);
       vr = std::stod(c);
     } catch (const std::exception&) {
-      throw Error(path + ":" + std::to_string(row + 1) + ": expected numbers, got '" + line + "'");
+      throw Error(path + ":" + std::to_string(row + 1) + ": expected numbers, got '" + Printable(line) + "'");
     }
     if (!std::isfinite(vs) || !std::isfinite(vr)) {
       throw Error(path + ":" + std::to_string(row + 1) + ": coefficients must be finite");

@@ -13,20 +13,75 @@ namespace cartrailer::io {
 
 struct Scenario;
 
-// Collects files in memory and moves them into a directory all at once
-// (write to DIR/.name.tmp, then rename), so an error leaves no partial set.
+// Collects files in memory and writes them so that no reader ever sees a
+// half-written set.
 class OutputSet {
  public:
   void Add(const std::string& name, std::string contents);
-  // Creates `dir` if needed and renames every file into place.
+
+  // Adds the files to `dir` (created if needed), each written to a
+  // temporary name, fsynced and renamed into place; files already in `dir`
+  // stay. For files that belong beside a run (report's figures, calibrate's
+  // output). Throws Error naming the file and why (strerror); a failure
+  // removes this call's temporary files.
   void Commit(const std::string& dir) const;
+
+  // Makes `dir` a folder holding exactly these files, all or nothing (a run
+  // folder of plan and simulate): writes them into a fresh temporary folder
+  // beside `dir` (same parent, ".<name>.tmp.XXXXXX"), fsyncs every file and
+  // the folder, then swaps it with `dir` in one atomic renameat2
+  // (RENAME_EXCHANGE; where the file system lacks it, `dir` is renamed aside
+  // first, so a reader sees the old folder, no folder, or the new one, never
+  // a mix), fsyncs the parent and deletes the old folder. On failure `dir` is
+  // untouched and the temporary folder removed. Hold an OutputLock on `dir`.
+  void Publish(const std::string& dir) const;
 
  private:
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
-// The whole of a text file (throws Error naming it when unreadable).
-std::string ReadText(const std::string& path);
+// An exclusive flock on the lock file ".<name>.lock" beside `dir` (in its
+// parent, created if needed; the lock file stays), so that runs on one -o
+// folder take turns: reading an earlier run (simulate reuses its plan) and
+// publishing happen under it. Waits up to `timeout_s` seconds, saying once on
+// stderr that it waits, then throws Error naming the lock file. Released on
+// destruction (and by the kernel if the process dies).
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir, double timeout_s = 600.0);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// A number as it is written to every file that is read back (path.csv,
+// coefficients.csv, trajectory.csv, gains.csv, log.csv, calibration.csv):
+// 17 significant digits ("%.17g"), which read back to the same double, so a
+// run that reuses a plan computes exactly what a fresh one does.
+std::string ExactNumber(double v);
+
+// The largest input file any command reads (scenario, --initial, a run
+// folder's CSV and JSON files, key scripts): far above any real one, and it
+// keeps `/dev/zero` or a mistaken multi-GB file from being read forever.
+constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;  // 16 MiB
+// The largest file of a run folder that report reads (log.csv of a long
+// simulate is tens of MiB at 17 digits); simulate refuses a run whose log
+// would be larger, so every folder it writes can be reported.
+constexpr std::size_t kMaxRunFileBytes = std::size_t{512} << 20;  // 512 MiB
+
+// The whole of a text file. Throws Error naming it and saying why (strerror)
+// when it cannot be opened or read, is a directory, or is longer than
+// `max_bytes` (read in chunks: a device or pipe is cut off at the cap, not
+// read to the end).
+std::string ReadText(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+
+// `text` fit for an error message: bytes that are not printable ASCII as
+// \xNN, and cut to `max_chars` with "..." (a binary file's cell must not
+// echo raw bytes to a terminal).
+std::string Printable(const std::string& text, std::size_t max_chars = 40);
 
 // path.csv: s,x,y,steer,heading0[,heading1...],u1,u2; lengths in the
 // scenario's unit, angles in radians, u1 = dx/ds, u2 = dsteer/ds.

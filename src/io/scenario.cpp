@@ -13,6 +13,15 @@
 namespace cartrailer::io {
 namespace {
 
+// Rethrows a library Error about field `f` ("<path>: what") with f's
+// file:line prefix.
+[[noreturn]] void FailWith(const Field& f, const Error& e) {
+  std::string what = e.what();
+  const std::string prefix = f.path() + ": ";
+  if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+  f.Fail(what);
+}
+
 Units ReadUnits(const Field& f) {
   Units u;
   if (!f.defined()) f.Fail("missing; declare the units, e.g. units: {length: inch, angle: degree}");
@@ -98,7 +107,11 @@ ConvexPolygon ReadConvex(const Field& f, const Units& u) {
     b.AllowOnly({"x", "y"});
     const auto [x0, x1] = b.Required("x").Interval();
     const auto [y0, y1] = b.Required("y").Interval();
-    return ConvexPolygon::Box(x0 * u.length, x1 * u.length, y0 * u.length, y1 * u.length, b.path());
+    try {
+      return ConvexPolygon::Box(x0 * u.length, x1 * u.length, y0 * u.length, y1 * u.length, b.path());
+    } catch (const Error& e) {
+      FailWith(b, e);
+    }
   }
   if (f.Has("polygon")) {
     const Field p = f["polygon"];
@@ -112,7 +125,7 @@ ConvexPolygon ReadConvex(const Field& f, const Units& u) {
     try {
       return ConvexPolygon(v, p.path());
     } catch (const Error& e) {
-      p.Fail(std::string(e.what()).substr(p.path().size() + 2));
+      FailWith(p, e);
     }
   }
   f.Fail("expected 'box: {x: [low, high], y: [low, high]}' or 'polygon: [[x, y], ...]'");
@@ -164,6 +177,9 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                             " must be odd and >= 1 (the constant, then cos/sin pairs); try 51");
   }
   o.num_steps = f["steps"].Integer(o.num_steps);
+  for (const char* key : {"steps", "fourier_terms"}) {
+    s->field_lines[std::string("planner.") + key] = f[key].line() > 0 ? f[key].line() : f.line();
+  }
   if (o.num_steps < 1) f["steps"].Fail("must be >= 1; try 400");
   o.max_iterations = f["max_iterations"].Integer(o.max_iterations);
   if (o.max_iterations < 1) f["max_iterations"].Fail("must be >= 1; try 300");
@@ -207,11 +223,56 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   s->stages = ReadStages(f["stages"], s->problem.obstacles, u.length);
 }
 
+// Bryson's rule weights 1/tolerance^2 (TrackingSpec::Weights) must be finite
+// numbers, else the LQR of `simulate` fails on "Q_diag[0] = inf" although
+// `plan` accepted the file: refuse here, naming the smallest tolerance that
+// gives a finite weight.
+void CheckTrackingWeights(const Field& tr, const Units& u, const TrackingSpec& k) {
+  // Q and R, and P_N = terminal_factor Q for the position and angle weights
+  // (an absurd terminal_factor is blamed itself, below).
+  const double tf = k.terminal_factor > 1e6 ? 1.0 : std::max(1.0, k.terminal_factor);
+  const double smallest_r = 1.0 / std::sqrt(std::numeric_limits<double>::max());
+  const double smallest_q = 1.0 / std::sqrt(std::numeric_limits<double>::max() / tf);
+  struct Tol {
+    const char* key;
+    double value, unit, smallest_si;
+  };
+  for (const Tol& t : {Tol{"position_tolerance", k.position_tolerance, u.length, smallest_q},
+                       Tol{"angle_tolerance", k.angle_tolerance, u.angle, smallest_q},
+                       Tol{"speed_tolerance", k.speed_tolerance, u.length, smallest_r},
+                       Tol{"steer_rate_tolerance", k.steer_rate_tolerance, u.angle, smallest_r}}) {
+    if (!(t.value >= t.smallest_si)) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "= " << t.value / t.unit << " gives an infinite LQR weight (1/tolerance^2, times terminal_factor); "
+        << "the smallest accepted value is " << std::scientific << t.smallest_si / t.unit * 1.01;
+      tr[t.key].Fail(m.str());
+    }
+  }
+  const double largest_q = std::max(1.0 / (k.position_tolerance * k.position_tolerance),
+                                    1.0 / (k.angle_tolerance * k.angle_tolerance));
+  if (!std::isfinite(k.terminal_factor * largest_q)) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "= " << k.terminal_factor << " gives an infinite terminal weight; the largest accepted value is "
+      << std::scientific << std::numeric_limits<double>::max() / largest_q * 0.99;
+    tr["terminal_factor"].Fail(m.str());
+  }
+}
+
 void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) {
   const PlanProblem in_units = s.problem.Scaled(1.0 / s.units.length);
   Eigen::VectorXd xu = x;
   xu.head(2) /= s.units.length;
-  const std::string why = DescribeViolation(in_units, xu, in_units.clearance_margin);
+  std::string why;
+  try {
+    why = DescribeViolation(in_units, xu, in_units.clearance_margin);
+  } catch (const Error& e) {
+    // The footprint polygon of the car at this pose could not be built (at
+    // huge coordinates its corners round together).
+    f.Fail(std::string("the vehicle's outline at this pose is not a valid polygon (") + e.what() +
+           "); are the coordinates right? Keep them within about 1e6 of the origin");
+  }
   if (!why.empty()) {
     f.Fail(why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
   }
@@ -289,6 +350,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     s.stages.push_back(PlanStage{});
   }
   const Field traj = top["trajectory"];
+  if (traj.line() > 0) s.field_lines["trajectory"] = traj.line();
   if (traj.defined()) {
     traj.AllowOnly({"max_speed", "min_speed", "ramp_fraction", "set_point_interval", "max_steer_rate"});
     TrajectoryOptions& t = s.trajectory;
@@ -313,6 +375,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     if (tr.Has("speed_tolerance")) k.speed_tolerance = Positive(tr["speed_tolerance"], u.length);
     if (tr.Has("steer_rate_tolerance")) k.steer_rate_tolerance = Positive(tr["steer_rate_tolerance"], u.angle);
     if (tr.Has("terminal_factor")) k.terminal_factor = NonNegative(tr["terminal_factor"], 1.0);
+    CheckTrackingWeights(tr, u, k);
   }
   CheckEndpoint(s, s.problem.start, top["start"]);
   CheckEndpoint(s, s.problem.goal, top["goal"]);
@@ -330,15 +393,14 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
     m << file << ":" << e.mark.line + 1 << ": not valid YAML: " << e.msg;
     throw Error(m.str());
   }
+  CheckKeys(root, file);
   return Parse(root, file);
 }
 
 Scenario LoadScenario(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file + ": cannot open the scenario file; check the path");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseScenario(text.str(), file);
+  // ReadText refuses a directory (else "a scenario is a map") and caps the
+  // size (a scenario that is /dev/zero would be read forever).
+  return ParseScenario(ReadText(file), file);
 }
 
 Eigen::VectorXd InitialCoefficients(const Scenario& s) {

@@ -4,6 +4,7 @@
 // file; the library works in metres and radians, and io converts at the
 // boundary. The format is documented in ../../README.md.
 #include <Eigen/Dense>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct Scenario {
   InitialGuessSpec initial_guess;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
+  // 1-based lines of fields that are checked after loading (the resource
+  // limits of io/limits.h name them): "planner.steps", "trajectory", ...
+  std::map<std::string, int> field_lines;
 };
 
 // Reads and checks a scenario. Throws Error with "<file>:<line>: <field>:

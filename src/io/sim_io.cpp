@@ -5,15 +5,13 @@
 #include <sstream>
 
 #include "control/tracking.h"
+#include "io/plan_io.h"
 
 namespace cartrailer::io {
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+// Every file here is read back (by report); see ExactNumber.
+std::string Num(double v) { return ExactNumber(v); }
 
 // A state component in the scenario's units.
 double Out(const Scenario& s, int i, double v) {

@@ -1,11 +1,42 @@
 #include "io/yaml_reader.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "model/error.h"
 
 namespace cartrailer::io {
+namespace {
+
+constexpr const char* kNonScalarKey =
+    "a key must be a plain name (this one is a list, a map or empty); write 'name: value'";
+
+void CheckKeysAt(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) CheckKeysAt(node[i], file, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;  // key -> 1-based line of its first occurrence
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) Field(kv.first, file, path).Fail(kNonScalarKey);
+    const std::string& key = kv.first.Scalar();
+    const int line = kv.first.Mark().line + 1;
+    const std::string child = path.empty() ? key : path + "." + key;
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      Field(kv.first, file, child)
+          .Fail("duplicate key '" + key + "' (first given at line " + std::to_string(it->second) +
+                ", again at line " + std::to_string(line) + "); keep one");
+    }
+    CheckKeysAt(kv.second, file, child);
+  }
+}
+
+}  // namespace
+
+void CheckKeys(const YAML::Node& root, const std::string& file) { CheckKeysAt(root, file, ""); }
 
 void Field::Fail(const std::string& message) const {
   std::ostringstream m;
@@ -18,6 +49,7 @@ void Field::Fail(const std::string& message) const {
 void Field::AllowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) Fail("expected a map of keys");
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) Field(kv.first, file_, path_).Fail(kNonScalarKey);
     const std::string key = kv.first.as<std::string>();
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;

@@ -15,6 +15,8 @@ class Field {
       : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
   const std::string& path() const { return path_; }
+  // 1-based line of the node in the file, 0 when unknown (an absent key).
+  int line() const { return node_.IsDefined() && node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0; }
   bool defined() const { return node_.IsDefined() && !node_.IsNull(); }
   bool IsMap() const { return node_.IsMap(); }
   bool IsSequence() const { return node_.IsSequence(); }
@@ -48,5 +50,12 @@ class Field {
   std::string file_;
   std::string path_;
 };
+
+// Checks the keys of every map in the tree under `root`: each must be a plain
+// scalar (`? [a, b]` keys are refused) and appear once (yaml-cpp keeps both
+// pairs of a duplicated key and lookups silently return the first, so
+// `width: 1` then `width: 18.5` would plan with 1). Throws Error
+// "<file>:<line>: <path>: ..." naming the second occurrence and the first's line.
+void CheckKeys(const YAML::Node& root, const std::string& file);
 
 }  // namespace cartrailer::io

@@ -41,7 +41,7 @@ std::string Where(const std::string& file, int line) { return file + ":" + std::
 std::optional<std::string> ReadOptional(const fs::path& dir, const std::string& name) {
   const fs::path p = dir / name;
   if (!fs::exists(p)) return std::nullopt;
-  return io::ReadText(p.string());
+  return io::ReadText(p.string(), io::kMaxRunFileBytes);
 }
 
 nlohmann::json ParseJsonObject(const std::string& text, const std::string& file) {
@@ -145,7 +145,7 @@ CsvTable ParseCsv(const std::string& text, const std::string& file) {
       std::set<std::string> seen;
       for (const std::string& c : cells) {
         if (c.empty()) throw Error(Where(file, line_no) + "header: empty column name");
-        if (!seen.insert(c).second) throw Error(Where(file, line_no) + "header: column '" + c + "' appears twice");
+        if (!seen.insert(c).second) throw Error(Where(file, line_no) + "header: column '" + io::Printable(c) + "' appears twice");
       }
       t.names = cells;
       t.columns.assign(cells.size(), {});
@@ -161,7 +161,7 @@ CsvTable ParseCsv(const std::string& text, const std::string& file) {
       errno = 0;
       const double v = std::strtod(begin, &stop);
       if (cells[j].empty() || *stop != '\0' || !std::isfinite(v))
-        throw Error(Where(file, line_no) + t.names[j] + ": '" + cells[j] +
+        throw Error(Where(file, line_no) + io::Printable(t.names[j]) + ": '" + io::Printable(cells[j]) +
                     "' is not a finite number; every cell must be one");
       t.columns[j].push_back(v);
     }
@@ -190,7 +190,7 @@ RunData LoadRun(const std::string& dir) {
   CheckPlanJson(run.plan, plan_file);
 
   const std::string path_file = (d / "path.csv").string();
-  run.path = ParseCsv(io::ReadText(path_file), path_file);
+  run.path = ParseCsv(io::ReadText(path_file, io::kMaxRunFileBytes), path_file);
   std::vector<std::string> path_cols{"s"};
   path_cols.insert(path_cols.end(), names.begin(), names.end());
   path_cols.insert(path_cols.end(), {"u1", "u2"});
@@ -199,7 +199,7 @@ RunData LoadRun(const std::string& dir) {
                      " bodies; was path.csv planned for this scenario?");
   for (size_t j = 0; j < run.path.names.size(); ++j) {
     if (std::find(path_cols.begin(), path_cols.end(), run.path.names[j]) == path_cols.end())
-      throw Error(path_file + ": header: unexpected column '" + run.path.names[j] + "'; scenario.yaml's vehicle has " +
+      throw Error(path_file + ": header: unexpected column '" + io::Printable(run.path.names[j]) + "'; scenario.yaml's vehicle has " +
                   std::to_string(run.problem.vehicle.num_bodies()) +
                   " bodies; was path.csv planned for this scenario?");
   }

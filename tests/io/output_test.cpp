@@ -1,0 +1,136 @@
+// io's file primitives of issue 11: all-or-nothing run folders
+// (OutputSet::Publish), capped input reading (ReadText), messages that
+// never echo raw bytes (Printable), memory sizes (ParseByteSize) and the exact
+// numbers of every file read back (ExactNumber).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "io/limits.h"
+#include "io/plan_io.h"
+#include "model/error.h"
+
+namespace cartrailer::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cartrailer_io_" + name + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> Names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(OutputSet, PublishReplacesTheWholeFolderAndLeavesNoTemporaries) {
+  const fs::path parent = TempDir("publish");
+  const fs::path dir = parent / "run";
+  OutputSet first;
+  first.Add("a.txt", "1");
+  first.Add("b.txt", "2");
+  {
+    const OutputLock lock(dir.string());
+    first.Publish(dir.string());
+  }
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "b.txt"}));
+  std::ofstream(dir / "stale.txt") << "from an earlier run";
+  OutputSet second;
+  second.Add("a.txt", "3");
+  {
+    const OutputLock lock(dir.string() + "/");  // a trailing slash names the same folder
+    second.Publish(dir.string() + "/");
+  }
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt"}));
+  EXPECT_EQ(ReadText((dir / "a.txt").string()), "3");
+  // Only the folder and its lock file remain in the parent.
+  EXPECT_EQ(Names(parent), (std::vector<std::string>{".run.lock", "run"}));
+  fs::remove_all(parent);
+}
+
+TEST(OutputSet, AFailedPublishLeavesTheOldFolderUntouched) {
+  const fs::path parent = TempDir("publish_fail");
+  const fs::path dir = parent / "run";
+  OutputSet good;
+  good.Add("a.txt", "old");
+  good.Publish(dir.string());
+  OutputSet bad;
+  bad.Add("a.txt", "new");
+  bad.Add("sub/b.txt", "cannot be created: no such folder");
+  try {
+    bad.Publish(dir.string());
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ReadText((dir / "a.txt").string()), "old");
+  EXPECT_EQ(Names(parent), (std::vector<std::string>{"run"}));
+  // A file where the folder should be is refused, not replaced.
+  std::ofstream(parent / "file") << "x";
+  EXPECT_THROW(good.Publish((parent / "file").string()), Error);
+  EXPECT_EQ(ReadText((parent / "file").string()), "x");
+  fs::remove_all(parent);
+}
+
+TEST(ReadText, RefusesDirectoriesAndFilesOverTheCap) {
+  const fs::path dir = TempDir("read");
+  std::ofstream(dir / "f") << std::string(100, 'x');
+  EXPECT_EQ(ReadText((dir / "f").string(), 100).size(), 100u);
+  try {
+    ReadText((dir / "f").string(), 99);
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("longer than"), std::string::npos) << e.what();
+  }
+  try {
+    ReadText(dir.string());
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  try {
+    ReadText((dir / "missing").string());
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ReadText("/dev/zero"), Error);
+  fs::remove_all(dir);
+}
+
+TEST(Printable, EscapesEveryNonPrintableByteAndCuts) {
+  EXPECT_EQ(Printable("ab,1.5"), "ab,1.5");
+  EXPECT_EQ(Printable(std::string("a\x01\xff\n\\", 5)), "a\\x01\\xff\\x0a\\x5c");
+  EXPECT_EQ(Printable(std::string(50, 'y'), 10), std::string(10, 'y') + "...");
+}
+
+TEST(ParseByteSize, ReadsBytesAndBinaryPrefixesAndRefusesTheRest) {
+  EXPECT_EQ(ParseByteSize("2G", "--max-memory"), std::size_t{2} << 30);
+  EXPECT_EQ(ParseByteSize("512M", "--max-memory"), std::size_t{512} << 20);
+  EXPECT_EQ(ParseByteSize("64kib", "--max-memory"), std::size_t{64} << 10);
+  EXPECT_EQ(ParseByteSize("1000", "--max-memory"), 1000u);
+  EXPECT_EQ(ParseByteSize("1.5G", "--max-memory"), std::size_t{3} << 29);
+  for (const char* bad : {"lots", "", "0", "-1G", "2X", "G"}) {
+    EXPECT_THROW(ParseByteSize(bad, "--max-memory"), Error) << bad;
+  }
+}
+
+TEST(ExactNumber, ReadsBackToTheSameDouble) {
+  for (const double v : {0.1, 1.0 / 3.0, -2.718281828459045e-300, 6.02214076e23, 0.05 * 3}) {
+    EXPECT_EQ(std::stod(ExactNumber(v)), v) << ExactNumber(v);
+  }
+}
+
+}  // namespace
+}  // namespace cartrailer::io
