@@ -275,6 +275,25 @@ TEST(ReliabilityCli, ReportQuotesTheBytesOfABinaryCsvInsteadOfEchoingThem) {
   fs::remove_all(dir);
 }
 
+
+// Out of memory is not bad input: the allocation's std::bad_alloc becomes
+// exit 3 "internal error: ..." (it used to abort with 134). The address space
+// is capped below what --max-memory lets through.
+TEST(ReliabilityCli, AnExceptionThatIsNotBadInputIsExitThreeInternalError) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's shadow memory does not fit under ulimit -v";
+#endif
+  const fs::path dir = TempDir("internal");
+  const std::string cmd = "sh -c \"ulimit -v 400000; " + std::string(CT_CLI) + " teleop " + CT_SOURCE_DIR +
+                          "/scenarios/parallel_park.yaml --sim-time --script '0.1:q' --log '' --duration 100000 "
+                          "--max-memory 1T >/dev/null 2>" + (dir / "err.txt").string() + "\"";
+  const int status = std::system(cmd.c_str());
+  const std::string err = Slurp(dir / "err.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 3) << err;
+  EXPECT_NE(err.find("internal error: "), std::string::npos) << err;
+  fs::remove_all(dir);
+}
+
 // --- limits checked before allocating -------------------------------------------
 
 TEST(ReliabilityCli, APlanTooLargeForMemoryIsRefusedAtOnceNamingTheField) {
