@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <memory>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -80,6 +83,31 @@ TEST(OutputSet, AFailedPublishLeavesTheOldFolderUntouched) {
   std::ofstream(parent / "file") << "x";
   EXPECT_THROW(good.Publish((parent / "file").string()), Error);
   EXPECT_EQ(ReadText((parent / "file").string()), "x");
+  fs::remove_all(parent);
+}
+
+
+TEST(OutputLock, ASecondRunWaitsForTheFirstAndGivesUpAfterItsTimeout) {
+  const fs::path parent = TempDir("lock");
+  const std::string dir = (parent / "run").string();
+  auto first = std::make_unique<OutputLock>(dir);
+  // flock excludes a second open of the lock file even in this process.
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const OutputLock second(dir, 0.2);
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("another cartrailer run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(".run.lock"), std::string::npos) << e.what();
+  }
+  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.2);
+  // Released while the second waits: it gets the lock.
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    first.reset();
+  });
+  EXPECT_NO_THROW(OutputLock(dir, 30.0));
+  release.join();
   fs::remove_all(parent);
 }
 
