@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <sstream>
 #include <unordered_map>
@@ -146,6 +147,8 @@ class Grid {
   }
 
   double res() const { return res_; }
+  const Eigen::Vector2d& lo() const { return lo_; }
+  Eigen::Vector2d hi() const { return lo_ + res_ * Eigen::Vector2d(nx_ - 1, ny_ - 1); }
   bool Inside(const Eigen::Vector2d& q) const {
     const Eigen::Vector2d r = (q - lo_) / res_;
     return r.x() >= 0 && r.y() >= 0 && r.x() < nx_ - 1 && r.y() < ny_ - 1;
@@ -216,6 +219,95 @@ class Grid {
   std::vector<double> field_;
 };
 
+// The car's cost-to-go over (x, y, heading) with the obstacles: Dijkstra
+// from the goal pose over arcs at the steering limit and straight, forward
+// and reverse, on a coarse lattice (0.5 wheelbases, 10 degrees), a pose
+// allowed where the car's centre keeps half its width from everything. It
+// knows that turning around takes room, which the per-axle distance maps do
+// not: without it the search fills the basin around the goal position with
+// every heading.
+class PoseHeuristic {
+ public:
+  PoseHeuristic(const Grid& grid, double wheelbase, double steer_limit, double centre_offset,
+                double half_width, const Eigen::VectorXd& goal)
+      : grid_(grid) {
+    const Eigen::Vector2d lo = grid.lo(), hi = grid.hi();
+    cell_ = std::max(0.5 * wheelbase, std::sqrt((hi - lo).prod() / 4000.0));
+    lo_ = lo;
+    nx_ = std::max(2, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_)) + 1);
+    ny_ = std::max(2, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_)) + 1);
+    cost_.assign(static_cast<size_t>(nx_) * ny_ * kBins, std::numeric_limits<double>::infinity());
+    const double kappa = std::tan(steer_limit) / wheelbase;
+    const double bin = 2 * M_PI / kBins;
+    const double length = std::max(1.5 * cell_, 1.5 * bin / kappa);
+    auto free_pose = [&](double x, double y, double th) {
+      const Eigen::Vector2d c(x + centre_offset * std::cos(th), y + centre_offset * std::sin(th));
+      return grid.Clearance(c) >= half_width;
+    };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    const int g = Index(goal[StateIndex::kX], goal[StateIndex::kY], goal[StateIndex::Heading(0)]);
+    if (g < 0) return;
+    cost_[g] = 0;
+    open.push({0.0, g});
+    while (!open.empty()) {
+      const auto [d, id] = open.top();
+      open.pop();
+      if (d > cost_[id]) continue;
+      const int hb = id % kBins, cell = id / kBins;
+      const double x = lo_.x() + cell_ * (cell % nx_), y = lo_.y() + cell_ * (cell / nx_);
+      const double th = hb * bin;
+      for (int dir : {1, -1}) {
+        for (int k = -1; k <= 1; ++k) {
+          double nx, ny, nth;
+          if (k == 0) {
+            nx = x + dir * length * std::cos(th);
+            ny = y + dir * length * std::sin(th);
+            nth = th;
+          } else {
+            const double dth = dir * k * kappa * length;
+            const double R = 1.0 / (k * kappa);
+            nx = x + R * (std::sin(th + dth) - std::sin(th));
+            ny = y - R * (std::cos(th + dth) - std::cos(th));
+            nth = th + dth;
+          }
+          if (!free_pose(nx, ny, nth)) continue;
+          const int n = Index(nx, ny, nth);
+          if (n < 0) continue;
+          if (d + length < cost_[n]) {
+            cost_[n] = d + length;
+            open.push({cost_[n], n});
+          }
+        }
+      }
+    }
+  }
+
+  // Cost-to-go of the car's pose; 0 where the lattice has no value (it is
+  // a lower bound in spirit, never a reason to prune).
+  double operator()(double x, double y, double th) const {
+    const int id = Index(x, y, th);
+    if (id < 0 || !std::isfinite(cost_[id])) return 0.0;
+    return cost_[id];
+  }
+
+ private:
+  static constexpr int kBins = 36;
+  int Index(double x, double y, double th) const {
+    const int i = static_cast<int>(std::lround((x - lo_.x()) / cell_));
+    const int j = static_cast<int>(std::lround((y - lo_.y()) / cell_));
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return -1;
+    int h = static_cast<int>(std::lround(th / (2 * M_PI / kBins))) % kBins;
+    if (h < 0) h += kBins;
+    return (j * nx_ + i) * kBins + h;
+  }
+  const Grid& grid_;
+  double cell_ = 1;
+  Eigen::Vector2d lo_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> cost_;
+};
+
 struct Node {
   Eigen::VectorXd x;
   double g = 0;
@@ -272,6 +364,7 @@ class Search {
                        grid_.res();
       maps_.push_back(grid_.DistanceMap(goal_poses_[b].position, std::max(0.0, r)));
     }
+    pose_h_ = std::make_unique<PoseHeuristic>(grid_, wb_, limit, offset_[0], 0.5 * fp_[0].width, p.goal);
     // The goal region never holds the start: when the ends are close (a
     // small lateral shift) it shrinks to 30 % of their distance.
     {
@@ -457,6 +550,7 @@ class Search {
       h = std::max(h, maps_[b][grid_.CellOf(poses_[b].position)]);
     }
     const double turn = std::abs(WrapAngle(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]));
+    h = std::max(h, (*pose_h_)(x[StateIndex::kX], x[StateIndex::kY], x[StateIndex::Heading(0)]));
     return std::max(h, r_min_ * turn);
   }
 
@@ -533,6 +627,7 @@ class Search {
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boxes_;
   std::vector<Pose> poses_, goal_poses_;
   std::vector<std::vector<double>> maps_;
+  std::unique_ptr<PoseHeuristic> pose_h_;
   std::vector<Node> nodes_;
   Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
 };

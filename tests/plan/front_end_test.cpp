@@ -175,7 +175,9 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   EXPECT_GE(check.min_clearance, p.clearance_margin - 0.01);  // samples 0.08 apart, corners move < 0.01 between
   EXPECT_LE(check.steer_excess, 0.0);
   EXPECT_LE(check.jackknife_excess, 0.0);
-  EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-9);
+  // The search integrates with RK4 steps of 0.16 wheelbases, the re-drive
+  // with 40 sub-steps a primitive: they agree to RK4's truncation error.
+  EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-4);
   EXPECT_LE(r.goal_gap_position, o.goal_position_tolerance);
   EXPECT_LE(r.goal_gap_angle, o.goal_heading_tolerance);
 }
