@@ -74,7 +74,8 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
       // An unreadable earlier run is simply planned again.
     }
   }
-  return ct::Plan(s.problem, s.stages, ct::io::InitialCoefficients(s), s.planner);
+  return ct::io::ImproveScenarioPlan(s, ct::Plan(s.problem, s.stages, ct::io::InitialCoefficients(s), s.planner))
+      .plan;
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,

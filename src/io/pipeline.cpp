@@ -4,11 +4,26 @@
 
 namespace cartrailer::io {
 
+ImproveResult ImproveScenarioPlan(const Scenario& s, const PlanResult& plan) {
+  ImproveOptions options = s.improve;
+  options.max_speed = s.trajectory.max_speed;
+  options.max_steer_rate = s.trajectory.max_steer_rate;
+  return ImprovePlan(s.problem, s.stages, s.planner, plan, options);
+}
+
+nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options) {
+  // Costs are in wheelbases (length, cusps_and_length) or seconds (time).
+  return {{"name", ToString(options.objective)}, {"status", ToString(r.status)}, {"history", r.objective},
+          {"trials", r.trials}, {"accepted", r.accepted}, {"wall_time_ms", r.wall_time_ms}};
+}
+
 ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& /*options*/) {
   ScenarioPlan out;
-  out.result = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  const ImproveResult improved = ImproveScenarioPlan(s, Plan(s.problem, s.stages, InitialCoefficients(s), s.planner));
+  out.result = improved.plan;
   out.check = CheckPlan(s, out.result);
   out.json = PlanJson(s, out.result, out.check);
+  out.json["objective"] = ImproveJson(improved, s.improve);
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "io/scenario.h"
 #include "plan/path_check.h"
+#include "plan/improve.h"
 #include "plan/planner.h"
 
 namespace cartrailer::io {
@@ -23,7 +24,13 @@ struct ScenarioPlan {
   bool converged() const { return result.status == PlanStatus::kConverged; }
 };
 
-// Plans `scenario` as `cartrailer plan` does.
+// The scenario's path improvement (planner: objective, ...) of a plan,
+// measured against the scenario's trajectory limits (objective time).
+ImproveResult ImproveScenarioPlan(const Scenario& scenario, const PlanResult& plan);
+// plan.json's "objective": name, status, cost history, trials, accepted.
+nlohmann::json ImproveJson(const ImproveResult& improved, const ImproveOptions& options);
+
+// Plans `scenario` as `cartrailer plan` does (Plan, then ImprovePlan).
 ScenarioPlan PlanScenario(const Scenario& scenario, const PlanScenarioOptions& options = {});
 
 }  // namespace cartrailer::io

@@ -152,11 +152,28 @@ std::vector<PlanStage> ReadStages(const Field& f, const std::vector<Obstacle>& o
   return stages;
 }
 
+// The planner section's improvement keys (issue 9, part 2).
+void ReadImprove(const Field& f, ImproveOptions* m) {
+  if (f.Has("objective")) {
+    const std::string o = f["objective"].String();
+    if (o == "none") m->objective = PlanObjective::kNone;
+    else if (o == "length") m->objective = PlanObjective::kLength;
+    else if (o == "time") m->objective = PlanObjective::kTime;
+    else if (o == "cusps_and_length") m->objective = PlanObjective::kCuspsAndLength;
+    else f["objective"].Fail("'" + o + "' is not an objective; use none, length, time or cusps_and_length");
+  }
+  m->iterations = f["improve_iterations"].Integer(m->iterations);
+  if (m->iterations < 0) f["improve_iterations"].Fail("must be >= 0 (0 turns the improvement off)");
+  if (f.Has("improve_time_limit")) m->time_limit = Positive(f["improve_time_limit"], 1.0);
+}
+
 void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   f.AllowOnly({"fourier_terms", "steps", "max_iterations", "clearance_margin", "initial_guess",
                "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
-               "root_penalty", "polish_threshold", "min_step"});
+               "root_penalty", "polish_threshold", "min_step", "objective", "improve_iterations",
+               "improve_time_limit"});
+  ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
   if (o.num_terms < 1 || o.num_terms % 2 == 0) {

@@ -10,6 +10,7 @@
 #include "control/tracking.h"
 #include "plan/planner.h"
 #include "plan/problem.h"
+#include "plan/improve.h"
 #include "trajectory/trajectory.h"
 
 namespace cartrailer::io {
@@ -49,6 +50,8 @@ struct Scenario {
   InitialGuessSpec initial_guess;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
+  // planner: objective, improve_iterations, improve_time_limit (issue 9).
+  ImproveOptions improve;
 };
 
 // Reads and checks a scenario. Throws Error with "<file>:<line>: <field>:
