@@ -122,6 +122,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown stage obstacle", "clearance_margin: 1.0}", "clearance_margin: 1.0, stages: [{obstacles: [roof]}]}", "no obstacle is named 'roof'"},
         BadCase{"bad YAML", "name: t", "name: [t", "not valid YAML"},
         BadCase{"unknown guess shape", "clearance_margin: 1.0}", "clearance_margin: 1.0, initial_guess: {shape: spiral}}", "unknown shape 'spiral'"},
+        BadCase{"unknown objective", "clearance_margin: 1.0}", "clearance_margin: 1.0, objective: shortest}",
+                "planner.objective: 'shortest' is not an objective"},
+        BadCase{"negative improve budget", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_time_limit: -1}",
+                "planner.improve_time_limit: must be > 0"},
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
 
 }  // namespace
