@@ -48,6 +48,21 @@ PlanProblem StageProblem(const PlanProblem& problem, const PlanStage& stage) {
   return staged;
 }
 
+// Direction changes of the car: sign changes of the node speeds, ignoring
+// speeds below 1e-9 of the largest (as io::CountCusps counts them).
+int Cusps(const PlanResult& r) {
+  int cusps = 0, sign = 0;
+  const double scale = r.inputs.row(InputIndex::kSpeed).cwiseAbs().maxCoeff();
+  for (int k = 0; k < r.inputs.cols(); ++k) {
+    const double v = r.inputs(InputIndex::kSpeed, k);
+    if (std::abs(v) <= 1e-9 * scale) continue;
+    const int sg = v > 0 ? 1 : -1;
+    if (sign != 0 && sg != sign) ++cusps;
+    sign = sg;
+  }
+  return cusps;
+}
+
 }  // namespace
 
 std::string ToString(PlanObjective objective) {
@@ -171,12 +186,15 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   double cost = PlanCost(improve, basis, L0, cusp_scale, lambda, &gradient);
   out.objective.push_back(cost);
   out.status = ImproveStatus::kNoImprovement;
+  // A smooth cost cannot see a shallow new sign change of u1, but the
+  // retiming stops the car at each: a trial may not add direction changes.
+  const int max_cusps = Cusps(plan);
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
   const int n = problem.vehicle.state_dim();
   // Trust radius in coefficient space (normalized units), grown on success
   // and shrunk on failure.
-  double radius = 0.05 * std::max(1.0, lambda.norm());
+  double radius = 0.02 * std::max(1.0, lambda.norm());
   while (out.trials < improve.iterations && Seconds(t0) < improve.time_limit) {
     // Null space of the active rows of G: the goal rows and every
     // constraint piece with psi_i != 0 (inactive pieces are zero rows).
@@ -198,7 +216,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     // The Newton correction back onto psi = 0 is the planner's own, and
     // converged means its exact check passed at the corrected point.
     const PlanResult corrected = Plan(problem, {correction}, trial, options);
-    if (corrected.status == PlanStatus::kConverged) {
+    if (corrected.status == PlanStatus::kConverged && Cusps(corrected) <= max_cusps) {
       Eigen::VectorXd trial_gradient;
       const double trial_cost = PlanCost(improve, basis, L0, cusp_scale, corrected.coefficients, &trial_gradient);
       if (trial_cost < cost) {
@@ -212,7 +230,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
         kept.stages = plan.stages;
         kept.iterations = plan.iterations;
         out.plan = std::move(kept);
-        radius *= 1.5;
+        radius *= 2.0;
         continue;
       }
     }

@@ -6,7 +6,8 @@
 // the null space of the active rows of G (eq. 11), then a Newton correction
 // back onto psi = 0 by the planner itself (Plan() from the trial point on the
 // last stage), accepting a trial only when the planner converges there (its
-// exact check at every node and half-way point) and J went down. The best
+// exact check at every node and half-way point), J went down and the path
+// has no more direction changes than the input plan. The best
 // accepted iterate is kept; the input plan is returned unchanged when no
 // trial is accepted. Derivation: ../docs/planner.md, "Improvement".
 #include <Eigen/Dense>
