@@ -117,7 +117,7 @@ class Portfolio {
     PlannerOptions o = with ? *with : options_;
     o.time_limit = std::max(1e-3, Remaining());
     o.stall_window = stall ? auto_.stall_window : 0;
-    if (max_iterations > 0) o.max_iterations = max_iterations;
+    if (max_iterations > 0) o.max_iterations = std::min(max_iterations, options_.max_iterations);
     return Plan(p, stages, lambda, o);
   }
 
@@ -315,6 +315,7 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   Portfolio run(problem, options, auto_options);
   auto done = [&] { return run.Remaining() <= 0; };
   if (given && run.Given(stages, *given)) return run.Finish();
+  if (given && !auto_options.fallback) return run.Finish();
   // The tighter end first: the search and the polish start where there is
   // least room, and end in the open where the goal gap is easy to close.
   const PlanProblem& local = run.local();

@@ -33,13 +33,16 @@ struct AutoPlanOptions {
   double time_limit = 10.0;
   // Stall window of every start but the last (PlannerOptions::stall_window).
   int stall_window = 12;
-  // Iteration cap of each automatic start (the given start keeps
-  // PlannerOptions::max_iterations).
+  // Iteration cap of each automatic start (never above
+  // PlannerOptions::max_iterations; the given start has exactly that).
   int max_iterations = 150;
   // Resolutions of the front end, coarse first (lengths in wheelbases).
   std::vector<FrontEndOptions> front_end_levels = DefaultFrontEndLevels();
   // Named guesses tried last.
   bool named_guesses = true;
+  // false: only the given start (the paper's method, for reproducing it);
+  // with no given start, the automatic starts still run.
+  bool fallback = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;

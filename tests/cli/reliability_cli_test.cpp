@@ -357,7 +357,7 @@ TEST(ReliabilityCli, ThePlanMemoryEstimateFollowsTheMeasuredPeakMemory) {
   const int steps[2] = {40, 16000};
   for (int i = 0; i < 2; ++i) {
     const std::string text = Replace(Scenario("parallel_park.yaml"), "  steps: 400",
-                                     "  steps: " + std::to_string(steps[i]) + "\n  max_iterations: 1");
+                                     "  steps: " + std::to_string(steps[i]) + "\n  max_iterations: 1\n  fallback: false");
     const fs::path s = dir / ("s" + std::to_string(i) + ".yaml");
     std::ofstream(s) << text;
     estimate[i] = cartrailer::io::PlanMemoryEstimate(cartrailer::io::ParseScenario(text, s.string()));
