@@ -36,6 +36,7 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   out.result.attempts = planned.attempts;
   out.result.front_end = planned.front_end;
   out.result.message = planned.message;
+  FillPathCentred(s.problem, s.planner, &out.result);
   out.check = CheckPlan(s, out.result);
   out.json = PlanJson(s, out.result, out.check);
   out.json["objective"] = ImproveJson(improved, s.improve);

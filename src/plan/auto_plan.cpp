@@ -12,8 +12,12 @@
 namespace cartrailer {
 
 std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
+  // Budgets in expansions, not seconds, so that the same scenario gives the
+  // same path on a loaded machine (the time limit is only a safety bound).
   FrontEndOptions coarse;
+  coarse.max_expansions = 15000;
   FrontEndOptions fine;
+  fine.max_expansions = 40000;
   fine.cell_size = 0.15;
   fine.primitive_length = 0.35;
   fine.heading_bins = 96;
@@ -58,6 +62,15 @@ PlanProblem Translated(const PlanProblem& p, const Eigen::Vector2d& offset) {
     for (ConvexPolygon& piece : o.pieces) piece = piece.Translated(offset);
   }
   return out;
+}
+
+void FillPathCentred(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
+  const Eigen::Vector2d origin = problem.start.head<2>();
+  FillPath(Translated(problem, -origin), options, result);
+  result->nodes.row(StateIndex::kX).array() += origin.x();
+  result->nodes.row(StateIndex::kY).array() += origin.y();
+  result->midpoints.row(StateIndex::kX).array() += origin.x();
+  result->midpoints.row(StateIndex::kY).array() += origin.y();
 }
 
 namespace {
@@ -344,9 +357,10 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
     }
     for (bool from_goal : {goal_first, !goal_first}) {
       if (done()) return run.Finish();
-      // The coarse search gets a short budget per direction: when it fails
-      // quickly the named starts are cheaper than a longer search.
-      const double budget = level == 0 ? 0.1 * auto_options.time_limit : 0.3 * run.Remaining();
+      // Each search is bounded by its expansion budget (the coarse one is
+      // small: when it fails quickly the named starts are cheaper than a
+      // longer search); the clock only as a safety bound.
+      const double budget = run.Remaining();
       if (run.FrontEnd(from_goal, levels[level], static_cast<int>(level), budget)) return run.Finish();
     }
   }

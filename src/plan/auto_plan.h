@@ -61,6 +61,11 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
 // Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
 Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
 
+// FillPath (plan/planner.h) in the frame centred on problem.start, shifted
+// back: the one way every plan's path is computed from its coefficients,
+// so that a plan reused from its coefficients is the same to the last bit.
+void FillPathCentred(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
+
 // The problem shifted by `offset` (every position plus offset).
 PlanProblem Translated(const PlanProblem& problem, const Eigen::Vector2d& offset);
 

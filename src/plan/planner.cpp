@@ -377,6 +377,29 @@ void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
   solver.Evaluate(lambda, psi, G, &violation);
 }
 
+void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
+  const double L0 = problem.vehicle.params().wheelbase;
+  const PlanProblem normalized = problem.Scaled(1.0 / L0);
+  const Eigen::VectorXd& lambda = result->coefficients;
+  FourierBasis basis(options.num_terms);
+  PathIntegrator integrator(normalized.vehicle, basis, options.num_steps);
+  integrator.Integrate(normalized.start, lambda, &result->nodes);
+  result->inputs.resize(kNumInputs, options.num_steps + 1);
+  for (int k = 0; k <= options.num_steps; ++k) {
+    result->inputs.col(k) = integrator.InputAtNode(lambda, k);
+  }
+  result->midpoints.resize(normalized.vehicle.state_dim(), options.num_steps);
+  for (int k = 0; k < options.num_steps; ++k) {
+    result->midpoints.col(k) = integrator.HalfStep(result->nodes.col(k), lambda, k);
+  }
+  result->nodes.topRows(2) *= L0;
+  result->midpoints.topRows(2) *= L0;
+  result->inputs.row(InputIndex::kSpeed) *= L0;
+  const Eigen::VectorXd err = result->nodes.col(options.num_steps) - problem.goal;
+  result->goal_error_position = err.head(2).norm();
+  result->goal_error_angle = err.tail(err.size() - 2).cwiseAbs().maxCoeff();
+}
+
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options) {
   const auto t0 = Clock::now();
@@ -415,24 +438,7 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
     if (give_up) break;  // later stages would start from a start already given up
   }
   result.coefficients = lambda;
-
-  FourierBasis basis(options.num_terms);
-  PathIntegrator integrator(normalized.vehicle, basis, options.num_steps);
-  integrator.Integrate(normalized.start, lambda, &result.nodes);
-  result.inputs.resize(kNumInputs, options.num_steps + 1);
-  for (int k = 0; k <= options.num_steps; ++k) {
-    result.inputs.col(k) = integrator.InputAtNode(lambda, k);
-  }
-  result.midpoints.resize(normalized.vehicle.state_dim(), options.num_steps);
-  for (int k = 0; k < options.num_steps; ++k) {
-    result.midpoints.col(k) = integrator.HalfStep(result.nodes.col(k), lambda, k);
-  }
-  result.nodes.topRows(2) *= L0;
-  result.midpoints.topRows(2) *= L0;
-  result.inputs.row(InputIndex::kSpeed) *= L0;
-  const Eigen::VectorXd err = result.nodes.col(options.num_steps) - problem.goal;
-  result.goal_error_position = err.head(2).norm();
-  result.goal_error_angle = err.tail(err.size() - 2).cwiseAbs().maxCoeff();
+  FillPath(problem, options, &result);
   result.wall_time_ms = Ms(t0, Clock::now());
   return result;
 }

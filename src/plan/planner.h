@@ -169,6 +169,10 @@ struct PlanResult {
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options);
 
+// Recomputes result->nodes, midpoints, inputs and the goal errors from
+// result->coefficients (num_terms and num_steps of `options`).
+void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
+
 // The residual psi (eq. 9) and its Jacobian G (eq. 11) of one stage at
 // `lambda`, on a problem already normalized by the wheelbase: for tests and
 // derivative checks. `root_penalty` selects the sqrt(z_i) rows.

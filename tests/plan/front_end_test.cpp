@@ -158,6 +158,7 @@ PlanProblem Courtyard() {
 TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   const PlanProblem p = Courtyard();
   FrontEndOptions o;
+  o.time_limit = 600;  // bounded by max_expansions: the same on a loaded machine
   const FrontEndResult r = SearchPath(p, o);
   ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
   // Re-drive the path finely and check it with the exact geometry.
@@ -192,6 +193,7 @@ TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
                  {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
   FrontEndOptions o;
   o.max_expansions = 20000;
+  o.time_limit = 600;
   const FrontEndResult r = SearchPath(p, o);
   EXPECT_NE(r.status, FrontEndStatus::kFound);
   EXPECT_TRUE(r.segments.empty());
