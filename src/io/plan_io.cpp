@@ -339,19 +339,7 @@ PathCheck CheckPlan(const Scenario& s, const PlanResult& r) {
   return CheckPath(s.problem, all);
 }
 
-int CountCusps(const PlanResult& r) {
-  int cusps = 0;
-  int sign = 0;
-  const double scale = r.inputs.row(InputIndex::kSpeed).cwiseAbs().maxCoeff();
-  for (int k = 0; k < r.inputs.cols(); ++k) {
-    const double v = r.inputs(InputIndex::kSpeed, k);
-    if (std::abs(v) <= 1e-9 * scale) continue;
-    const int sg = v > 0 ? 1 : -1;
-    if (sign != 0 && sg != sign) ++cusps;
-    sign = sg;
-  }
-  return cusps;
-}
+int CountCusps(const PlanResult& r) { return cartrailer::CountCusps(r); }
 
 double PathLength(const PlanResult& r) {
   const auto xy = [](const Eigen::MatrixXd& m, Eigen::Index k) {

@@ -48,20 +48,6 @@ PlanProblem StageProblem(const PlanProblem& problem, const PlanStage& stage) {
   return staged;
 }
 
-// Direction changes of the car: sign changes of the node speeds, ignoring
-// speeds below 1e-9 of the largest (as io::CountCusps counts them).
-int Cusps(const PlanResult& r) {
-  int cusps = 0, sign = 0;
-  const double scale = r.inputs.row(InputIndex::kSpeed).cwiseAbs().maxCoeff();
-  for (int k = 0; k < r.inputs.cols(); ++k) {
-    const double v = r.inputs(InputIndex::kSpeed, k);
-    if (std::abs(v) <= 1e-9 * scale) continue;
-    const int sg = v > 0 ? 1 : -1;
-    if (sign != 0 && sg != sign) ++cusps;
-    sign = sg;
-  }
-  return cusps;
-}
 
 }  // namespace
 
@@ -188,7 +174,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   out.status = ImproveStatus::kNoImprovement;
   // A smooth cost cannot see a shallow new sign change of u1, but the
   // retiming stops the car at each: a trial may not add direction changes.
-  const int max_cusps = Cusps(plan);
+  const int max_cusps = CountCusps(plan);
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
   const int n = problem.vehicle.state_dim();
@@ -216,7 +202,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     // The Newton correction back onto psi = 0 is the planner's own, and
     // converged means its exact check passed at the corrected point.
     const PlanResult corrected = Plan(problem, {correction}, trial, options);
-    if (corrected.status == PlanStatus::kConverged && Cusps(corrected) <= max_cusps) {
+    if (corrected.status == PlanStatus::kConverged && CountCusps(corrected) <= max_cusps) {
       Eigen::VectorXd trial_gradient;
       const double trial_cost = PlanCost(improve, basis, L0, cusp_scale, corrected.coefficients, &trial_gradient);
       if (trial_cost < cost) {

@@ -377,6 +377,19 @@ void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
   solver.Evaluate(lambda, psi, G, &violation);
 }
 
+int CountCusps(const PlanResult& r) {
+  int cusps = 0, sign = 0;
+  const double scale = r.inputs.row(InputIndex::kSpeed).cwiseAbs().maxCoeff();
+  for (int k = 0; k < r.inputs.cols(); ++k) {
+    const double v = r.inputs(InputIndex::kSpeed, k);
+    if (std::abs(v) <= 1e-9 * scale) continue;
+    const int sg = v > 0 ? 1 : -1;
+    if (sign != 0 && sg != sign) ++cusps;
+    sign = sg;
+  }
+  return cusps;
+}
+
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
   const double L0 = problem.vehicle.params().wheelbase;
   const PlanProblem normalized = problem.Scaled(1.0 / L0);

@@ -169,6 +169,10 @@ struct PlanResult {
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options);
 
+// Direction changes of the car along a plan: sign changes of the node
+// speeds, ignoring speeds below 1e-9 of the largest.
+int CountCusps(const PlanResult& result);
+
 // Recomputes result->nodes, midpoints, inputs and the goal errors from
 // result->coefficients (num_terms and num_steps of `options`).
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);

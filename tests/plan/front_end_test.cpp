@@ -155,6 +155,17 @@ PlanProblem Courtyard() {
   return p;
 }
 
+// The courtyard with a ring of four walls around the goal.
+PlanProblem EnclosedGoal() {
+  PlanProblem p = Courtyard();
+  p.goal << 7.0, 0.0, 0.0, 0.0, 0.0;
+  p.obstacles = {{"n", {ConvexPolygon::Box(4.5, 9.5, 2.5, 3.0, "n")}},
+                 {"s", {ConvexPolygon::Box(4.5, 9.5, -3.0, -2.5, "s")}},
+                 {"w", {ConvexPolygon::Box(4.5, 5.0, -2.5, 2.5, "w")}},
+                 {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
+  return p;
+}
+
 TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   const PlanProblem p = Courtyard();
   FrontEndOptions o;
@@ -184,13 +195,7 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
 }
 
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
-  PlanProblem p = Courtyard();
-  // A ring of four walls around the goal.
-  p.goal << 7.0, 0.0, 0.0, 0.0, 0.0;
-  p.obstacles = {{"n", {ConvexPolygon::Box(4.5, 9.5, 2.5, 3.0, "n")}},
-                 {"s", {ConvexPolygon::Box(4.5, 9.5, -3.0, -2.5, "s")}},
-                 {"w", {ConvexPolygon::Box(4.5, 5.0, -2.5, 2.5, "w")}},
-                 {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
+  const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
   o.max_expansions = 20000;
   o.time_limit = 600;
@@ -272,12 +277,7 @@ TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
 }
 
 TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
-  PlanProblem p = Courtyard();
-  p.goal << 7.0, 0.0, 0.0, 0.0, 0.0;
-  p.obstacles = {{"n", {ConvexPolygon::Box(4.5, 9.5, 2.5, 3.0, "n")}},
-                 {"s", {ConvexPolygon::Box(4.5, 9.5, -3.0, -2.5, "s")}},
-                 {"w", {ConvexPolygon::Box(4.5, 5.0, -2.5, 2.5, "w")}},
-                 {"e", {ConvexPolygon::Box(9.0, 9.5, -2.5, 2.5, "e")}}};
+  const PlanProblem p = EnclosedGoal();
   AutoPlanOptions a;
   a.time_limit = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
