@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(cartrailer LANGUAGES CXX)
+project(cartrailer VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +44,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 
 add_subdirectory(src)
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -20,3 +20,28 @@ gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60
 # TSan build compiles only the libraries up to sim.
 add_executable(cartrailer_runtime_tests EXCLUDE_FROM_ALL sim/runtime_test.cpp)
 target_link_libraries(cartrailer_runtime_tests PRIVATE ct_sim GTest::gtest_main)
+
+# Heap-allocation counts of the functions documented as allocating nothing
+# (alloc/alloc_tests.cpp): a separate executable because it replaces the
+# global operator new and wraps malloc/calloc/realloc at link time (Eigen
+# allocates with std::malloc), which the shared test binary must not see.
+add_executable(cartrailer_alloc_tests alloc/alloc_tests.cpp)
+target_link_libraries(cartrailer_alloc_tests PRIVATE ct_io GTest::gtest_main)
+target_link_options(cartrailer_alloc_tests PRIVATE
+  -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+target_compile_definitions(cartrailer_alloc_tests PRIVATE CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC sees the replaced operator new and delete as a malloc/free pair it did
+# not write and warns (wrongly: they are a matching replacement).
+target_compile_options(cartrailer_alloc_tests PRIVATE -Wno-mismatched-new-delete)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(cartrailer_alloc_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+gtest_discover_tests(cartrailer_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The installed package, consumed from outside the tree (cmake/install.cmake,
+# examples/): cmake --install into a temporary prefix, then build and run the
+# example against it.
+add_test(NAME install_example
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_example.cmake)
+set_tests_properties(install_example PROPERTIES TIMEOUT 600)

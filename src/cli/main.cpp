@@ -118,10 +118,18 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
 
   auto t0 = std::chrono::steady_clock::now();
   bool reused = false;
-  const ct::PlanResult plan = PlanOrReuse(s, scenario_text, out_dir, &reused);
+  ct::io::SimulateScenarioOptions options;
+  options.profile = profile_name;
+  options.seed = seed;
+  options.max_memory = max_memory;
+  options.plan = PlanOrReuse(s, scenario_text, out_dir, &reused);
   const double plan_ms = MsSince(t0);
-  const ct::PathCheck plan_check = ct::io::CheckPlan(s, plan);
-  if (plan.status != ct::PlanStatus::kConverged) {
+  if (realtime) options.autonomous.runtime.clock = ct::ClockMode::kWallClock;  // a key on stdin is an e-stop
+  options.calibration_file = calibration_file;
+  const ct::io::SimulationResult r = ct::io::SimulateScenario(s, options);
+  const ct::PlanResult& plan = r.plan;
+  const ct::PathCheck& plan_check = r.plan_check;
+  if (r.status == ct::io::SimulationStatus::kPlanNotConverged) {
     ct::io::OutputSet out;
     out.Add("scenario.yaml", scenario_text);
     out.Add("path.csv", ct::io::PathCsv(s, plan));
@@ -135,67 +143,22 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
               << "); its best iterate is in " << out_dir << "; nothing was driven\n";
     return 1;
   }
-  t0 = std::chrono::steady_clock::now();
-  const ct::Trajectory trajectory = ct::GenerateTrajectory(s.problem.vehicle, plan, s.trajectory);
-  const double trajectory_ms = MsSince(t0);
-  ct::io::CheckSimulateMemory(s, trajectory, max_memory);
-  t0 = std::chrono::steady_clock::now();
-  const ct::FiniteHorizonLqrResult gains =
-      ct::ComputeTrackingGains(s.problem.vehicle, trajectory, s.tracking.Weights(s.problem.vehicle.state_dim()));
-  const double gains_ms = MsSince(t0);
-  if (gains.status != ct::LqrStatus::kSuccess) {
-    std::cerr << "simulate: the LQR recursion broke down at set point " << gains.failed_step
+  if (r.status == ct::io::SimulationStatus::kGainsFailed) {
+    std::cerr << "simulate: the LQR recursion broke down at set point " << r.gains.failed_step
               << "; check the tracking weights\n";
     return 1;
   }
-  t0 = std::chrono::steady_clock::now();
-  ct::AutonomousOptions options;
-  options.seed = seed;
-  if (realtime) options.runtime.clock = ct::ClockMode::kWallClock;  // a key on stdin is an e-stop
-  // As on the real car (paper IV-D), a run with mismatches starts with the
-  // calibration drive, whose estimate of the initial steering angle the
-  // controller then believes.
-  double calibration_error_deg = 0.0, calibration_estimate_deg = 0.0;
-  if (!calibration_file.empty()) {
-    // An earlier `calibrate -o DIR` result: the controller believes its
-    // estimate, and the simulated car's true angle is the one calibrated.
-    const ct::cli::CalibrationFile f = ct::cli::ReadCalibrationFile(calibration_file);
-    options.believed_steer_offset = f.estimate - trajectory.x_d(ct::StateIndex::kSteer, 0);
-    options.true_start = trajectory.x_d.col(0);
-    options.true_start[ct::StateIndex::kSteer] = f.truth - profile.steer_offset;
-    calibration_estimate_deg = f.estimate * 180 / M_PI;
-    calibration_error_deg = (f.estimate - f.truth) * 180 / M_PI;
-  } else if (!profile.ideal_actuators) {
-    ct::CalibrationOptions co;
-    co.seed = seed;
-    const ct::CalibrationRun cal = ct::RunCalibration(s.problem.vehicle, profile, trajectory.x_d.col(0), co);
-    options.believed_steer_offset = cal.result.steer - trajectory.x_d(ct::StateIndex::kSteer, 0);
-    // The simulator adds the profile's steering offset to its start angle.
-    options.true_start = cal.end_truth;
-    options.true_start[ct::StateIndex::kSteer] -= profile.steer_offset;
-    calibration_estimate_deg = cal.result.steer * 180 / M_PI;
-    calibration_error_deg = (cal.result.steer - cal.true_steer) * 180 / M_PI;
-  }
-  const ct::AutonomousLog log = ct::RunAutonomous(s.problem.vehicle, trajectory, gains, profile, options);
-  const double simulate_ms = MsSince(t0);
-  if (realtime) std::cerr << ct::FormatRuntimeReport(log.runtime, options.lower.period) << "\n";
-  const ct::io::SimulationSummary summary = ct::io::Summarize(s, log);
+  const ct::Trajectory& trajectory = r.trajectory;
+  const ct::FiniteHorizonLqrResult& gains = r.gains;
+  const ct::AutonomousLog& log = r.log;
+  const ct::io::SimulationSummary& summary = r.summary;
+  const double simulate_ms = r.simulate_ms;
+  if (realtime) std::cerr << ct::FormatRuntimeReport(log.runtime, options.autonomous.lower.period) << "\n";
 
-  nlohmann::json j = ct::io::SummaryJson(s, summary);
-  j["profile"] = profile.name;
-  j["seed"] = seed;
+  nlohmann::json j = r.summary_json;
   j["plan_reused"] = reused;
-  j["calibrated"] = !profile.ideal_actuators || !calibration_file.empty();
-  j["calibration_estimate_deg"] = calibration_estimate_deg;
-  j["calibration_error_deg"] = calibration_error_deg;
-  j["plan_iterations"] = plan.iterations;
-  j["duration_s"] = trajectory.duration;
-  j["path_length"] = ct::io::PathLength(plan) / s.units.length;
-  j["cusps"] = ct::io::CountCusps(plan);
-  j["retiming"] = ct::ToString(s.trajectory.retiming);
-  j["set_points"] = trajectory.num_points();
-  j["wall_time_ms"] = {{"plan", plan_ms}, {"trajectory", trajectory_ms}, {"gains", gains_ms},
-                       {"simulate", simulate_ms}, {"total", MsSince(t_all)}};
+  j["wall_time_ms"]["plan"] = plan_ms;
+  j["wall_time_ms"]["total"] = MsSince(t_all);
   ct::io::OutputSet out;
   out.Add("scenario.yaml", scenario_text);
   out.Add("path.csv", ct::io::PathCsv(s, plan));

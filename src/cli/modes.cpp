@@ -343,27 +343,6 @@ int RunTestCommand(const TestArgs& a) {
 
 }  // namespace
 
-CalibrationFile ReadCalibrationFile(const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(io::ReadText(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(path + ": not JSON (" + e.what() + "); give a calibration.json written by `cartrailer calibrate -o DIR`");
-  }
-  auto number = [&](const char* key) {
-    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) {
-      throw Error(path + ": " + key + " is missing or not a finite number; give a calibration.json written by "
-                  "`cartrailer calibrate -o DIR`");
-    }
-    return j[key].get<double>();
-  };
-  CalibrationFile f;
-  f.estimate = number("estimate_deg") * kDeg;
-  f.truth = number("true_deg") * kDeg;
-  f.inside_table = j.value("inside_table", false);
-  return f;
-}
-
 void AddModeCommands(CLI::App& app, std::function<int()>* run) {
   const std::vector<std::string> profiles{"nominal", "realistic"};
   {

@@ -12,13 +12,6 @@ namespace cartrailer::cli {
 // throws cartrailer::Error on bad input).
 void AddModeCommands(CLI::App& app, std::function<int()>* run);
 
-// A calibration.json written by `calibrate -o DIR`.
-struct CalibrationFile {
-  double estimate = 0.0;  // the estimated initial virtual steering angle, rad
-  double truth = 0.0;     // the simulator's true one, rad
-  bool inside_table = false;
-};
-// Reads one; throws Error naming the file and the missing or bad field.
-CalibrationFile ReadCalibrationFile(const std::string& path);
+// calibration.json is read by io::ReadCalibrationFile (io/calibration_file.h).
 
 }  // namespace cartrailer::cli

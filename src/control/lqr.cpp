@@ -68,16 +68,20 @@ FiniteHorizonLqrResult FiniteHorizonLqr(const std::vector<Eigen::MatrixXd>& A,
   Require(n >= 1 && m >= 1, "FiniteHorizonLqr: A[0] is " + Size(A[0]) + " and B[0] " +
                                 Size(B[0]) + "; expected n x n and n x m with n, m >= 1");
   const int N = static_cast<int>(A.size());
+  // Messages built only on failure: the check of N steps allocates nothing.
   for (int k = 0; k < N; ++k) {
-    const std::string ks = std::to_string(k);
-    Require(A[k].rows() == n && A[k].cols() == n,
-            "FiniteHorizonLqr: A[" + ks + "] is " + Size(A[k]) + "; expected " +
-                std::to_string(n) + " x " + std::to_string(n) + " as A[0]");
-    Require(B[k].rows() == n && B[k].cols() == m,
-            "FiniteHorizonLqr: B[" + ks + "] is " + Size(B[k]) + "; expected " +
-                std::to_string(n) + " x " + std::to_string(m) + " as B[0]");
-    Require(A[k].allFinite() && B[k].allFinite(),
-            "FiniteHorizonLqr: A[" + ks + "] or B[" + ks + "] holds a non-finite value");
+    Require(A[k].rows() == n && A[k].cols() == n, [&] {
+      return "FiniteHorizonLqr: A[" + std::to_string(k) + "] is " + Size(A[k]) + "; expected " +
+             std::to_string(n) + " x " + std::to_string(n) + " as A[0]";
+    });
+    Require(B[k].rows() == n && B[k].cols() == m, [&] {
+      return "FiniteHorizonLqr: B[" + std::to_string(k) + "] is " + Size(B[k]) + "; expected " +
+             std::to_string(n) + " x " + std::to_string(m) + " as B[0]";
+    });
+    Require(A[k].allFinite() && B[k].allFinite(), [&] {
+      const std::string ks = std::to_string(k);
+      return "FiniteHorizonLqr: A[" + ks + "] or B[" + ks + "] holds a non-finite value";
+    });
   }
   RequireWeight(Q, n, "Q");
   RequireWeight(P_N, n, "P_N");

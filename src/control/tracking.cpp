@@ -71,10 +71,12 @@ double WrapToPi(double a) {
 Eigen::Vector2d TrackingLaw(const Eigen::VectorXd& x, const Eigen::VectorXd& x_d,
                             const Eigen::Vector2d& u_ff, const Eigen::MatrixXd& K) {
   const Eigen::Index n = x.size();
-  Require(x_d.size() == n && K.rows() == kNumInputs && K.cols() == n,
-          "TrackingLaw: x has " + std::to_string(n) + " entries, x_d " +
+  // The message is built only on failure: TrackingLaw allocates nothing.
+  Require(x_d.size() == n && K.rows() == kNumInputs && K.cols() == n, [&] {
+    return "TrackingLaw: x has " + std::to_string(n) + " entries, x_d " +
               std::to_string(x_d.size()) + ", K is " + std::to_string(K.rows()) + " x " +
-              std::to_string(K.cols()) + "; expected state_dim, state_dim and 2 x state_dim");
+              std::to_string(K.cols()) + "; expected state_dim, state_dim and 2 x state_dim";
+  });
   Eigen::Vector2d u = u_ff;
   for (Eigen::Index j = 0; j < n; ++j) {
     double e = x[j] - x_d[j];
@@ -88,15 +90,17 @@ Eigen::Vector2d TrackingLaw(const Eigen::VectorXd& x, const Eigen::VectorXd& x_d
 Eigen::Vector2d TrackingLawAt(const Trajectory& trajectory, const FiniteHorizonLqrResult& gains,
                               double t, const Eigen::VectorXd& x) {
   const int k = SetPointInterval(trajectory, t);
-  Require(static_cast<int>(gains.K.size()) == trajectory.num_points() - 1,
-          "TrackingLawAt: " + std::to_string(gains.K.size()) + " gains for " +
-              std::to_string(trajectory.num_points()) +
-              " set points; expected K-1 (ComputeTrackingGains of this trajectory)");
+  Require(static_cast<int>(gains.K.size()) == trajectory.num_points() - 1, [&] {
+    return "TrackingLawAt: " + std::to_string(gains.K.size()) + " gains for " +
+           std::to_string(trajectory.num_points()) +
+           " set points; expected K-1 (ComputeTrackingGains of this trajectory)";
+  });
   const Eigen::MatrixXd& K = gains.K[k];
   const Eigen::Index n = trajectory.x_d.rows();
-  Require(x.size() == n && K.cols() == n,
-          "TrackingLawAt: x has " + std::to_string(x.size()) + " entries; expected " +
-              std::to_string(n) + " (the trajectory's state_dim)");
+  Require(x.size() == n && K.cols() == n, [&] {
+    return "TrackingLawAt: x has " + std::to_string(x.size()) + " entries; expected " +
+           std::to_string(n) + " (the trajectory's state_dim)";
+  });
   const double alpha = std::clamp((t - trajectory.times[k]) / trajectory.dt, 0.0, 1.0);
   Eigen::Vector2d u =
       (1.0 - alpha) * trajectory.u_ff.col(k) + alpha * trajectory.u_ff.col(k + 1);

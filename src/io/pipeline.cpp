@@ -1,9 +1,22 @@
 #include "io/pipeline.h"
 
+#include <chrono>
+#include <cmath>
+
+#include "control/tracking.h"
 #include "io/plan_io.h"
 #include "plan/auto_plan.h"
+#include "sim/calibration_mode.h"
 
 namespace cartrailer::io {
+
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
 
 ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options) {
   ScenarioPlan out;
@@ -18,6 +31,115 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   out.check = CheckPlan(s, out.result);
   out.json = PlanJson(s, out.result, out.check);
   return out;
+}
+
+TrajectoryAndGains MakeTrajectory(const Scenario& s, const PlanResult& plan,
+                                  std::optional<std::size_t> max_memory) {
+  TrajectoryAndGains out;
+  auto t0 = std::chrono::steady_clock::now();
+  out.trajectory = GenerateTrajectory(s.problem.vehicle, plan, s.trajectory);
+  out.trajectory_ms = MsSince(t0);
+  // Before the gains and the log, the two allocations that grow with the
+  // trajectory's length.
+  if (max_memory) CheckSimulateMemory(s, out.trajectory, *max_memory);
+  t0 = std::chrono::steady_clock::now();
+  out.gains = ComputeTrackingGains(s.problem.vehicle, out.trajectory,
+                                   s.tracking.Weights(s.problem.vehicle.state_dim()));
+  out.gains_ms = MsSince(t0);
+  return out;
+}
+
+const char* ToString(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::kSimulated: return "simulated";
+    case SimulationStatus::kPlanNotConverged: return "plan_not_converged";
+    case SimulationStatus::kGainsFailed: return "gains_failed";
+  }
+  return "unknown";
+}
+
+SimulationResult SimulateScenario(const Scenario& s, const SimulateScenarioOptions& options) {
+  const auto t_all = std::chrono::steady_clock::now();
+  SimulationResult r;
+  // Bad input before any work.
+  r.profile = ProfileByName(options.profile);
+  const SimProfile& profile = r.profile;
+  if (options.plan) {
+    r.plan = *options.plan;
+    r.plan_given = true;
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    r.plan = PlanScenario(s).result;
+    r.plan_ms = MsSince(t0);
+  }
+  r.plan_check = CheckPlan(s, r.plan);
+  if (r.plan.status != PlanStatus::kConverged) {
+    r.status = SimulationStatus::kPlanNotConverged;
+    return r;
+  }
+  TrajectoryAndGains tg = MakeTrajectory(s, r.plan, options.max_memory);
+  r.trajectory = std::move(tg.trajectory);
+  r.gains = std::move(tg.gains);
+  r.trajectory_ms = tg.trajectory_ms;
+  r.gains_ms = tg.gains_ms;
+  if (r.gains.status != LqrStatus::kSuccess) {
+    r.status = SimulationStatus::kGainsFailed;
+    return r;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  AutonomousOptions a = options.autonomous;
+  a.seed = options.seed;
+  // As on the real car (paper IV-D), a run with mismatches starts with the
+  // calibration drive, whose estimate of the initial steering angle the
+  // controller then believes.
+  std::optional<CalibrationFile> calibration = options.calibration;
+  if (!calibration && !options.calibration_file.empty()) {
+    calibration = ReadCalibrationFile(options.calibration_file);
+  }
+  if (calibration) {
+    // An earlier `calibrate -o DIR` result: the controller believes its
+    // estimate, and the simulated car's true angle is the one calibrated.
+    const CalibrationFile& f = *calibration;
+    a.believed_steer_offset = f.estimate - r.trajectory.x_d(StateIndex::kSteer, 0);
+    a.true_start = r.trajectory.x_d.col(0);
+    a.true_start[StateIndex::kSteer] = f.truth - profile.steer_offset;
+    r.calibrated = true;
+    r.calibration_estimate = f.estimate;
+    r.calibration_error = f.estimate - f.truth;
+  } else if (!profile.ideal_actuators) {
+    CalibrationOptions co;
+    co.seed = options.seed;
+    const CalibrationRun cal = RunCalibration(s.problem.vehicle, profile, r.trajectory.x_d.col(0), co);
+    a.believed_steer_offset = cal.result.steer - r.trajectory.x_d(StateIndex::kSteer, 0);
+    // The simulator adds the profile's steering offset to its start angle.
+    a.true_start = cal.end_truth;
+    a.true_start[StateIndex::kSteer] -= profile.steer_offset;
+    r.calibrated = true;
+    r.calibration_estimate = cal.result.steer;
+    r.calibration_error = cal.result.steer - cal.true_steer;
+  }
+  r.log = RunAutonomous(s.problem.vehicle, r.trajectory, r.gains, profile, a);
+  r.simulate_ms = MsSince(t0);
+  r.summary = Summarize(s, r.log);
+  r.status = SimulationStatus::kSimulated;
+
+  nlohmann::json& j = r.summary_json;
+  j = SummaryJson(s, r.summary);
+  j["profile"] = profile.name;
+  j["seed"] = options.seed;
+  j["plan_reused"] = false;
+  j["calibrated"] = r.calibrated;
+  j["calibration_estimate_deg"] = r.calibration_estimate * 180 / M_PI;
+  j["calibration_error_deg"] = r.calibration_error * 180 / M_PI;
+  j["plan_iterations"] = r.plan.iterations;
+  j["duration_s"] = r.trajectory.duration;
+  j["path_length"] = PathLength(r.plan) / s.units.length;
+  j["cusps"] = CountCusps(r.plan);
+  j["retiming"] = cartrailer::ToString(s.trajectory.retiming);
+  j["set_points"] = r.trajectory.num_points();
+  j["wall_time_ms"] = {{"plan", r.plan_ms}, {"trajectory", r.trajectory_ms}, {"gains", r.gains_ms},
+                       {"simulate", r.simulate_ms}, {"total", MsSince(t_all)}};
+  return r;
 }
 
 }  // namespace cartrailer::io

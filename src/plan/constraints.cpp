@@ -79,7 +79,7 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
         const double out = FootprintOutside(P[row.body], problem_.vehicle.BodyFootprint(row.body),
                                             *problem_.room, J_c_x ? &g : nullptr);
         (*c)[r] = out + margin + (sweep ? (*sweep)[row.body] : 0.0);
-        if (J_c_x) J_c_x->row(r) = g * JP[row.body];
+        if (J_c_x) J_c_x->row(r).noalias() = g * JP[row.body];  // no temporary: allocates nothing
         break;
       }
       case ConstraintKind::kObstacle: {
@@ -94,7 +94,7 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
           }
         }
         (*c)[r] = worst + (sweep ? (*sweep)[row.body] : 0.0);
-        if (J_c_x) J_c_x->row(r) = worst_g * JP[row.body];
+        if (J_c_x) J_c_x->row(r).noalias() = worst_g * JP[row.body];
         break;
       }
     }

@@ -33,6 +33,9 @@ class ConstraintSet {
   const std::vector<ConstraintRow>& rows() const { return rows_; }
 
   // c(x) (size()) and, when J_c_x is not null, its Jacobian (size() x state_dim).
+  // Allocates nothing when c and J_c_x already have these sizes (and, from
+  // the second call on, for its own pose buffers): the planner calls it at
+  // every node of every iteration (tests/alloc/).
   // `sweep`, when not null, adds sweep[body] to the margin of that body's
   // room and obstacle rows (the planner's allowance for motion between nodes).
   // `poses`/`J_pose`, when not null, are the body poses of x (and their

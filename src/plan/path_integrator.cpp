@@ -19,7 +19,7 @@ PathIntegrator::PathIntegrator(const Vehicle& vehicle, const FourierBasis& basis
   }
   const int n = vehicle_.state_dim();
   const int c = num_coefficients();
-  for (Eigen::VectorXd* v : {&f1_, &k1_, &k2_, &k3_, &k4_, &xs_}) v->setZero(n);
+  for (Eigen::VectorXd* v : {&f1_, &k1_, &k2_, &k3_, &k4_, &xs_, &x_}) v->setZero(n);
   Jf_.setZero(n, n);
   for (SensitivityMatrix* m : {&S_, &Ss_, &K1_, &K2_, &K3_, &K4_}) m->setZero(n, c);
 }

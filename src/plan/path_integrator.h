@@ -28,7 +28,9 @@ class PathIntegrator {
                  Eigen::MatrixXd* nodes) const;
 
   // As Integrate, and calls visit(k, x_k, S_k) at every node k = 0..N with
-  // S_k = d x_k / d lambda (state_dim x 2M).
+  // S_k = d x_k / d lambda (state_dim x 2M). Allocates nothing itself: the
+  // state and the sensitivities live in the workspace sized by the
+  // constructor (the planner's inner loop, tests/alloc/).
   template <class Visitor>
   void IntegrateWithSensitivity(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda,
                                 Visitor&& visit);
@@ -63,7 +65,7 @@ class PathIntegrator {
   std::vector<Eigen::VectorXd> phi_mid_;   // N
   std::vector<Eigen::VectorXd> phi_quarter_;  // N: s_k + h/4 (for HalfStep)
   // Workspace, sized once.
-  Eigen::VectorXd f1_, k1_, k2_, k3_, k4_, xs_;
+  Eigen::VectorXd f1_, k1_, k2_, k3_, k4_, xs_, x_;
   Eigen::MatrixXd Jf_;
   SensitivityMatrix S_, Ss_, K1_, K2_, K3_, K4_;
 };
@@ -73,7 +75,9 @@ void PathIntegrator::IntegrateWithSensitivity(const Eigen::VectorXd& x0,
                                               const Eigen::VectorXd& lambda, Visitor&& visit) {
   const int n = vehicle_.state_dim();
   const double h = 1.0 / num_steps_;
-  Eigen::VectorXd x = x0;
+  // x_ is the workspace's state (sized by the constructor): no allocation.
+  Eigen::VectorXd& x = x_;
+  x = x0;
   S_.setZero(n, num_coefficients());
   visit(0, x, S_);
   for (int k = 0; k < num_steps_; ++k) {

@@ -377,9 +377,12 @@ Trajectory GenerateTrajectory(const Vehicle& vehicle, const PlanResult& plan,
 
 int SetPointInterval(const Trajectory& trajectory, double t) {
   const int K = trajectory.num_points();
-  Require(K >= 2 && trajectory.dt > 0,
-          "trajectory: " + std::to_string(K) + " set points with dt = " + Num(trajectory.dt) +
-              "; pass a trajectory from GenerateTrajectory");
+  // Built only on failure: SetPointInterval and EvaluateTrajectory run every
+  // controller tick and allocate nothing.
+  Require(K >= 2 && trajectory.dt > 0, [&] {
+    return "trajectory: " + std::to_string(K) + " set points with dt = " + Num(trajectory.dt) +
+           "; pass a trajectory from GenerateTrajectory";
+  });
   if (!(t > 0)) return 0;
   return std::min(static_cast<int>(std::floor(t / trajectory.dt)), K - 2);
 }

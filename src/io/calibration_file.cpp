@@ -1,0 +1,33 @@
+#include "io/calibration_file.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/plan_io.h"
+#include "model/error.h"
+
+namespace cartrailer::io {
+
+CalibrationFile ReadCalibrationFile(const std::string& path) {
+  constexpr double kDeg = M_PI / 180.0;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": not JSON (" + e.what() + "); give a calibration.json written by `cartrailer calibrate -o DIR`");
+  }
+  auto number = [&](const char* key) {
+    if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) {
+      throw Error(path + ": " + key + " is missing or not a finite number; give a calibration.json written by "
+                  "`cartrailer calibrate -o DIR`");
+    }
+    return j[key].get<double>();
+  };
+  CalibrationFile f;
+  f.estimate = number("estimate_deg") * kDeg;
+  f.truth = number("true_deg") * kDeg;
+  f.inside_table = j.value("inside_table", false);
+  return f;
+}
+
+}  // namespace cartrailer::io
