@@ -109,8 +109,9 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,
                 unsigned seed, bool json, bool realtime, const std::string& calibration_file,
-                std::size_t max_memory) {
+                std::size_t max_memory, const std::string& fault_text) {
   const auto t_all = std::chrono::steady_clock::now();
+  const ct::FaultSpec fault = fault_text.empty() ? ct::FaultSpec{} : ct::ParseFaultSpec(fault_text);
   const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
   ct::io::CheckPlanMemory(s, max_memory);
   const ct::SimProfile profile = ct::ProfileByName(profile_name);
@@ -151,6 +152,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   t0 = std::chrono::steady_clock::now();
   ct::AutonomousOptions options;
   options.seed = seed;
+  options.fault = fault;
   if (realtime) options.runtime.clock = ct::ClockMode::kWallClock;  // a key on stdin is an e-stop
   // As on the real car (paper IV-D), a run with mismatches starts with the
   // calibration drive, whose estimate of the initial steering angle the
@@ -185,6 +187,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   j["profile"] = profile.name;
   j["seed"] = seed;
   j["plan_reused"] = reused;
+  j["injected_fault"] = fault.active() ? nlohmann::json(fault_text) : nlohmann::json(nullptr);
   j["calibrated"] = !profile.ideal_actuators || !calibration_file.empty();
   j["calibration_estimate_deg"] = calibration_estimate_deg;
   j["calibration_error_deg"] = calibration_error_deg;
@@ -230,7 +233,11 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
                 s.units.length_name.c_str(), summary.max_heading_error * 180 / M_PI,
                 summary.clearance.min_clearance / L, s.units.length_name.c_str(), trajectory.duration, simulate_ms);
   }
-  return summary.clearance.collided ? 1 : 0;
+  if (log.runtime.stop == ct::StopReason::kFault) {
+    std::fprintf(stderr, "simulate: fault at t = %.3f s: %s; the car was brought to a controlled stop\n",
+                 log.runtime.fault_time, log.runtime.fault_message.c_str());
+  }
+  return summary.clearance.collided || log.runtime.stop == ct::StopReason::kFault ? 1 : 0;
 }
 
 }  // namespace
@@ -275,6 +282,11 @@ int main(int argc, char** argv) {
   simulate->add_flag("--realtime", realtime,
                      "Drive in wall-clock time, the lower level on its own 5 ms thread; a key (or a line) on "
                      "standard input is an emergency stop");
+  std::string fault_text;
+  simulate->add_option("--fault", fault_text,
+                       "Inject a fault KIND[@TIME s] on the vehicle (e.g. steer_stuck@20): encoder_dropout, "
+                       "encoder_stuck, steer_stuck, drive_saturated, drive_dead, setpoint_late; exit 1 when a "
+                       "detected fault stopped the car");
 
   std::function<int()> run_command;
   ct::cli::AddReportCommand(app, &run_command);
@@ -294,7 +306,7 @@ int main(int argc, char** argv) {
     }
     if (*simulate) {
       return RunSimulate(scenario, out_dir, profile, seed, json, realtime, calibration_file,
-                         ct::io::ParseByteSize(max_memory, "--max-memory"));
+                         ct::io::ParseByteSize(max_memory, "--max-memory"), fault_text);
     }
   } catch (const ct::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -21,6 +21,11 @@ namespace {
 
 DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
                              const Eigen::VectorXd& x0, const EncoderCounts& counts0)
+    : DeadReckoning(vehicle, spec, x0, counts0, DeadReckoningOptions{}) {}
+
+DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
+                             const Eigen::VectorXd& x0, const EncoderCounts& counts0,
+                             const DeadReckoningOptions& options)
     : wheelbase_(vehicle.params().wheelbase),
       K_drv_(spec.K_drv()),
       K_str_(spec.K_str()),
@@ -29,8 +34,12 @@ DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
       x_hat_(x0),
       steer0_(0.0),
       steer_count0_(counts0.steer),
-      last_drive_count_(counts0.drive) {
+      last_drive_count_(counts0.drive),
+      options_(options),
+      last_front_left_(counts0.front_left),
+      last_front_right_(counts0.front_right) {
   ValidateEncoderSpec(spec);
+  if (options_.front_wheel_distance) ValidateSteeringGeometry(options_.geometry);
   if (x0.size() != vehicle.state_dim()) {
     std::ostringstream msg;
     msg << "dead reckoning: x0 has size " << x0.size() << "; give a state of size "
@@ -63,15 +72,26 @@ void DeadReckoning::Update(const EncoderCounts& counts) {
   }
   // Paper IV-C, forward difference of eq. (21): every right-hand side uses
   // the estimate at k-1, so read the old heading and steering first.
-  const double ds = K_drv_ * static_cast<double>(counts.drive - last_drive_count_);
   const double heading_prev = x_hat_[StateIndex::Heading(0)];
   const double steer_prev = x_hat_[StateIndex::kSteer];
+  // x3(k) = K_str phi(k), relative to the steering angle at k = 0.
+  const double steer_new = steer0_ + K_str_ * static_cast<double>(counts.steer - steer_count0_);
+  double ds = K_drv_ * static_cast<double>(counts.drive - last_drive_count_);
+  double steer_step = steer_prev;  // the steering the step is integrated with
+  if (options_.front_wheel_distance) {
+    // The front wheels roll without slip: their arcs over the Ackermann
+    // rates (eqs. 22-24) give the rear midpoint's travel. The steering moved
+    // during the step; the truth rolls at about its mean.
+    steer_step = 0.5 * (steer_prev + steer_new);
+    const FrontWheelArcs rate = FrontWheelArcLengths(options_.geometry, steer_step, 1.0);
+    const double arcs = K_drv_ * static_cast<double>((counts.front_left - last_front_left_) +
+                                                     (counts.front_right - last_front_right_));
+    ds = arcs / (rate.left + rate.right);
+  }
   x_hat_[StateIndex::kX] += std::cos(heading_prev) * ds;
   x_hat_[StateIndex::kY] += std::sin(heading_prev) * ds;
-  x_hat_[StateIndex::Heading(0)] = heading_prev + std::tan(steer_prev) * ds / wheelbase_;
-  // x3(k) = K_str phi(k), relative to the steering angle at k = 0.
-  x_hat_[StateIndex::kSteer] =
-      steer0_ + K_str_ * static_cast<double>(counts.steer - steer_count0_);
+  x_hat_[StateIndex::Heading(0)] = heading_prev + std::tan(steer_step) * ds / wheelbase_;
+  x_hat_[StateIndex::kSteer] = steer_new;
   // Trailers: measured jackknife angles (paper IV-C, last sentence), chained
   // from the car backwards: heading_i = heading_{i-1} - jackknife_i.
   for (int i = 1; i <= num_trailers_; ++i) {
@@ -81,6 +101,8 @@ void DeadReckoning::Update(const EncoderCounts& counts) {
     x_hat_[StateIndex::Heading(i)] = x_hat_[StateIndex::Heading(i - 1)] - jackknife;
   }
   last_drive_count_ = counts.drive;
+  last_front_left_ = counts.front_left;
+  last_front_right_ = counts.front_right;
   ++num_updates_;
 }
 

@@ -18,14 +18,33 @@
 // Model limits (paper IV-C, left as in the paper): the drive count of the
 // *left rear* wheel is taken as the distance rolled by the rear-axle
 // *midpoint*, which it is only when driving straight; point contact, no slip.
+//
+// With DeadReckoningOptions::front_wheel_distance the distance comes from the
+// two free-rolling front wheels instead (issue 11 item 8): the driven rear
+// wheel slips, the front wheels do not, and the Ackermann geometry (eqs.
+// 22-24) says how far each rolls per unit of rear-midpoint travel at the
+// steering angle x3, so ds = (dS_l + dS_r) / (rate_l(x3) + rate_r(x3)), with
+// x3 the mean of the steering estimates before and after the step; the
+// heading then advances with that same midpoint angle. Derivation in
+// docs/simulator.md ("Dead reckoning from the front wheels").
 #include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
 
 #include "estimate/encoders.h"
+#include "estimate/steering_calibration.h"
 #include "model/vehicle.h"
 
 namespace cartrailer {
+
+struct DeadReckoningOptions {
+  // Distance from the front wheels' counts (above) rather than the drive
+  // wheel's. Off: the paper's IV-C.
+  bool front_wheel_distance = false;
+  // The front axle's geometry (its wheelbase is the car's; validated when
+  // front_wheel_distance is set).
+  SteeringGeometry geometry;
+};
 
 class DeadReckoning {
  public:
@@ -38,6 +57,8 @@ class DeadReckoning {
   // Throws Error naming the field when an input is out of range.
   DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec, const Eigen::VectorXd& x0,
                 const EncoderCounts& counts0);
+  DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec, const Eigen::VectorXd& x0,
+                const EncoderCounts& counts0, const DeadReckoningOptions& options);
 
   // One sample period (5 ms on the CATmobile): advances the estimate with
   // the new readings as in the file comment. Allocates nothing. Throws Error
@@ -59,6 +80,8 @@ class DeadReckoning {
   double steer0_;
   std::int64_t steer_count0_;
   std::int64_t last_drive_count_;
+  DeadReckoningOptions options_;
+  std::int64_t last_front_left_ = 0, last_front_right_ = 0;
   // Initial jackknife angles (rad) and counts, one per trailer.
   std::vector<double> jackknife0_;
   std::vector<std::int64_t> jackknife_count0_;

@@ -93,6 +93,12 @@ SimulationSummary Summarize(const Scenario& s, const AutonomousLog& log) {
   out.final_position_error = (log.x_true.col(last).head(2) - log.x_desired.col(last).head(2)).norm();
   out.final_estimate_error = (log.x_true.col(last).head(2) - log.x_estimated.col(last).head(2)).norm();
   out.clearance = CheckPath(s.problem, log.x_true);
+  out.stop = ToString(log.runtime.stop);
+  if (log.runtime.fault != DetectedFault::kNone) {
+    out.fault = ToString(log.runtime.fault);
+    out.fault_time = log.runtime.fault_time;
+    out.fault_message = log.runtime.fault_message;
+  }
   return out;
 }
 
@@ -109,6 +115,12 @@ nlohmann::json SummaryJson(const Scenario& s, const SimulationSummary& m) {
   j["min_clearance"] = m.clearance.min_clearance / L;
   j["collided"] = m.clearance.collided;
   j["max_steer_excess_deg"] = m.clearance.steer_excess * 180 / M_PI;
+  j["stop"] = m.stop;
+  if (m.fault.empty()) {
+    j["fault"] = nullptr;
+  } else {
+    j["fault"] = {{"kind", m.fault}, {"time_s", m.fault_time}, {"message", m.fault_message}};
+  }
   return j;
 }
 

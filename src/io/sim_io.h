@@ -29,9 +29,17 @@ struct SimulationSummary {
   double max_jackknife_error = 0;   // rad
   double final_estimate_error = 0;  // m, dead reckoning vs truth at the end
   PathCheck clearance;              // true footprints, exact geometry
+  // How the run ended: "none" (the trajectory was driven to its end),
+  // "emergency stop", "quit" or "fault"; and, after a fault, what the
+  // vehicle software detected, when (s) and why.
+  std::string stop = "none";
+  std::string fault;                // DetectedFault name, "" when none
+  double fault_time = 0;            // s
+  std::string fault_message;
 };
 SimulationSummary Summarize(const Scenario& s, const AutonomousLog& log);
 
+// ... with "stop", and "fault" (null, or {kind, time_s, message}).
 nlohmann::json SummaryJson(const Scenario& s, const SimulationSummary& summary);
 
 }  // namespace cartrailer::io

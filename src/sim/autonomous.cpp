@@ -2,14 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control/tracking.h"
 #include "model/error.h"
 
 namespace cartrailer {
 
+namespace {
+
+// The configuration dead reckoning starts from: x_d(0) or believed_start,
+// plus the believed steering offset.
+Eigen::VectorXd BelievedStart(const Trajectory& trajectory, const AutonomousOptions& options, int n) {
+  Eigen::VectorXd believed = options.believed_start.size() == n ? options.believed_start
+                                                                : Eigen::VectorXd(trajectory.x_d.col(0));
+  believed[StateIndex::kSteer] += options.believed_steer_offset;
+  return believed;
+}
+
+}  // namespace
+
 AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
                             const FiniteHorizonLqrResult& gains, const SimProfile& profile,
+                            const AutonomousOptions& options) {
+  const int n = vehicle.state_dim();
+  Require(trajectory.num_points() >= 2 && trajectory.x_d.rows() == n,
+          "autonomous mode: the trajectory does not match the vehicle");
+  const Eigen::VectorXd truth0 = options.true_start.size() == n ? options.true_start
+                                                                 : Eigen::VectorXd(trajectory.x_d.col(0));
+  SimulatedCatmobile car(vehicle, profile, options.lower.encoders, truth0, options.seed);
+  SimulatedPlant simulated(car, options.lower.encoders.wheel_radius,
+                           BelievedStart(trajectory, options, n)[StateIndex::kSteer]);
+  AutonomousOptions on_car = options;
+  on_car.runtime.steer_limit = std::min(options.runtime.steer_limit, profile.steer_hard_stop);
+  if (!options.fault.on_plant()) return RunAutonomous(vehicle, trajectory, gains, simulated, on_car);
+  FaultInjectingPlant faulty(simulated, options.fault, options.lower.period);
+  return RunAutonomous(vehicle, trajectory, gains, faulty, on_car);
+}
+
+AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
+                            const FiniteHorizonLqrResult& gains, RuntimePlant& plant,
                             const AutonomousOptions& options) {
   const int n = vehicle.state_dim();
   Require(trajectory.num_points() >= 2 && trajectory.x_d.rows() == n,
@@ -23,17 +55,13 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
   Require(ticks_per_setpoint >= 1 && std::abs(ticks_per_setpoint * period - dt_sp) < 1e-9,
           "autonomous mode: the set-point interval must be a multiple of the lower level's period");
 
-  const Eigen::VectorXd x_start = trajectory.x_d.col(0);
-  const Eigen::VectorXd truth0 = options.true_start.size() == n ? options.true_start : x_start;
-  SimulatedCatmobile car(vehicle, profile, options.lower.encoders, truth0, options.seed);
-  Eigen::VectorXd believed = options.believed_start.size() == n ? options.believed_start : x_start;
-  believed[StateIndex::kSteer] += options.believed_steer_offset;
-  LowerLevel lower(vehicle, options.lower, believed, car.ReadEncoders());
+  const Eigen::VectorXd believed = BelievedStart(trajectory, options, n);
+  LowerLevel lower(vehicle, options.lower, believed, plant.ReadEncoders());
 
   const int total_ticks =
       static_cast<int>(std::ceil((trajectory.duration + options.settle_time) / period - 1e-9));
   RuntimeOptions runtime = options.runtime;
-  runtime.steer_limit = std::min(runtime.steer_limit, profile.steer_hard_stop);
+  if (options.detect_faults) runtime.monitor.enabled = true;
   runtime.Validate();
   // Room for the run and, after an e-stop late in it, the longest controlled
   // stop (from twice the fastest feedforward speed, plus the hold).
@@ -55,6 +83,7 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
   Eigen::Vector2d u_ff;
   UpperLevel upper;
   upper.interval = ticks_per_setpoint * period;
+  const SimulatedCatmobile* simulator = plant.simulator();
   upper.update = [&](double t, const LowerSnapshot& latest, SharedState& shared) {
     Eigen::Vector2d u = Eigen::Vector2d::Zero();
     if (t <= trajectory.duration + 1e-9) {
@@ -90,7 +119,11 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
     }
     log.t.push_back(r.t);
     log.x_estimated.col(col) = r.lower->estimate();
-    log.x_true.col(col) = car.truth().x;
+    if (simulator) {
+      log.x_true.col(col) = simulator->truth().x;
+    } else {
+      log.x_true.col(col).setConstant(std::numeric_limits<double>::quiet_NaN());  // no truth on real hardware
+    }
     log.commands.col(col) << r.command.drive, r.command.steer, r.setpoints.drive_position, r.setpoints.steer,
         r.setpoints.drive_rate, r.setpoints.steer_rate;
     const EncoderCounts& counts = *r.counts;
@@ -100,8 +133,8 @@ AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory
     log.counts(3, col) = counts.front_right;
     for (int i = 0; i < vehicle.num_trailers(); ++i) log.counts(4 + i, col) = counts.jackknife[i];
   };
-  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, believed[StateIndex::kSteer]);
-  log.runtime = RunRuntime(lower, plant, initial, upper, observe, total_ticks + 1, runtime);
+  log.runtime =
+      RunRuntime(lower, plant, initial, InjectUpperLevelFault(upper, options.fault), observe, total_ticks + 1, runtime);
 
   const int rows = log.rows();
   log.x_estimated.conservativeResize(Eigen::NoChange, rows);

@@ -12,6 +12,7 @@
 
 #include "control/lqr.h"
 #include "sim/catmobile.h"
+#include "sim/fault_injection.h"
 #include "sim/lower_level.h"
 #include "sim/runtime.h"
 #include "trajectory/trajectory.h"
@@ -42,6 +43,13 @@ struct AutonomousOptions {
   // e-stop the run ends once the car has stopped, before or after the
   // trajectory's end.
   RuntimeOptions runtime;
+  // Fault detection in the lower level (runtime.monitor is switched on
+  // unless this is false): a fault stops the car (StopReason::kFault).
+  bool detect_faults = true;
+  // A fault to inject (none by default): kSetpointLate in the upper level;
+  // the plant's faults by the simulator overload, which wraps the simulator
+  // in a FaultInjectingPlant (the plant overload leaves them to its plant).
+  FaultSpec fault;
 };
 
 // One row per lower-level period.
@@ -61,8 +69,20 @@ struct AutonomousLog {
   int rows() const { return static_cast<int>(t.size()); }
 };
 
-// Runs the closed loop over the trajectory (plus settle_time). Deterministic
-// for a given seed in simulated time.
+// Runs the closed loop over the trajectory (plus settle_time) on `plant`,
+// whatever drives the vehicle (a driver of the real CATmobile, the
+// simulator, a fault injector around either): the vehicle software sees only
+// its encoder counts and PWM calls. x_true is the plant's simulator truth,
+// NaN when it has none. true_start, seed and the profile are the
+// simulator's business and are not used here; runtime.steer_limit is used
+// as given.
+AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
+                            const FiniteHorizonLqrResult& gains, RuntimePlant& plant,
+                            const AutonomousOptions& options);
+
+// On a simulated CATmobile built here from `profile`, options.true_start and
+// options.seed (wrapped in a FaultInjectingPlant when options.fault is a
+// plant fault). Deterministic for a given seed in simulated time.
 AutonomousLog RunAutonomous(const Vehicle& vehicle, const Trajectory& trajectory,
                             const FiniteHorizonLqrResult& gains, const SimProfile& profile,
                             const AutonomousOptions& options);

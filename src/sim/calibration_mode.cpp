@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "model/error.h"
 
@@ -18,10 +19,22 @@ CalibrationRun RunCalibration(const Vehicle& vehicle, const SimProfile& profile,
                               const CalibrationOptions& options) {
   options.Validate();
   SimulatedCatmobile car(vehicle, profile, options.lower.encoders, x0, options.seed);
+  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, x0[StateIndex::kSteer]);
+  return RunCalibration(vehicle, plant, x0, options);
+}
+
+CalibrationRun RunCalibration(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0,
+                              const CalibrationOptions& options) {
+  options.Validate();
+  const SimulatedCatmobile* simulator = plant.simulator();
+  const auto truth = [&]() -> Eigen::VectorXd {
+    if (simulator) return simulator->truth().x;
+    return Eigen::VectorXd::Constant(vehicle.state_dim(), std::numeric_limits<double>::quiet_NaN());
+  };
   CalibrationRun run;
-  run.start_truth = car.truth().x;
-  run.true_steer = car.truth().x[StateIndex::kSteer];
-  LowerLevel lower(vehicle, options.lower, x0, car.ReadEncoders());
+  run.start_truth = truth();
+  run.true_steer = run.start_truth[StateIndex::kSteer];
+  LowerLevel lower(vehicle, options.lower, x0, plant.ReadEncoders());
   const double dt = options.lower.period;
   const int ticks = static_cast<int>(std::lround(options.cycles * options.period / dt));
   const int rest_ticks = static_cast<int>(1.0 / dt);
@@ -56,11 +69,10 @@ CalibrationRun RunCalibration(const Vehicle& vehicle, const SimProfile& profile,
   };
   RuntimeOptions runtime = options.runtime;
   runtime.steer_limit = std::max(runtime.steer_limit, std::abs(initial.steer));  // hold it, whatever it is
-  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, x0[StateIndex::kSteer]);
   run.runtime = RunRuntime(lower, plant, initial, upper, observe, ticks + 1 + rest_ticks, runtime);
   // The final counts, at rest.
-  run.counts.push_back(car.ReadEncoders());
-  run.end_truth = car.truth().x;
+  run.counts.push_back(plant.ReadEncoders());
+  run.end_truth = truth();
   SteeringGeometry geometry;
   geometry.wheelbase = vehicle.params().wheelbase;
   const SteeringLookupTable table = BuildSteeringLookupTable(geometry);

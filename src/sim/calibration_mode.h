@@ -46,5 +46,10 @@ struct CalibrationRun {
 // controller believes (the profile's steer_offset is added to it).
 CalibrationRun RunCalibration(const Vehicle& vehicle, const SimProfile& profile, const Eigen::VectorXd& x0,
                               const CalibrationOptions& options);
+// The same on any vehicle (`plant`): x0 is what dead reckoning starts from;
+// true_steer, start_truth and end_truth come from the plant's simulator, NaN
+// without one.
+CalibrationRun RunCalibration(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0,
+                              const CalibrationOptions& options);
 
 }  // namespace cartrailer

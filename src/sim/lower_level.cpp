@@ -30,6 +30,17 @@ double Pid::Update(double setpoint, double setpoint_rate, double measured, doubl
   return std::clamp(out, -1.0, 1.0);
 }
 
+namespace {
+
+DeadReckoningOptions DeadReckoningFor(const Vehicle& vehicle, const LowerLevelConfig& config) {
+  DeadReckoningOptions o;
+  o.front_wheel_distance = config.front_wheel_distance;
+  o.geometry.wheelbase = vehicle.params().wheelbase;  // the other dimensions: the CATmobile's
+  return o;
+}
+
+}  // namespace
+
 void LowerLevelConfig::Validate() const {
   Require(std::isfinite(period) && period > 0, "lower level: period must be > 0 s");
   drive.Validate("drive");
@@ -40,7 +51,7 @@ void LowerLevelConfig::Validate() const {
 LowerLevel::LowerLevel(const Vehicle& vehicle, const LowerLevelConfig& config,
                        const Eigen::VectorXd& x0, const EncoderCounts& counts0)
     : config_(config),
-      dead_reckoning_(vehicle, config.encoders, x0, counts0),
+      dead_reckoning_(vehicle, config.encoders, x0, counts0, DeadReckoningFor(vehicle, config)),
       drive_(config.drive),
       steer_(config.steer),
       drive_count0_(counts0.drive) {
@@ -51,7 +62,11 @@ MotorCommand LowerLevel::Tick(const EncoderCounts& counts, const Setpoints& sp) 
   dead_reckoning_.Update(counts);
   drive_position_ = config_.encoders.K_drv() * static_cast<double>(counts.drive - drive_count0_);
   MotorCommand cmd;
-  cmd.drive = drive_.Update(sp.drive_position, sp.drive_rate, drive_position_, config_.period);
+  if (drive_open_loop_) {
+    cmd.drive = std::clamp(config_.drive.feedforward * sp.drive_rate, -1.0, 1.0);
+  } else {
+    cmd.drive = drive_.Update(sp.drive_position, sp.drive_rate, drive_position_, config_.period);
+  }
   cmd.steer = steer_.Update(sp.steer, sp.steer_rate, estimate()[StateIndex::kSteer], config_.period);
   return cmd;
 }

@@ -46,6 +46,10 @@ struct LowerLevelConfig {
   // Steering loop on the measured steering angle (rad).
   PidGains steer{8.0, 2.0, 0.05, 1.0 / 4.0, 0.1};
   EncoderSpec encoders;
+  // Dead reckoning's distance from the free-rolling front wheels (immune to
+  // the drive wheel's slip) rather than the drive wheel (the paper's IV-C).
+  // On by default: issue 11 item 8 (docs/simulator.md).
+  bool front_wheel_distance = true;
   void Validate() const;
 };
 
@@ -71,6 +75,10 @@ class LowerLevel {
   // Measured rear-wheel travel since start, m.
   double drive_position() const { return drive_position_; }
   const LowerLevelConfig& config() const { return config_; }
+  // Open drive loop: the drive duty is the feedforward of the set-point rate
+  // alone (no position feedback). For a stop after a fault, when the drive
+  // measurement itself may be wrong.
+  void set_drive_open_loop(bool open) { drive_open_loop_ = open; }
 
  private:
   LowerLevelConfig config_;
@@ -78,6 +86,7 @@ class LowerLevel {
   Pid drive_, steer_;
   std::int64_t drive_count0_;
   double drive_position_ = 0.0;
+  bool drive_open_loop_ = false;
 };
 
 }  // namespace cartrailer

@@ -28,6 +28,7 @@ const char* ToString(StopReason reason) {
     case StopReason::kNone: return "none";
     case StopReason::kEmergency: return "emergency stop";
     case StopReason::kQuit: return "quit";
+    case StopReason::kFault: return "fault";
   }
   return "?";
 }
@@ -223,6 +224,7 @@ void RuntimeOptions::Validate() const {
     m << "runtime: stop_hold = " << stop_hold << " must be finite and >= 0 s";
     throw Error(m.str());
   }
+  monitor.Validate();
 }
 
 std::string FormatRuntimeReport(const RuntimeReport& r, double period) {
@@ -238,6 +240,7 @@ std::string FormatRuntimeReport(const RuntimeReport& r, double period) {
   if (r.stop != StopReason::kNone) {
     m.precision(3);
     m << "; " << ToString(r.stop) << " at t = " << r.stop_time << " s from " << r.stop_speed << " m/s";
+    if (!r.fault_message.empty()) m << " (" << r.fault_message << ")";
   }
   return m.str();
 }
@@ -266,8 +269,9 @@ class LowerLoop {
  public:
   LowerLoop(LowerLevel& lower, RuntimePlant& plant, SharedState& shared, const Setpoints& initial,
             const std::function<void(const TickRecord&)>& observer, std::int64_t max_ticks,
-            const RuntimeOptions& options, int state_dim, RuntimeReport* report)
+            const RuntimeOptions& options, int state_dim, double upper_interval, RuntimeReport* report)
       : lower_(lower), plant_(plant), shared_(shared), observer_(observer), options_(options),
+        monitor_(options.monitor, lower.config(), upper_interval),
         report_(*report), setpoints_(initial), max_ticks_(max_ticks), state_dim_(state_dim),
         period_(lower.config().period),
         hold_ticks_(static_cast<std::int64_t>(std::ceil(options.stop_hold / period_ - 1e-9))) {}
@@ -276,13 +280,19 @@ class LowerLoop {
   bool Tick(std::int64_t k) {
     const double t = static_cast<double>(k) * period_;
     const StopReason reason = shared_.stop_reason();
+    bool new_command = false;
     if (reason == StopReason::kNone) {
-      ApplyLatestCommand();
+      new_command = ApplyLatestCommand();
     } else {
+      if (reason == StopReason::kFault) lower_.set_drive_open_loop(true);
       Decelerate(reason, t, k);
     }
     const EncoderCounts counts = plant_.ReadEncoders();
     const MotorCommand command = lower_.Tick(counts, setpoints_);
+    if (!stopping_ && monitor_.Check(t, setpoints_, lower_.drive_position(), lower_.estimate()[StateIndex::kSteer],
+                                     new_command) != DetectedFault::kNone) {
+      shared_.RequestStop(StopReason::kFault);  // from the next tick on (unless another stop came first)
+    }
     plant_.WriteMotors(command);
     Publish(k, t, command);
     if (observer_) {
@@ -307,20 +317,24 @@ class LowerLoop {
     return k + 1 < max_ticks_;
   }
 
+  const FaultMonitor& monitor() const { return monitor_; }
+
  private:
-  void ApplyLatestCommand() {
+  // True when a new command was applied.
+  bool ApplyLatestCommand() {
     SetpointPacket packet;
     if (!shared_.TryReceive(&packet)) {
       ++report_.overlapped_reads;  // keep the previous command for this tick
-      return;
+      return false;
     }
-    if (packet.serial == applied_serial_) return;
+    if (packet.serial == applied_serial_) return false;
     applied_serial_ = packet.serial;
     const SetpointCommand& c = packet.command;
     if (c.set_drive_position) setpoints_.drive_position = c.setpoints.drive_position;
     if (c.set_steer) setpoints_.steer = std::clamp(c.setpoints.steer, -options_.steer_limit, options_.steer_limit);
     setpoints_.drive_rate = c.setpoints.drive_rate;
     setpoints_.steer_rate = c.setpoints.steer_rate;
+    return true;
   }
 
   // The controlled stop: whatever the upper level wants, the drive set
@@ -360,6 +374,7 @@ class LowerLoop {
   SharedState& shared_;
   const std::function<void(const TickRecord&)>& observer_;
   const RuntimeOptions& options_;
+  FaultMonitor monitor_;
   RuntimeReport& report_;
   Setpoints setpoints_;
   std::int64_t max_ticks_;
@@ -407,6 +422,33 @@ void RequireIntervalMultiple(double interval, double period) {
   throw Error(m.str());
 }
 
+// The monitor's account, once the lower level has finished (it allocates).
+void ReportFault(const FaultMonitor& monitor, RuntimeReport* report) {
+  report->worst_drive_ratio = monitor.worst_drive_ratio();
+  report->worst_steer_ratio = monitor.worst_steer_ratio();
+  report->fault = monitor.fault();
+  if (monitor.fault() == DetectedFault::kNone) return;
+  report->fault_time = monitor.fault_time();
+  std::ostringstream m;
+  m.precision(4);
+  switch (monitor.fault()) {
+    case DetectedFault::kDriveDeviation:
+      m << "drive: measured travel " << monitor.fault_value() * 1e3 << " mm from its set point, beyond the bound "
+        << monitor.fault_bound() * 1e3 << " mm (encoder or drive motor fault)";
+      break;
+    case DetectedFault::kSteerDeviation:
+      m << "steering: measured angle " << monitor.fault_value() * 180 / M_PI << " deg from its set point, beyond "
+        << "the bound " << monitor.fault_bound() * 180 / M_PI << " deg (steering servo or encoder fault)";
+      break;
+    case DetectedFault::kSetpointTimeout:
+      m << "watchdog: no set point from the upper level for " << monitor.fault_value() << " s (timeout "
+        << monitor.fault_bound() << " s)";
+      break;
+    case DetectedFault::kNone: break;
+  }
+  report->fault_message = m.str();
+}
+
 void RunSimulated(LowerLoop& loop, const UpperLevel& upper, SharedState& shared, const RuntimeOptions& options,
                   double period, RuntimeReport* report) {
   const std::int64_t every = std::lround(upper.interval / period);
@@ -446,10 +488,11 @@ RuntimeReport RunRuntime(LowerLevel& lower, RuntimePlant& plant, const Setpoints
 
   RuntimeReport report;
   report.clock = options.clock;
-  LowerLoop loop(lower, plant, shared, initial, observer, max_ticks, options, n, &report);
+  LowerLoop loop(lower, plant, shared, initial, observer, max_ticks, options, n, upper.interval, &report);
   if (options.clock == ClockMode::kSimulated) {
     RunSimulated(loop, upper, shared, options, period, &report);
     report.duration = static_cast<double>(report.ticks) * period;
+    ReportFault(loop.monitor(), &report);
     return report;
   }
 
@@ -532,6 +575,7 @@ RuntimeReport RunRuntime(LowerLevel& lower, RuntimePlant& plant, const Setpoints
   report.jitter_p99 = histogram.Quantile(0.99);
   report.jitter_max = static_cast<double>(worst_late) * 1e-9;
   report.work_max = static_cast<double>(worst_work) * 1e-9;
+  ReportFault(loop.monitor(), &report);
   return report;
 }
 

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "sim/catmobile.h"
+#include "sim/fault_monitor.h"
 #include "sim/lower_level.h"
 #include "sim/vehicle_interface.h"
 
@@ -132,6 +133,7 @@ enum class StopReason : int {
   kNone = 0,
   kEmergency = 1,  // the e-stop (a key on the watched input, or an upper level)
   kQuit = 2,       // the upper level asked to end the run (teleop 'q')
+  kFault = 3,      // the lower level's fault monitor (RuntimeOptions::monitor) tripped
 };
 const char* ToString(StopReason reason);
 
@@ -242,6 +244,9 @@ class RuntimePlant : public VehicleInterface {
   // Called on the lower level's thread after every tick with the set points
   // of the next period.
   virtual void AdvancePeriod(const Setpoints& next, double period) = 0;
+  // The simulator behind the plant, when there is one (its truth is what
+  // the modes log as x_true); null for real hardware, which has no truth.
+  virtual const SimulatedCatmobile* simulator() const { return nullptr; }
 };
 
 // The simulated CATmobile as the runtime's hardware. With ideal actuators the
@@ -259,6 +264,7 @@ class SimulatedPlant final : public RuntimePlant {
   void WriteMotors(const MotorCommand& command) override { car_.WriteMotors(command); }
   void AdvancePeriod(const Setpoints& next, double period) override;
   SimulatedCatmobile& car() { return car_; }
+  const SimulatedCatmobile* simulator() const override { return &car_; }
 
  private:
   SimulatedCatmobile& car_;
@@ -293,6 +299,11 @@ struct RuntimeOptions {
   // Wall clock only: try SCHED_FIFO for the lower level's thread (needs
   // privileges; the run goes on at normal priority without them).
   bool realtime_priority = true;
+  // Fault detection in the lower level (off by default; sim/fault_monitor.h).
+  // A fault brings the car to the controlled stop above with
+  // StopReason::kFault, the drive loop then open (feedforward only: the
+  // measurement may be what failed).
+  FaultMonitorOptions monitor;
   void Validate() const;
 };
 
@@ -338,6 +349,15 @@ struct RuntimeReport {
   double jitter_max = 0.0;
   double work_max = 0.0;           // longest tick (lower level + plant), s
   bool realtime_priority = false;  // SCHED_FIFO was granted
+  // The fault monitor's account (stop == kFault when it tripped): what it
+  // detected, when (s), and one line saying why ("" when none).
+  DetectedFault fault = DetectedFault::kNone;
+  double fault_time = std::numeric_limits<double>::quiet_NaN();
+  std::string fault_message;
+  // The largest deviation / bound ratios of the run (drive, steering): how
+  // close a healthy run came to tripping the monitor (0 when it is off).
+  double worst_drive_ratio = 0.0;
+  double worst_steer_ratio = 0.0;
 };
 // One line: "runtime (wall clock): 200 ticks of 5 ms, jitter median 62 us, ...".
 std::string FormatRuntimeReport(const RuntimeReport& report, double period);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "model/error.h"
@@ -32,14 +33,24 @@ void TeleopOptions::Validate() const {
 TeleopResult RunTeleop(const Vehicle& vehicle, const SimProfile& profile, const Eigen::VectorXd& x0, KeySource& keys,
                        const TeleopOptions& options) {
   options.Validate();
-  const int n = vehicle.state_dim();
   SimulatedCatmobile car(vehicle, profile, options.lower.encoders, x0, options.seed);
-  LowerLevel lower(vehicle, options.lower, x0, car.ReadEncoders());
+  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, x0[StateIndex::kSteer]);
+  TeleopOptions on_car = options;
+  on_car.runtime.steer_limit = std::min(options.runtime.steer_limit, profile.steer_hard_stop);
+  return RunTeleop(vehicle, plant, x0, keys, on_car);
+}
+
+TeleopResult RunTeleop(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0, KeySource& keys,
+                       const TeleopOptions& options) {
+  options.Validate();
+  const int n = vehicle.state_dim();
+  Require(x0.size() == n, "teleop: the start must be a state of the vehicle's size");
+  LowerLevel lower(vehicle, options.lower, x0, plant.ReadEncoders());
   const double period = options.lower.period;
   RuntimeOptions runtime = options.runtime;
   runtime.estop_keys = nullptr;  // the keys are ours
   runtime.watch_stdin = false;
-  runtime.steer_limit = std::min(runtime.steer_limit, profile.steer_hard_stop);
+  const SimulatedCatmobile* simulator = plant.simulator();
   const double max_steer = std::min(options.max_steer, runtime.steer_limit);
 
   // The log is sized for the longest run: max_duration (when the upper level
@@ -99,13 +110,16 @@ TeleopResult RunTeleop(const Vehicle& vehicle, const SimProfile& profile, const 
     if (col >= capacity) return;  // cannot happen: the run ends by then
     log.t.push_back(r.t);
     log.x_estimated.col(col) = r.lower->estimate();
-    log.x_true.col(col) = car.truth().x;
+    if (simulator) {
+      log.x_true.col(col) = simulator->truth().x;
+    } else {
+      log.x_true.col(col).setConstant(std::numeric_limits<double>::quiet_NaN());  // no truth on real hardware
+    }
     log.commands.col(col) << r.command.drive, r.command.steer, r.setpoints.drive_position, r.setpoints.steer,
         r.setpoints.drive_rate, r.setpoints.steer_rate;
   };
   Setpoints initial;
   initial.steer = x0[StateIndex::kSteer];
-  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, x0[StateIndex::kSteer]);
   result.runtime = RunRuntime(lower, plant, initial, upper, observe, capacity, runtime);
   const int rows = log.rows();
   log.x_estimated.conservativeResize(Eigen::NoChange, rows);

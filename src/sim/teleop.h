@@ -86,5 +86,10 @@ struct TeleopResult {
 // x0 (size state_dim; the profile's steering offset is added to the truth).
 TeleopResult RunTeleop(const Vehicle& vehicle, const SimProfile& profile, const Eigen::VectorXd& x0, KeySource& keys,
                        const TeleopOptions& options);
+// The same on any vehicle (`plant`: a driver, the simulator, a fault
+// injector): x0 is what dead reckoning starts from; x_true is the plant's
+// simulator truth, NaN without one; runtime.steer_limit is used as given.
+TeleopResult RunTeleop(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0, KeySource& keys,
+                       const TeleopOptions& options);
 
 }  // namespace cartrailer

@@ -155,30 +155,41 @@ ResponseMetrics AnalyzeResponse(const std::vector<double>& t, const std::vector<
 TestModeResult RunTestMode(const Vehicle& vehicle, const SimProfile& profile, const Eigen::VectorXd& x0,
                            const TestModeOptions& options) {
   options.Validate();
+  SimulatedCatmobile car(vehicle, profile, options.lower.encoders, x0, options.seed);
+  const double steer0 = x0.size() > StateIndex::kSteer ? x0[StateIndex::kSteer] : 0.0;
+  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, steer0);
+  TestModeOptions on_car = options;
+  on_car.runtime.steer_limit = std::min(options.runtime.steer_limit, profile.steer_hard_stop);
+  return RunTestMode(vehicle, plant, x0, on_car);
+}
+
+TestModeResult RunTestMode(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0,
+                           const TestModeOptions& options) {
+  options.Validate();
   const bool drive = options.channel == TestChannel::kDrive;
   const double steer0 = x0.size() > StateIndex::kSteer ? x0[StateIndex::kSteer] : 0.0;
+  const double hard_stop = options.runtime.steer_limit;
   if (!drive) {
     const double reach = options.waveform == TestWaveform::kRamp
                              ? std::abs(options.amplitude) * (options.duration - options.start_delay) / options.period
                              : std::abs(options.amplitude);
-    const double lo = -profile.steer_hard_stop - steer0, hi = profile.steer_hard_stop - steer0;
+    const double lo = -hard_stop - steer0, hi = hard_stop - steer0;
     const bool sine = options.waveform == TestWaveform::kSine;
     if ((options.amplitude > 0 || sine) && reach >= hi) {
       std::ostringstream m;
       m << "--amplitude: the steering input reaches " << (steer0 + reach) * 180 / M_PI
-        << " deg, beyond the " << profile.steer_hard_stop * 180 / M_PI
+        << " deg, beyond the " << hard_stop * 180 / M_PI
         << " deg hard stops; use a smaller amplitude (or a shorter ramp)";
       throw Error(m.str());
     }
     if ((options.amplitude < 0 || sine) && -reach <= lo) {
       std::ostringstream m;
       m << "--amplitude: the steering input reaches " << (steer0 - reach) * 180 / M_PI << " deg, beyond the -"
-        << profile.steer_hard_stop * 180 / M_PI << " deg hard stops; use a smaller amplitude (or a shorter ramp)";
+        << hard_stop * 180 / M_PI << " deg hard stops; use a smaller amplitude (or a shorter ramp)";
       throw Error(m.str());
     }
   }
-  SimulatedCatmobile car(vehicle, profile, options.lower.encoders, x0, options.seed);
-  LowerLevel lower(vehicle, options.lower, x0, car.ReadEncoders());
+  LowerLevel lower(vehicle, options.lower, x0, plant.ReadEncoders());
   const double period = options.lower.period;
   const auto ticks = static_cast<std::int64_t>(std::floor(options.duration / period + 1e-9)) + 1;
   TestModeResult result;
@@ -186,8 +197,10 @@ TestModeResult RunTestMode(const Vehicle& vehicle, const SimProfile& profile, co
   for (std::vector<double>* v : {&log.t, &log.setpoint, &log.measured, &log.truth, &log.pwm}) {
     v->reserve(static_cast<std::size_t>(ticks) + 1024);  // + room for a controlled stop
   }
-  const double truth_steer0 = car.truth().x[StateIndex::kSteer];
-  const double wheel0 = car.truth().wheel_angle;
+  const SimulatedCatmobile* simulator = plant.simulator();
+  const double truth_steer0 = simulator ? simulator->truth().x[StateIndex::kSteer] : 0.0;
+  const double wheel0 = simulator ? simulator->truth().wheel_angle : 0.0;
+  const double no_truth = std::numeric_limits<double>::quiet_NaN();  // real hardware
 
   // The upper level: the input function, every period; the other loop held.
   Setpoints initial;
@@ -215,19 +228,17 @@ TestModeResult RunTestMode(const Vehicle& vehicle, const SimProfile& profile, co
     if (drive) {
       log.setpoint.push_back(rec.setpoints.drive_position);
       log.measured.push_back(rec.lower->drive_position());
-      log.truth.push_back((car.truth().wheel_angle - wheel0) * profile.wheel_radius);
+      log.truth.push_back(simulator ? (simulator->truth().wheel_angle - wheel0) * simulator->profile().wheel_radius
+                                    : no_truth);
       log.pwm.push_back(rec.command.drive);
     } else {
       log.setpoint.push_back(rec.setpoints.steer - steer0);
       log.measured.push_back(rec.lower->estimate()[StateIndex::kSteer] - steer0);
-      log.truth.push_back(car.truth().x[StateIndex::kSteer] - truth_steer0);
+      log.truth.push_back(simulator ? simulator->truth().x[StateIndex::kSteer] - truth_steer0 : no_truth);
       log.pwm.push_back(rec.command.steer);
     }
   };
-  RuntimeOptions runtime = options.runtime;
-  runtime.steer_limit = std::min(runtime.steer_limit, profile.steer_hard_stop);
-  SimulatedPlant plant(car, options.lower.encoders.wheel_radius, steer0);
-  result.runtime = RunRuntime(lower, plant, initial, upper, observe, ticks, runtime);
+  result.runtime = RunRuntime(lower, plant, initial, upper, observe, ticks, options.runtime);
   result.metrics = AnalyzeResponse(log.t, log.setpoint, log.measured, options);
   return result;
 }

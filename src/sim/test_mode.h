@@ -106,5 +106,10 @@ struct TestModeResult {
 // profile's steering offset is added to the truth).
 TestModeResult RunTestMode(const Vehicle& vehicle, const SimProfile& profile, const Eigen::VectorXd& x0,
                            const TestModeOptions& options);
+// The same on any vehicle (`plant`): x0 is what dead reckoning starts from;
+// the steering's hard stops are options.runtime.steer_limit; log.truth is the
+// plant's simulator truth, NaN without one.
+TestModeResult RunTestMode(const Vehicle& vehicle, RuntimePlant& plant, const Eigen::VectorXd& x0,
+                           const TestModeOptions& options);
 
 }  // namespace cartrailer
