@@ -339,7 +339,6 @@ PathCheck CheckPlan(const Scenario& s, const PlanResult& r) {
   return CheckPath(s.problem, all);
 }
 
-int CountCusps(const PlanResult& r) { return cartrailer::CountCusps(r); }
 
 double PathLength(const PlanResult& r) {
   const auto xy = [](const Eigen::MatrixXd& m, Eigen::Index k) {

@@ -92,8 +92,6 @@ Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms);
 
 // The exact check of a plan at its nodes and half-way points.
 PathCheck CheckPlan(const Scenario& scenario, const PlanResult& result);
-// Count of direction changes of the car along the path.
-int CountCusps(const PlanResult& result);
 // Arc length of the car's rear-axle midpoint along the path, in the
 // problem's length unit (SI): the polyline through the nodes and the
 // half-way points (2N chords; the path is smooth, so the chords' shortfall

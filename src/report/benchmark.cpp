@@ -133,7 +133,7 @@ BenchmarkRun RunScenarioFile(const std::string& path, const io::PlanScenarioOpti
   run.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.status = ToString(plan.result.status);
   run.iterations = plan.result.iterations;
-  run.cusps = io::CountCusps(plan.result);
+  run.cusps = CountCusps(plan.result);
   run.path_length = PathLength(plan.result, s.units.length);
   return run;
 }

@@ -20,7 +20,7 @@ struct BenchmarkRun {
   std::string message;
   double wall_ms = 0;      // the whole io::PlanScenario call; 0 for bad_input
   int iterations = 0;      // PlanResult::iterations
-  int cusps = 0;           // io::CountCusps
+  int cusps = 0;           // CountCusps
   double path_length = 0;  // arc length of the car's rear axle, scenario length unit
   bool converged() const { return status == "converged"; }
   bool planned() const { return status != "bad_input"; }
