@@ -6,6 +6,8 @@
 // one printed line each.
 //   montecarlo_bench                       all three experiments, 100 seeds
 //   CT_MC_SEEDS=20 montecarlo_bench --benchmark_filter=dock
+// The second argument is the dead reckoning: 1 from the front wheels (the
+// default), 0 the paper's drive-wheel dead reckoning, for comparison.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -32,8 +34,11 @@ void MonteCarlo(benchmark::State& state) {
       ct::io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   const ct::io::PreparedExperiment e = ct::io::PrepareExperiment(s);
   const int seeds = Seeds();
+  ct::LowerLevelConfig lower;
+  lower.front_wheel_distance = state.range(1) != 0;
+  const char* dead_reckoning = lower.front_wheel_distance ? "front wheels" : "drive wheel";
   ct::io::MonteCarloSummary m;
-  for (auto _ : state) m = ct::io::RunMonteCarlo(e, ct::RealisticProfile(), 1, seeds);
+  for (auto _ : state) m = ct::io::RunMonteCarlo(e, ct::RealisticProfile(), 1, seeds, lower);
   constexpr double kInch = 0.0254;
   state.counters["seeds"] = seeds;
   state.counters["collisions"] = m.collisions;
@@ -44,13 +49,13 @@ void MonteCarlo(benchmark::State& state) {
   state.counters["largest_median_in"] = m.median_max_error / kInch;
   state.counters["monitor_drive_ratio"] = m.worst_drive_ratio;
   state.counters["monitor_steer_ratio"] = m.worst_steer_ratio;
-  state.SetLabel(name);
-  std::printf("%s, realistic, seeds 1-%d: %d collisions, %d stopped; final error worst %.3f in, median %.3f in; "
+  state.SetLabel(std::string(name) + ", " + dead_reckoning);
+  std::printf("%s (dead reckoning: %s), realistic, seeds 1-%d: %d collisions, %d stopped; final error worst %.3f in, median %.3f in; "
               "largest error worst %.3f in, median %.3f in; fault monitor worst ratio drive %.2f, steering %.2f\n",
-              name, seeds, m.collisions, m.stopped, m.worst_final_error / kInch, m.median_final_error / kInch,
+              name, dead_reckoning, seeds, m.collisions, m.stopped, m.worst_final_error / kInch, m.median_final_error / kInch,
               m.worst_max_error / kInch, m.median_max_error / kInch, m.worst_drive_ratio, m.worst_steer_ratio);
 }
-BENCHMARK(MonteCarlo)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(MonteCarlo)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

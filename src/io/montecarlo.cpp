@@ -26,12 +26,13 @@ PreparedExperiment PrepareExperiment(const Scenario& scenario) {
 }
 
 AutonomousLog DriveExperiment(const PreparedExperiment& e, const SimProfile& profile, unsigned seed,
-                              const FaultSpec& fault) {
+                              const FaultSpec& fault, const LowerLevelConfig& lower) {
   const Vehicle& v = e.scenario.problem.vehicle;
   const Trajectory& tr = e.trajectory;
   AutonomousOptions options;
   options.seed = seed;
   options.fault = fault;
+  options.lower = lower;
   if (!profile.ideal_actuators) {
     // The calibration drive (paper IV-D), whose estimate of the initial
     // steering angle the controller then believes: as `simulate` does.
@@ -56,13 +57,13 @@ double Median(std::vector<double> v) {
 }  // namespace
 
 MonteCarloSummary RunMonteCarlo(const PreparedExperiment& e, const SimProfile& profile, unsigned first_seed,
-                                int seeds) {
+                                int seeds, const LowerLevelConfig& lower) {
   Require(seeds >= 1, "Monte Carlo: seeds must be >= 1");
   MonteCarloSummary out;
   std::vector<double> finals, maxes;
   for (int i = 0; i < seeds; ++i) {
     const unsigned seed = first_seed + static_cast<unsigned>(i);
-    const AutonomousLog log = DriveExperiment(e, profile, seed);
+    const AutonomousLog log = DriveExperiment(e, profile, seed, {}, lower);
     MonteCarloRun run{seed, Summarize(e.scenario, log)};
     if (run.summary.clearance.collided) ++out.collisions;
     if (log.runtime.stop != StopReason::kNone) ++out.stopped;

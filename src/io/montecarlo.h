@@ -30,8 +30,10 @@ PreparedExperiment PrepareExperiment(const Scenario& scenario);
 
 // One closed-loop run on `profile` with slip seed `seed` and, when active,
 // `fault` injected, exactly as `cartrailer simulate` runs it.
+// `lower` configures the lower level (e.g. front_wheel_distance off: the
+// paper's dead reckoning).
 AutonomousLog DriveExperiment(const PreparedExperiment& experiment, const SimProfile& profile, unsigned seed,
-                              const FaultSpec& fault = {});
+                              const FaultSpec& fault = {}, const LowerLevelConfig& lower = {});
 
 struct MonteCarloRun {
   unsigned seed = 0;
@@ -54,6 +56,6 @@ struct MonteCarloSummary {
 
 // Seeds first_seed .. first_seed + seeds - 1 (seeds >= 1).
 MonteCarloSummary RunMonteCarlo(const PreparedExperiment& experiment, const SimProfile& profile, unsigned first_seed,
-                                int seeds);
+                                int seeds, const LowerLevelConfig& lower = {});
 
 }  // namespace cartrailer::io
