@@ -43,11 +43,42 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 
+# The Python module (python/) when pybind11 is installed. It is a shared
+# object that links the static ct_* libraries, so they are compiled
+# position-independent; -fno-semantic-interposition keeps GCC inlining and
+# calling our functions directly as in a non-PIC build (nothing interposes
+# them), so the planner is as fast as without the module (bench/plan_bench).
+option(CARTRAILER_PYTHON "Build the Python module when pybind11 is found" ON)
+if(CARTRAILER_PYTHON AND NOT CARTRAILER_TSAN)
+  # Debian's interpreter, the one scripts/setup gives numpy and pybind11
+  # (a pyenv or venv python3 first on PATH may have neither); override with
+  # -DPython3_EXECUTABLE=...
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(NOT pybind11_FOUND OR NOT Python3_FOUND)
+    message(STATUS "pybind11 not found: no Python module (scripts/setup installs pybind11-dev)")
+    set(CARTRAILER_PYTHON OFF)
+  endif()
+else()
+  set(CARTRAILER_PYTHON OFF)
+endif()
+if(CARTRAILER_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_subdirectory(src)
 include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)
+if(CARTRAILER_PYTHON)
+  add_subdirectory(python)
+endif()
 if(CARTRAILER_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -104,7 +104,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
       return r;
     }
   }
-  return ct::io::PlanScenario(s).result;
+  return ct::io::PlanScenario(s).result;  // planned and improved
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,

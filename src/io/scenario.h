@@ -11,6 +11,7 @@
 #include "control/tracking.h"
 #include "plan/planner.h"
 #include "plan/problem.h"
+#include "plan/improve.h"
 #include "trajectory/trajectory.h"
 
 namespace cartrailer::io {
@@ -52,11 +53,16 @@ struct Scenario {
   InitialGuessSpec initial_guess;
   // planner.time_limit: bounds the whole search (seconds).
   double time_limit = 10.0;
+  // planner.fallback: when the scenario's own start fails, try the automatic
+  // starts (default true).
+  bool fallback = true;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
   // 1-based lines of fields that are checked after loading (the resource
   // limits of io/limits.h name them): "planner.steps", "trajectory", ...
   std::map<std::string, int> field_lines;
+  // planner: objective, improve_iterations, improve_time_limit (issue 9).
+  ImproveOptions improve;
 };
 
 // Reads and checks a scenario. Throws Error with "<file>:<line>: <field>:
