@@ -48,7 +48,9 @@ find_package(GTest REQUIRED)
 # position-independent; -fno-semantic-interposition keeps GCC inlining and
 # calling our functions directly as in a non-PIC build (nothing interposes
 # them), so the planner is as fast as without the module (bench/plan_bench).
-option(CARTRAILER_PYTHON "Build the Python module when pybind11 is found" ON)
+# Off by default until the module is verified in the sanitized test run;
+# -DCARTRAILER_PYTHON=ON builds it (and its python_unittest).
+option(CARTRAILER_PYTHON "Build the Python module when pybind11 is found" OFF)
 if(CARTRAILER_PYTHON AND NOT CARTRAILER_TSAN)
   # Debian's interpreter, the one scripts/setup gives numpy and pybind11
   # (a pyenv or venv python3 first on PATH may have neither); override with
