@@ -23,9 +23,6 @@ if(CARTRAILER_SANITIZE)
   # (documented for -Wmaybe-uninitialized; seen in libstdc++'s <regex>).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
-    # and -Wstringop-overflow on inlined std::string copies (GCC bug 105651;
-    # seen in io/limits.cpp at -O1 under ASan).
-    add_compile_options(-Wno-stringop-overflow)
   endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
