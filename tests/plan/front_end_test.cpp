@@ -228,7 +228,11 @@ class PaperWithoutPlanner : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PaperWithoutPlanner, ConvergesWithDefaultSettings) {
   const io::Scenario s = WithoutPlanner(GetParam());
-  const io::ScenarioPlan r = io::PlanScenario(s);
+  // The searches are bounded by expansions, not time; a generous time limit
+  // keeps a slow (sanitized, loaded) build from cutting them short.
+  io::PlanScenarioOptions o;
+  o.time_limit = 300;
+  const io::ScenarioPlan r = io::PlanScenario(s, o);
   ASSERT_TRUE(r.converged()) << r.result.message;
   EXPECT_FALSE(r.check.collided);
   EXPECT_GE(r.check.min_clearance, s.problem.clearance_margin);
@@ -247,8 +251,10 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperWithoutPlanner,
 
 TEST(AutoPlan, IsDeterministic) {
   const io::Scenario s = WithoutPlanner("dock_trailer");
-  const io::ScenarioPlan a = io::PlanScenario(s);
-  const io::ScenarioPlan b = io::PlanScenario(s);
+  io::PlanScenarioOptions o;
+  o.time_limit = 300;  // bounded by expansions; the clock must not bind
+  const io::ScenarioPlan a = io::PlanScenario(s, o);
+  const io::ScenarioPlan b = io::PlanScenario(s, o);
   ASSERT_EQ(a.result.status, b.result.status);
   EXPECT_EQ(a.result.coefficients, b.result.coefficients);
   EXPECT_EQ(a.result.attempts.size(), b.result.attempts.size());
