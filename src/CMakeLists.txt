@@ -37,10 +37,3 @@ target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
 # definition, so that ct_report can reuse ct_model's precompiled header).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cpp PROPERTIES
   COMPILE_DEFINITIONS CT_REPORT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/third_party/uplot")
-
-# GCC 12 reports a false -Wstringop-overflow on an inlined std::string copy
-# in io/limits.cpp at -O1 under the sanitizers (GCC bug 105651).
-if(CARTRAILER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/limits.cpp PROPERTIES
-    COMPILE_OPTIONS -Wno-stringop-overflow)
-endif()

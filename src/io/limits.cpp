@@ -19,8 +19,13 @@ constexpr double kDouble = sizeof(double);
 constexpr double kCsvChars = 24.0;
 
 std::string Where(const Scenario& s, const std::string& field) {
+  // Appended piece by piece: GCC 12 warns falsely (-Warray-bounds,
+  // -Wstringop-overflow) on the inlined operator+ chain at -O1 under ASan.
   const auto it = s.field_lines.find(field);
-  return s.file + (it != s.field_lines.end() ? ":" + std::to_string(it->second) : "") + ": " + field + ": ";
+  std::string out = s.file;
+  if (it != s.field_lines.end()) out.append(":").append(std::to_string(it->second));
+  out.append(": ").append(field).append(": ");
+  return out;
 }
 
 std::string Limit(std::size_t max_bytes) {
