@@ -81,6 +81,44 @@ Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x0,
   return x;
 }
 
+double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double reference, double steer_cap,
+                        const std::vector<double>& jackknife_caps) {
+  const int n = vehicle.num_trailers();
+  if (n == 0) return 0.0;
+  Require(static_cast<int>(jackknife_caps.size()) >= n - 1,
+          "StabilizingSteer: jackknife_caps needs one entry per trailer but the last");
+  const VehicleParams& p = vehicle.params();
+  double ref = reference;
+  for (int i = n; i >= 1; --i) {
+    const TrailerParams& t = p.trailers[i - 1];
+    const double L = t.hitch_to_axle, M = t.hitch_offset;
+    // Reversing, per unit distance of body i-1 (curvature kappa):
+    //   d beta_i / ds = -(kappa (1 + M cos beta_i / L) - sin beta_i / L),
+    // steady at beta_i = r for kappa = sin r / (L + M cos r); the feedback
+    // 2 / (L + M) on the error is twice what stabilizes it.
+    const double kappa = std::sin(ref) / (L + M * std::cos(ref)) +
+                         2.0 / (L + M) * (Vehicle::Jackknife(x, i) - ref);
+    if (i == 1) return std::clamp(std::atan(p.wheelbase * kappa), -steer_cap, steer_cap);
+    // Body i-1 turning with curvature kappa in steady state: the body before
+    // it turns with radius sqrt(R^2 + L'^2 - M'^2) (L', M': body i-1's
+    // hitch to axle and hitch offset), at the hitch angle r' with
+    // sin r' = kappa' (L' + M' cos r').
+    const TrailerParams& lead = p.trailers[i - 2];
+    const double Lp = lead.hitch_to_axle, Mp = lead.hitch_offset;
+    double kappa_prev = 0.0;
+    if (std::abs(kappa) > 1e-12) {
+      const double r2 = 1.0 / (kappa * kappa) + Lp * Lp - Mp * Mp;
+      kappa_prev = r2 > 0 ? std::copysign(1.0 / std::sqrt(r2), kappa) : std::copysign(1.0 / Lp, kappa);
+    }
+    // sin r' - kappa' M' cos r' = kappa' L'  <=>  A sin(r' - phi) = kappa' L'.
+    const double amplitude = std::hypot(1.0, kappa_prev * Mp);
+    const double phi = std::atan2(kappa_prev * Mp, 1.0);
+    ref = phi + std::asin(std::clamp(kappa_prev * Lp / amplitude, -1.0, 1.0));
+    ref = std::clamp(ref, -jackknife_caps[i - 2], jackknife_caps[i - 2]);
+  }
+  return 0.0;  // not reached: i == 1 returns
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -228,8 +266,10 @@ class Grid {
 // every heading.
 class PoseHeuristic {
  public:
+  // `wheelbase` and `steer_limit` give the body's smallest turning radius;
+  // the goal is the body's pose (its axle point and heading).
   PoseHeuristic(const Grid& grid, double wheelbase, double steer_limit, double centre_offset,
-                double half_width, const Eigen::VectorXd& goal)
+                double half_width, const Pose& goal)
       : grid_(grid) {
     const Eigen::Vector2d lo = grid.lo(), hi = grid.hi();
     cell_ = std::max(0.5 * wheelbase, std::sqrt((hi - lo).prod() / 4000.0));
@@ -246,7 +286,7 @@ class PoseHeuristic {
     };
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-    const int g = Index(goal[StateIndex::kX], goal[StateIndex::kY], goal[StateIndex::Heading(0)]);
+    const int g = Index(goal.position.x(), goal.position.y(), goal.heading);
     if (g < 0) return;
     cost_[g] = 0;
     open.push({0.0, g});
@@ -312,9 +352,11 @@ struct Node {
   Eigen::VectorXd x;
   double g = 0;
   int parent = -1;
-  int level = -1;  // steering level; -1 for the start's own angle
+  int level = -1;  // steering level (then stabilized references); -1 for the start's own angle
   int direction = 0;
-  FrontEndSegment segment;
+  // The primitive that led here: one linear-steering segment, or the
+  // sub-steps of a stabilized reverse primitive.
+  std::vector<FrontEndSegment> segments;
 };
 
 class Search {
@@ -332,6 +374,17 @@ class Search {
       jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
     }
     r_min_ = wb_ / std::tan(limit);
+    // Stabilized reverse primitives (trailers only): references for the
+    // last jackknife angle up to 90 % of its limit (reversing, it sets how
+    // tight the last trailer turns), caps for the ones before it (80 % of
+    // their limits), and the open-loop primitives' largest steering rate.
+    stabilized_ = o.stabilized_reverse && nb_ > 1;
+    if (stabilized_) {
+      const double last = std::min(0.9 * jk_limit_.back(), 60.0 * M_PI / 180.0);
+      for (int l = 0; l < o.steer_levels; ++l) references_.push_back(last * (2.0 * l / (o.steer_levels - 1) - 1.0));
+      for (int t = 1; t + 1 < nb_; ++t) jk_caps_.push_back(0.8 * jk_limit_[t - 1]);
+    }
+    max_rate_ = o.max_level_change * (levels_[1] - levels_[0]) / (o.primitive_length * wb_);
     for (int b = 0; b < nb_; ++b) {
       fp_.push_back(veh_.BodyFootprint(b));
       const Footprint& fp = fp_.back();
@@ -364,7 +417,7 @@ class Search {
                        grid_.res();
       maps_.push_back(grid_.DistanceMap(goal_poses_[b].position, std::max(0.0, r)));
     }
-    pose_h_ = std::make_unique<PoseHeuristic>(grid_, wb_, limit, offset_[0], 0.5 * fp_[0].width, p.goal);
+    pose_h_ = std::make_unique<PoseHeuristic>(grid_, wb_, limit, offset_[0], 0.5 * fp_[0].width, goal_poses_[0]);
     // The goal region never holds the start: when the ends are close (a
     // small lateral shift) it shrinks to 30 % of their distance.
     {
@@ -416,43 +469,74 @@ class Search {
       cell.closed = true;
       ++out.nodes_expanded;
       const Node current = nodes_[id];
+      // Adds the successor reached by `segs` (ending in `end`); true when it
+      // is in the goal region.
+      auto consider = [&](int dir, int level, double steer_change, std::vector<FrontEndSegment>&& segs,
+                          const Eigen::VectorXd& end) {
+        Node next;
+        next.x = end;
+        next.parent = id;
+        next.level = level;
+        next.direction = dir;
+        double length = 0;
+        for (const FrontEndSegment& sg : segs) length += sg.length;
+        next.segments = std::move(segs);
+        next.g = current.g + length * (dir < 0 ? o_.reverse_factor : 1.0) +
+                 (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
+                 steer_change * o_.steer_change_cost * wb_;
+        Cell& c = cells[Key(next)];
+        if (c.closed || c.g <= next.g) return false;
+        c.g = next.g;
+        nodes_.push_back(std::move(next));
+        ++out.nodes_generated;
+        const int nid = static_cast<int>(nodes_.size()) - 1;
+        if (InGoal(nodes_[nid].x)) {
+          goal_node = nid;
+          return true;
+        }
+        open.push({nodes_[nid].g + o_.heuristic_weight * Heuristic(nodes_[nid].x), nid});
+        return false;
+      };
+      const double level_step = levels_[1] - levels_[0];
       for (int dir : {1, -1}) {
+        if (dir < 0 && stabilized_) {
+          // Reversing with trailers: the stabilized primitives.
+          for (int k = 0; k < o_.steer_levels && goal_node < 0; ++k) {
+            for (double fraction : {1.0, 0.5, 0.25}) {
+              std::vector<FrontEndSegment> segs;
+              Eigen::VectorXd end;
+              if (DriveStabilized(current.x, references_[k], fraction * o_.primitive_length * wb_, &segs, &end)) {
+                const double change = std::abs(end[StateIndex::kSteer] - current.x[StateIndex::kSteer]) / level_step;
+                consider(dir, o_.steer_levels + k, change, std::move(segs), end);
+                break;
+              }
+            }
+          }
+          continue;
+        }
         for (int to = 0; to < o_.steer_levels; ++to) {
-          if (current.level >= 0 && std::abs(to - current.level) > o_.max_level_change) continue;
-          if (current.level < 0 &&
-              std::abs(levels_[to] - current.x[StateIndex::kSteer]) >
-                  o_.max_level_change * (levels_[1] - levels_[0]) + 1e-12) {
+          if (current.level >= 0 && current.level < o_.steer_levels &&
+              std::abs(to - current.level) > o_.max_level_change) {
             continue;
           }
-          Node next;
+          if ((current.level < 0 || current.level >= o_.steer_levels) &&
+              std::abs(levels_[to] - current.x[StateIndex::kSteer]) > o_.max_level_change * level_step + 1e-12) {
+            continue;
+          }
           // Shortened primitives where the full one collides: tight slots
           // need small moves.
-          bool ok = false;
           for (double fraction : {1.0, 0.5, 0.25}) {
-            next.segment = {dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
-            if (Drive(current.x, next.segment, &next.x)) {
-              ok = true;
+            FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
+            Eigen::VectorXd end;
+            if (Drive(current.x, seg, &end)) {
+              const double change = current.level >= 0 && current.level < o_.steer_levels
+                                        ? std::abs(to - current.level)
+                                        : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
+              consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), {seg}, end);
               break;
             }
           }
-          if (!ok) continue;
-          next.parent = id;
-          next.level = to;
-          next.direction = dir;
-          next.g = current.g + next.segment.length * (dir < 0 ? o_.reverse_factor : 1.0) +
-                   (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
-                   (current.level >= 0 ? std::abs(to - current.level) : 1) * o_.steer_change_cost * wb_;
-          Cell& c = cells[Key(next)];
-          if (c.closed || c.g <= next.g) continue;
-          c.g = next.g;
-          nodes_.push_back(next);
-          ++out.nodes_generated;
-          const int nid = static_cast<int>(nodes_.size()) - 1;
-          if (InGoal(next.x)) {
-            goal_node = nid;
-            break;
-          }
-          open.push({next.g + o_.heuristic_weight * Heuristic(next.x), nid});
+          if (goal_node >= 0) break;
         }
         if (goal_node >= 0) break;
       }
@@ -462,11 +546,16 @@ class Search {
       std::vector<int> chain;
       for (int id = goal_node; id > 0; id = nodes_[id].parent) chain.push_back(id);
       std::reverse(chain.begin(), chain.end());
-      out.states.resize(veh_.state_dim(), static_cast<int>(chain.size()) + 1);
+      for (int id : chain) {
+        for (const FrontEndSegment& sg : nodes_[id].segments) out.segments.push_back(sg);
+      }
+      // The state after every segment, driven as the search drove it (the
+      // same RK4 steps: the same numbers).
+      out.states.resize(veh_.state_dim(), static_cast<int>(out.segments.size()) + 1);
       out.states.col(0) = p_.start;
-      for (size_t i = 0; i < chain.size(); ++i) {
-        out.segments.push_back(nodes_[chain[i]].segment);
-        out.states.col(static_cast<int>(i) + 1) = nodes_[chain[i]].x;
+      for (size_t i = 0; i < out.segments.size(); ++i) {
+        out.states.col(static_cast<int>(i) + 1) =
+            DriveSegment(veh_, out.states.col(static_cast<int>(i)), out.segments[i], Steps(out.segments[i].length));
       }
       const Eigen::VectorXd end = out.states.rightCols(1);
       GoalGap(end, &out.goal_gap_position, &out.goal_gap_angle);
@@ -481,8 +570,34 @@ class Search {
   // Drives a primitive, checking every sample; false when it violates.
   // RK4 steps of twice the sample spacing; the state half-way (x + h/2 k1,
   // second order) is checked too, so samples are sample_spacing apart.
+  int Steps(double length) const {
+    return std::max(1, static_cast<int>(std::ceil(length / (2 * o_.sample_spacing * wb_))));
+  }
+
+  // A stabilized reverse primitive of `length`: sub-steps of at most twice
+  // the sample spacing, each with the steering moving linearly toward the
+  // cascade's command (at most the open-loop primitives' steering rate).
+  bool DriveStabilized(const Eigen::VectorXd& x0, double reference, double length,
+                       std::vector<FrontEndSegment>* segs, Eigen::VectorXd* end) {
+    const int steps = Steps(length);
+    const double h = length / steps;
+    Eigen::VectorXd x = x0, next;
+    segs->clear();
+    for (int i = 0; i < steps; ++i) {
+      const double steer = x[StateIndex::kSteer];
+      const double cmd = StabilizingSteer(veh_, x, reference, levels_.back(), jk_caps_);
+      const double target = std::clamp(cmd, steer - max_rate_ * h, steer + max_rate_ * h);
+      const FrontEndSegment seg{-1, h, steer, std::clamp(target, levels_.front(), levels_.back())};
+      if (!Drive(x, seg, &next)) return false;
+      segs->push_back(seg);
+      x = next;
+    }
+    *end = x;
+    return true;
+  }
+
   bool Drive(const Eigen::VectorXd& x0, const FrontEndSegment& seg, Eigen::VectorXd* end) {
-    const int steps = std::max(1, static_cast<int>(std::ceil(seg.length / (2 * o_.sample_spacing * wb_))));
+    const int steps = Steps(seg.length);
     const double h = seg.length / steps;
     const double rate = (seg.steer_end - seg.steer_start) / seg.length;
     auto deriv = [&](const Eigen::VectorXd& s, Eigen::VectorXd* k) {
@@ -593,19 +708,26 @@ class Search {
     const uint64_t iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
     const double th = WrapAngle(x[StateIndex::Heading(0)]) + M_PI;
     const uint64_t ih = static_cast<uint64_t>(std::floor(th / (2 * M_PI) * bins)) % bins;
-    uint64_t key = ix | (iy << 16) | (ih << 32);
-    key = key * 3 + static_cast<uint64_t>(tight);
+    // Each field mixed in by a bijective step (odd multiply, xor-shift):
+    // unlike packing into bit fields, nothing overflows with three
+    // trailers; distinct cells collide with probability ~ n^2 / 2^64.
+    uint64_t key = 0;
+    auto mix = [&key](uint64_t v) {
+      key = (key ^ v) * 0x9E3779B97F4A7C15ULL;
+      key ^= key >> 29;
+    };
+    mix(ix | (iy << 16) | (ih << 32));
+    mix(static_cast<uint64_t>(tight));
     // In the open the steering level and direction stay out of the key
     // (as in Dolgov et al.): otherwise every basin of the heuristic is
     // filled fifteen times over. Near obstacles they are in it.
     if (tight > 0) {
-      key = key * 16 + static_cast<uint64_t>(n.level + 1);
-      key = key * 3 + static_cast<uint64_t>(n.direction + 1);
+      mix(static_cast<uint64_t>(n.level + 1));
+      mix(static_cast<uint64_t>(n.direction + 1));
     }
     const double jk_bin = o_.jackknife_bin * (tight > 0 ? 1.0 : 2.0);
     for (int t = 1; t < nb_; ++t) {
-      const uint64_t ij = static_cast<uint64_t>(std::floor((Vehicle::Jackknife(x, t) + M_PI) / jk_bin));
-      key = key * 64 + (ij & 63);
+      mix(static_cast<uint64_t>(std::floor((Vehicle::Jackknife(x, t) + M_PI) / jk_bin)));
     }
     return key;
   }
@@ -620,6 +742,9 @@ class Search {
   double pos_tol_ = 0, ang_tol_ = 0;
   double margin_ = 0;
   double r_min_ = 1;
+  bool stabilized_ = false;
+  std::vector<double> references_, jk_caps_;
+  double max_rate_ = 1;
   std::vector<double> levels_, jk_limit_;
   std::vector<Footprint> fp_;
   std::vector<double> half_len_, offset_, radius_;

@@ -44,6 +44,14 @@ struct FrontEndOptions {
   // Distance driven by one primitive (halved, then quartered, where the full
   // one collides). > cell_size.
   double primitive_length = 0.6;
+  // Reversing with trailers, the primitives are steered by a stabilizing
+  // cascade (StabilizingSteer) that holds the last trailer's jackknife angle
+  // at one of steer_levels references spread over +-90 % of its limit (at
+  // most 60 degrees): open-loop steering levels jackknife within a few
+  // primitives, so the search would have to find the stabilizing zig-zag
+  // itself (closed-loop primitives as in Ljungqvist et al. 2019). The
+  // steering still moves linearly within each sub-step: paths stay exact.
+  bool stabilized_reverse = true;
   // Collision and limit samples along a primitive, at most this far apart. > 0.
   double sample_spacing = 0.08;
   // Path cost: length (reverse multiplied by reverse_factor), plus cusp_cost
@@ -110,6 +118,21 @@ FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& opt
 Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x,
                              const FrontEndSegment& segment, int substeps,
                              Eigen::MatrixXd* samples = nullptr);
+
+// The steering (rad) that holds a reversing vehicle's last jackknife angle at
+// `reference` (rad): a cascade from the last trailer forward. Reversing,
+// the hitch angle beta_i obeys d beta_i / ds = -(kappa (1 + M_i cos beta_i /
+// L_i) - sin beta_i / L_i) per unit distance of the body before it (kappa its
+// curvature; L: hitch to axle, M: hitch offset), which is steady at beta_i = r
+// for kappa = sin r / (L_i + M_i cos r); the command is that curvature plus
+// 2 / (L_i + M_i) times the error (twice the gain that stabilizes it). The
+// car turns it into steering; a trailer into the hitch angle that gives it
+// that curvature in steady state, the next stage's reference, clamped to
+// +-jackknife_caps[i - 2]. The steering is clamped to +-steer_cap. With no
+// trailers it returns 0. Throws Error when jackknife_caps has fewer than
+// n - 1 entries.
+double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double reference, double steer_cap,
+                        const std::vector<double>& jackknife_caps);
 
 // Normalized Fourier coefficients (FourierBasis order, 2 * num_terms) whose
 // inputs follow `segments` on s in [0, 1]: each run of one direction gets a

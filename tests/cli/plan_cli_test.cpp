@@ -73,7 +73,7 @@ TEST(PlanCli, NonConvergenceExitsWithStatusOneAndWritesTheBestIterate) {
   std::stringstream text;
   text << src.rdbuf();
   std::string s = text.str();
-  s.replace(s.find("  steps: 400"), 12, "  steps: 400\n  max_iterations: 2");
+  s.replace(s.find("  steps: 400"), 12, "  steps: 400\n  max_iterations: 2\n  fallback: false");
   const fs::path scenario = fs::temp_directory_path() / "cartrailer_nc.yaml";
   std::ofstream(scenario) << s;
   EXPECT_EQ(RunCli("plan " + scenario.string() + " -o " + out.string()), 1);

@@ -459,7 +459,7 @@ TEST(ReliabilityCli, APlanThatDoesNotConvergeLeavesNothingOfAnEarlierRunBesideIt
             0);
   ASSERT_TRUE(fs::exists(run / "log.csv"));
   const fs::path s = dir / "nc.yaml";
-  std::ofstream(s) << Replace(Scenario("parallel_park.yaml"), "  steps: 400", "  steps: 400\n  max_iterations: 2");
+  std::ofstream(s) << Replace(Scenario("parallel_park.yaml"), "  steps: 400", "  steps: 400\n  max_iterations: 2\n  fallback: false");
   EXPECT_EQ(RunCli("plan " + s.string() + " -o " + run.string(), dir).status, 1);
   EXPECT_EQ(Names(run), (std::vector<std::string>{"coefficients.csv", "path.csv", "plan.json", "scenario.yaml"}));
   // simulate on a failing plan: exactly the plan files of this run.
@@ -475,8 +475,8 @@ TEST(ReliabilityCli, ConcurrentRunsOnOneFolderNeverLeaveAMix) {
   // Two different scenarios (no trailer, one trailer), cut short to be quick:
   // every file of the folder tells which one wrote it.
   const fs::path a = dir / "a.yaml", b = dir / "b.yaml";
-  std::ofstream(a) << Replace(Scenario("parallel_park.yaml"), "  steps: 400", "  steps: 100\n  max_iterations: 2");
-  std::ofstream(b) << Replace(Scenario("dock_trailer.yaml"), "  steps: 400", "  steps: 60\n  max_iterations: 2");
+  std::ofstream(a) << Replace(Scenario("parallel_park.yaml"), "  steps: 400", "  steps: 100\n  max_iterations: 2\n  fallback: false");
+  std::ofstream(b) << Replace(Scenario("dock_trailer.yaml"), "  steps: 400", "  steps: 60\n  max_iterations: 2\n  fallback: false");
   const std::string cli = CT_CLI;
   for (int pair = 0; pair < 20; ++pair) {
     const std::string cmd = "(" + cli + " plan " + a.string() + " -o " + run.string() + " >/dev/null 2>&1 & " + cli +

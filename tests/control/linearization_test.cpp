@@ -131,17 +131,24 @@ TEST(LinearizeTest, RejectsAStateOfTheWrongSize) {
 namespace {
 
 // x(h) of xdot = A x + B u, u held, by RK4 with `steps` steps.
-Eigen::VectorXd IntegrateHeld(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                              const Eigen::VectorXd& x0, const Eigen::VectorXd& u, double h,
+// Every column of x0 with the matching column of u held: column by column
+// the same RK4 arithmetic as one vector at a time, in one pass.
+Eigen::MatrixXd IntegrateHeld(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                              const Eigen::MatrixXd& x0, const Eigen::MatrixXd& u, double h,
                               int steps) {
-  Eigen::VectorXd x = x0;
+  Eigen::MatrixXd x = x0;
   const double dt = h / steps;
-  const Eigen::VectorXd Bu = B * u;
+  const Eigen::MatrixXd Bu = B * u;
+  Eigen::MatrixXd k1, k2, k3, k4;
   for (int i = 0; i < steps; ++i) {
-    const Eigen::VectorXd k1 = A * x + Bu;
-    const Eigen::VectorXd k2 = A * (x + 0.5 * dt * k1) + Bu;
-    const Eigen::VectorXd k3 = A * (x + 0.5 * dt * k2) + Bu;
-    const Eigen::VectorXd k4 = A * (x + dt * k3) + Bu;
+    k1.noalias() = A * x;
+    k1 += Bu;
+    k2.noalias() = A * (x + 0.5 * dt * k1);
+    k2 += Bu;
+    k3.noalias() = A * (x + 0.5 * dt * k2);
+    k3 += Bu;
+    k4.noalias() = A * (x + dt * k3);
+    k4 += Bu;
     x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
   return x;
@@ -165,15 +172,13 @@ void ExpectMatchesIntegration(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
   const double mu = M.jacobiSvd().singularValues()[0];
   const double tol = std::exp(mu * h) * kSteps *
                      (std::pow(mu * h / kSteps, 5) / 120.0 + 16 * (n + m) * kEps);
+  const Eigen::MatrixXd xa = IntegrateHeld(A, B, Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Zero(m, n), h, kSteps);
   for (int j = 0; j < n; ++j) {
-    const Eigen::VectorXd x = IntegrateHeld(A, B, Eigen::VectorXd::Unit(n, j),
-                                            Eigen::VectorXd::Zero(m), h, kSteps);
-    EXPECT_LE((x - d.A.col(j)).cwiseAbs().maxCoeff(), tol) << "A_k column " << j << " h " << h;
+    EXPECT_LE((xa.col(j) - d.A.col(j)).cwiseAbs().maxCoeff(), tol) << "A_k column " << j << " h " << h;
   }
+  const Eigen::MatrixXd xb = IntegrateHeld(A, B, Eigen::MatrixXd::Zero(n, m), Eigen::MatrixXd::Identity(m, m), h, kSteps);
   for (int i = 0; i < m; ++i) {
-    const Eigen::VectorXd x = IntegrateHeld(A, B, Eigen::VectorXd::Zero(n),
-                                            Eigen::VectorXd::Unit(m, i), h, kSteps);
-    EXPECT_LE((x - d.B.col(i)).cwiseAbs().maxCoeff(), tol) << "B_k column " << i << " h " << h;
+    EXPECT_LE((xb.col(i) - d.B.col(i)).cwiseAbs().maxCoeff(), tol) << "B_k column " << i << " h " << h;
   }
 }
 

@@ -1,6 +1,7 @@
 // The generated benchmark families: every instance is feasible by
-// construction. Each test checks one property of that claim against the
-// scenario as the planner loads it, with the project's exact checks.
+// construction. One test per family checks every property of that claim
+// against the scenario as the planner loads it, with the project's exact
+// checks (one function per property).
 #include "io/generate.h"
 
 #include <gtest/gtest.h>
@@ -24,21 +25,18 @@ struct Instance {
   Scenario s;
 };
 
-// Ten instances of each family (and of mixed), generated once.
-const std::vector<Instance>& Instances() {
-  static const std::vector<Instance> all = [] {
-    std::vector<Instance> out;
-    for (const std::string& f : GeneratorFamilies()) {
-      for (int i = 0; i < 10; ++i) {
-        Instance in;
-        in.g = GenerateScenario(f, i, 2024);
-        in.s = ParseScenario(in.g.yaml, in.g.name + ".yaml");
-        out.push_back(std::move(in));
-      }
-    }
-    return out;
-  }();
-  return all;
+// Ten instances of `family`, generated once per test process (ctest runs
+// each test in its own: one test per family checks every property, so each
+// instance is generated once in the whole run).
+std::vector<Instance> Instances(const std::string& family) {
+  std::vector<Instance> out;
+  for (int i = 0; i < 10; ++i) {
+    Instance in;
+    in.g = GenerateScenario(family, i, 2024);
+    in.s = ParseScenario(in.g.yaml, in.g.name + ".yaml");
+    out.push_back(std::move(in));
+  }
+  return out;
 }
 
 // Independent of the generator's own figure: the largest corner displacement
@@ -58,42 +56,36 @@ double CornerMotion(const Vehicle& v, const Eigen::MatrixXd& w) {
   return worst;
 }
 
-TEST(Generate, EveryWitnessKeepsTheMarginInTheLoadedScenario) {
-  for (const Instance& in : Instances()) {
-    const PlanProblem& p = in.s.problem;
-    const double m = p.clearance_margin;
-    ASSERT_GT(m, 0) << in.g.name;
-    // Samples dense enough that the check at them holds between them.
-    const double motion = CornerMotion(p.vehicle, in.g.witness);
-    EXPECT_LE(motion, 0.1 * m) << in.g.name;
-    const PathCheck c = CheckPath(p, in.g.witness);
-    EXPECT_FALSE(c.collided) << in.g.name;
-    EXPECT_GE(c.min_clearance, m + motion) << in.g.name;
-    EXPECT_LE(c.steer_excess, -in.g.steer_tightening + 1e-12) << in.g.name;
-    if (p.vehicle.num_trailers() > 0) {
-      EXPECT_LE(c.jackknife_excess, -in.g.jackknife_tightening + 1e-12) << in.g.name;
-    }
+void EveryWitnessKeepsTheMarginInTheLoadedScenario(const Instance& in) {
+  const PlanProblem& p = in.s.problem;
+  const double m = p.clearance_margin;
+  ASSERT_GT(m, 0) << in.g.name;
+  // Samples dense enough that the check at them holds between them.
+  const double motion = CornerMotion(p.vehicle, in.g.witness);
+  EXPECT_LE(motion, 0.1 * m) << in.g.name;
+  const PathCheck c = CheckPath(p, in.g.witness);
+  EXPECT_FALSE(c.collided) << in.g.name;
+  EXPECT_GE(c.min_clearance, m + motion) << in.g.name;
+  EXPECT_LE(c.steer_excess, -in.g.steer_tightening + 1e-12) << in.g.name;
+  if (p.vehicle.num_trailers() > 0) {
+    EXPECT_LE(c.jackknife_excess, -in.g.jackknife_tightening + 1e-12) << in.g.name;
   }
 }
 
-TEST(Generate, TheNearestWallOrObstacleIsWithinOneToThreeMargins) {
-  for (const Instance& in : Instances()) {
-    const PathCheck c = CheckPath(in.s.problem, in.g.witness);
-    EXPECT_LE(c.min_clearance, 3 * in.s.problem.clearance_margin) << in.g.name;
-    EXPECT_FALSE(in.s.problem.obstacles.empty()) << in.g.name;
-    EXPECT_TRUE(in.s.problem.room.has_value()) << in.g.name;
-  }
+void TheNearestWallOrObstacleIsWithinOneToThreeMargins(const Instance& in) {
+  const PathCheck c = CheckPath(in.s.problem, in.g.witness);
+  EXPECT_LE(c.min_clearance, 3 * in.s.problem.clearance_margin) << in.g.name;
+  EXPECT_FALSE(in.s.problem.obstacles.empty()) << in.g.name;
+  EXPECT_TRUE(in.s.problem.room.has_value()) << in.g.name;
 }
 
-TEST(Generate, WitnessStartsAtTheStartAndEndsAtTheGoal) {
-  for (const Instance& in : Instances()) {
-    const Eigen::MatrixXd& w = in.g.witness;
-    EXPECT_LT((w.col(0) - in.s.problem.start).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
-    EXPECT_LT((w.col(w.cols() - 1) - in.s.problem.goal).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
-    // The loader's own check of the endpoints.
-    EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.start, in.s.problem.clearance_margin), "");
-    EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.goal, in.s.problem.clearance_margin), "");
-  }
+void WitnessStartsAtTheStartAndEndsAtTheGoal(const Instance& in) {
+  const Eigen::MatrixXd& w = in.g.witness;
+  EXPECT_LT((w.col(0) - in.s.problem.start).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
+  EXPECT_LT((w.col(w.cols() - 1) - in.s.problem.goal).cwiseAbs().maxCoeff(), 1e-12) << in.g.name;
+  // The loader's own check of the endpoints.
+  EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.start, in.s.problem.clearance_margin), "");
+  EXPECT_EQ(DescribeViolation(in.s.problem, in.s.problem.goal, in.s.problem.clearance_margin), "");
 }
 
 // The direction of travel of the car between witness samples.
@@ -107,100 +99,81 @@ std::vector<int> Directions(const Eigen::MatrixXd& w) {
   return dirs;
 }
 
-TEST(Generate, WitnessesAreRealisticManeuvers) {
-  for (const Instance& in : Instances()) {
-    const std::vector<int> dirs = Directions(in.g.witness);
-    int changes = 0;
-    for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
-    EXPECT_GE(changes, 1) << in.g.name;
-    EXPECT_LE(changes, 4) << in.g.name;
-    // A few car lengths, not a wander.
-    double length = 0;
-    for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
-      length += (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
-    }
-    const VehicleParams& vp = in.s.problem.vehicle.params();
-    const double car = vp.wheelbase + vp.front_overhang + vp.rear_overhang;
-    double vehicle = car;
-    for (const TrailerParams& t : vp.trailers) vehicle += t.hitch_to_axle + t.rear_overhang;
-    EXPECT_GT(length, 1.0 * car) << in.g.name;
-    EXPECT_LT(length, 12.0 * vehicle) << in.g.name;
-    // Steering is continuous: no jump between samples beyond the rate bound.
-    for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
-      const double ds = (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
-      const double jump = std::abs(in.g.witness(StateIndex::kSteer, k + 1) - in.g.witness(StateIndex::kSteer, k));
-      ASSERT_LE(jump, 1.5 / vp.wheelbase * ds * 1.01 + 1e-12) << in.g.name << " sample " << k;
-    }
+void WitnessesAreRealisticManeuvers(const Instance& in) {
+  const std::vector<int> dirs = Directions(in.g.witness);
+  int changes = 0;
+  for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
+  EXPECT_GE(changes, 1) << in.g.name;
+  EXPECT_LE(changes, 4) << in.g.name;
+  // A few car lengths, not a wander.
+  double length = 0;
+  for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
+    length += (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
+  }
+  const VehicleParams& vp = in.s.problem.vehicle.params();
+  const double car = vp.wheelbase + vp.front_overhang + vp.rear_overhang;
+  double vehicle = car;
+  for (const TrailerParams& t : vp.trailers) vehicle += t.hitch_to_axle + t.rear_overhang;
+  EXPECT_GT(length, 1.0 * car) << in.g.name;
+  EXPECT_LT(length, 12.0 * vehicle) << in.g.name;
+  // Steering is continuous: no jump between samples beyond the rate bound.
+  for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
+    const double ds = (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
+    const double jump = std::abs(in.g.witness(StateIndex::kSteer, k + 1) - in.g.witness(StateIndex::kSteer, k));
+    ASSERT_LE(jump, 1.5 / vp.wheelbase * ds * 1.01 + 1e-12) << in.g.name << " sample " << k;
   }
 }
 
-TEST(Generate, VehiclesAndLimitsAreWithinTheStatedRanges) {
+void VehiclesAndLimitsAreWithinTheStatedRanges(const Instance& i) {
   const double in = 0.0254;
   auto within = [](double v, double nominal) { return v >= 0.7 * nominal - 1e-9 && v <= 1.3 * nominal + 1e-9; };
-  for (const Instance& i : Instances()) {
-    const VehicleParams& p = i.s.problem.vehicle.params();
-    const double steer = i.s.problem.steer_limit / kDeg;
-    EXPECT_GE(steer, 10 - 1e-9) << i.g.name;
-    EXPECT_LE(steer, 35 + 1e-9) << i.g.name;
-    for (double jk : i.s.problem.jackknife_limits) {
-      EXPECT_GE(jk / kDeg, 15 - 1e-9) << i.g.name;
-      EXPECT_LE(jk / kDeg, 80 + 1e-9) << i.g.name;
-    }
-    const int n = static_cast<int>(p.trailers.size());
-    const std::string& f = i.g.drawn_family;
-    if (f == "parking_lot") {
-      EXPECT_EQ(i.s.units.length_name, "meter");
-      EXPECT_EQ(n, 0);
-      EXPECT_GE(p.wheelbase, 2.5);
-      EXPECT_LE(p.wheelbase, 3.0);
-      EXPECT_GE(p.wheelbase + p.rear_overhang + p.front_overhang, 4.0);  // full size
-      EXPECT_GE(i.s.problem.clearance_margin, 0.05 - 1e-12);
-      EXPECT_LE(i.s.problem.clearance_margin, 0.1 + 1e-12);
-      continue;
-    }
-    EXPECT_EQ(i.s.units.length_name, "inch") << i.g.name;
-    EXPECT_TRUE(within(p.wheelbase / in, 26.5)) << i.g.name;
-    EXPECT_TRUE(within((p.wheelbase + p.rear_overhang + p.front_overhang) / in, 48)) << i.g.name;
-    EXPECT_TRUE(within(p.width / in, 18.5)) << i.g.name;
-    EXPECT_TRUE(within(p.rear_overhang / in, 9)) << i.g.name;
-    for (const TrailerParams& t : p.trailers) {
-      EXPECT_TRUE(within(t.hitch_offset / in, 9)) << i.g.name;
-      EXPECT_TRUE(within(t.hitch_to_axle / in, 33)) << i.g.name;
-      EXPECT_TRUE(within((t.hitch_to_axle + t.rear_overhang) / in, 39)) << i.g.name;
-      EXPECT_TRUE(within(t.width / in, 22.5)) << i.g.name;
-    }
-    EXPECT_GE(i.s.problem.clearance_margin / in, 0.75 - 1e-12) << i.g.name;
-    EXPECT_LE(i.s.problem.clearance_margin / in, 1.25 + 1e-12) << i.g.name;
-    const int lo = f == "dock" || f == "corridor" ? 1 : 0;
-    const int hi = f == "corridor" ? 3 : 2;
-    EXPECT_GE(n, lo) << i.g.name;
-    EXPECT_LE(n, hi) << i.g.name;
+  const VehicleParams& p = i.s.problem.vehicle.params();
+  const double steer = i.s.problem.steer_limit / kDeg;
+  EXPECT_GE(steer, 10 - 1e-9) << i.g.name;
+  EXPECT_LE(steer, 35 + 1e-9) << i.g.name;
+  for (double jk : i.s.problem.jackknife_limits) {
+    EXPECT_GE(jk / kDeg, 15 - 1e-9) << i.g.name;
+    EXPECT_LE(jk / kDeg, 80 + 1e-9) << i.g.name;
   }
+  const int n = static_cast<int>(p.trailers.size());
+  const std::string& f = i.g.drawn_family;
+  if (f == "parking_lot") {
+    EXPECT_EQ(i.s.units.length_name, "meter");
+    EXPECT_EQ(n, 0);
+    EXPECT_GE(p.wheelbase, 2.5);
+    EXPECT_LE(p.wheelbase, 3.0);
+    EXPECT_GE(p.wheelbase + p.rear_overhang + p.front_overhang, 4.0);  // full size
+    EXPECT_GE(i.s.problem.clearance_margin, 0.05 - 1e-12);
+    EXPECT_LE(i.s.problem.clearance_margin, 0.1 + 1e-12);
+    return;
+  }
+  EXPECT_EQ(i.s.units.length_name, "inch") << i.g.name;
+  EXPECT_TRUE(within(p.wheelbase / in, 26.5)) << i.g.name;
+  EXPECT_TRUE(within((p.wheelbase + p.rear_overhang + p.front_overhang) / in, 48)) << i.g.name;
+  EXPECT_TRUE(within(p.width / in, 18.5)) << i.g.name;
+  EXPECT_TRUE(within(p.rear_overhang / in, 9)) << i.g.name;
+  for (const TrailerParams& t : p.trailers) {
+    EXPECT_TRUE(within(t.hitch_offset / in, 9)) << i.g.name;
+    EXPECT_TRUE(within(t.hitch_to_axle / in, 33)) << i.g.name;
+    EXPECT_TRUE(within((t.hitch_to_axle + t.rear_overhang) / in, 39)) << i.g.name;
+    EXPECT_TRUE(within(t.width / in, 22.5)) << i.g.name;
+  }
+  EXPECT_GE(i.s.problem.clearance_margin / in, 0.75 - 1e-12) << i.g.name;
+  EXPECT_LE(i.s.problem.clearance_margin / in, 1.25 + 1e-12) << i.g.name;
+  const int lo = f == "dock" || f == "corridor" ? 1 : 0;
+  const int hi = f == "corridor" ? 3 : 2;
+  EXPECT_GE(n, lo) << i.g.name;
+  EXPECT_LE(n, hi) << i.g.name;
 }
 
-TEST(Generate, ScenariosCarryNoPlannerSettingBeyondTheMarginAndNoWitness) {
-  for (const Instance& in : Instances()) {
-    const YAML::Node root = YAML::Load(in.g.yaml);
-    ASSERT_TRUE(root["planner"].IsMap());
-    EXPECT_EQ(root["planner"].size(), 1u) << in.g.name;
-    EXPECT_TRUE(root["planner"]["clearance_margin"].IsDefined()) << in.g.name;
-    EXPECT_FALSE(root["trajectory"].IsDefined());
-    EXPECT_EQ(root["name"].as<std::string>(), in.g.name);
-    EXPECT_EQ(in.g.name.rfind(in.g.family + "_", 0), 0u) << in.g.name;
-  }
-}
-
-TEST(Generate, FamiliesUseTheirObstacleKinds) {
-  bool non_convex = false, turned = false;
-  for (const Instance& in : Instances()) {
-    if (in.g.drawn_family == "cluttered") {
-      for (const Obstacle& o : in.s.problem.obstacles) non_convex |= o.pieces.size() > 1;
-    }
-    const double h = in.s.problem.start[StateIndex::Heading(0)];
-    turned |= std::abs(std::remainder(h, 2 * M_PI)) > 5 * kDeg;
-  }
-  EXPECT_TRUE(non_convex) << "cluttered should hold unions of convex pieces";
-  EXPECT_TRUE(turned) << "scenes should be rotated";
+void ScenariosCarryNoPlannerSettingBeyondTheMarginAndNoWitness(const Instance& in) {
+  const YAML::Node root = YAML::Load(in.g.yaml);
+  ASSERT_TRUE(root["planner"].IsMap());
+  EXPECT_EQ(root["planner"].size(), 1u) << in.g.name;
+  EXPECT_TRUE(root["planner"]["clearance_margin"].IsDefined()) << in.g.name;
+  EXPECT_FALSE(root["trajectory"].IsDefined());
+  EXPECT_EQ(root["name"].as<std::string>(), in.g.name);
+  EXPECT_EQ(in.g.name.rfind(in.g.family + "_", 0), 0u) << in.g.name;
 }
 
 bool HasObstacle(const Scenario& s, const std::string& name) {
@@ -210,34 +183,72 @@ bool HasObstacle(const Scenario& s, const std::string& name) {
   return false;
 }
 
-TEST(Generate, FamiliesBuildTheirScenesAndCoverTheirVariants) {
-  std::set<std::string> corridor, lot;
-  for (const Instance& in : Instances()) {
+// A family's scene: its named obstacles, its variants, its kinds.
+void SceneOfItsFamily(const Instance& in) {
+  const std::string& f = in.g.drawn_family;
+  if (f == "parallel_park") {
+    EXPECT_TRUE(HasObstacle(in.s, "front_car") && HasObstacle(in.s, "rear_car") && HasObstacle(in.s, "curb"))
+        << in.g.name << "\n" << in.g.yaml;
+  }
+  if (f == "dock") {
+    EXPECT_TRUE(HasObstacle(in.s, "back_wall") && HasObstacle(in.s, "left_wall") && HasObstacle(in.s, "right_wall"))
+        << in.g.name << "\n" << in.g.yaml;
+    // Reversing in: the last move is backwards.
+    const Eigen::MatrixXd& w = in.g.witness;
+    const Eigen::Vector2d d = w.col(w.cols() - 1).head(2) - w.col(w.cols() - 2).head(2);
+    const double h = w(StateIndex::Heading(0), w.cols() - 2);
+    EXPECT_LT(d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))), 0) << in.g.name;
+  }
+}
+
+class GenerateFamily : public testing::TestWithParam<std::string> {};
+
+// Every instance of the family: feasible by construction in the loaded
+// scenario, tight, a realistic maneuver from the start to the goal, within
+// the stated ranges, with no planner setting but the margin, and the scene
+// of its family; over the ten, the family's variants and obstacle kinds.
+TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
+  const std::string family = GetParam();
+  bool non_convex = false, turned = false;
+  std::set<std::string> variants;
+  for (const Instance& in : Instances(family)) {
+    SCOPED_TRACE(in.g.name);
+    EveryWitnessKeepsTheMarginInTheLoadedScenario(in);
+    TheNearestWallOrObstacleIsWithinOneToThreeMargins(in);
+    WitnessStartsAtTheStartAndEndsAtTheGoal(in);
+    WitnessesAreRealisticManeuvers(in);
+    VehiclesAndLimitsAreWithinTheStatedRanges(in);
+    ScenariosCarryNoPlannerSettingBeyondTheMarginAndNoWitness(in);
+    SceneOfItsFamily(in);
+    for (const Obstacle& o : in.s.problem.obstacles) non_convex |= o.pieces.size() > 1;
+    const double h = in.s.problem.start[StateIndex::Heading(0)];
+    turned |= std::abs(std::remainder(h, 2 * M_PI)) > 5 * kDeg;
     const std::string first = in.g.yaml.substr(0, in.g.yaml.find('\n'));
-    const std::string& f = in.g.drawn_family;
-    if (f == "parallel_park") {
-      EXPECT_TRUE(HasObstacle(in.s, "front_car") && HasObstacle(in.s, "rear_car") && HasObstacle(in.s, "curb"))
-          << in.g.name << "\n" << in.g.yaml;
-    }
-    if (f == "dock") {
-      EXPECT_TRUE(HasObstacle(in.s, "back_wall") && HasObstacle(in.s, "left_wall") && HasObstacle(in.s, "right_wall"))
-          << in.g.name << "\n" << in.g.yaml;
-      // Reversing in: the last move is backwards.
-      const Eigen::MatrixXd& w = in.g.witness;
-      const Eigen::Vector2d d = w.col(w.cols() - 1).head(2) - w.col(w.cols() - 2).head(2);
-      const double h = w(StateIndex::Heading(0), w.cols() - 2);
-      EXPECT_LT(d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))), 0) << in.g.name;
-    }
-    if (in.g.family == "corridor") corridor.insert(first.find("L-shaped") != std::string::npos ? "L" : "straight");
-    if (in.g.family == "parking_lot") {
+    if (family == "corridor") variants.insert(first.find("L-shaped") != std::string::npos ? "L" : "straight");
+    if (family == "parking_lot") {
       for (const char* kind : {"perpendicular", "angled", "parallel"}) {
-        if (first.find(kind) != std::string::npos) lot.insert(kind);
+        if (first.find(kind) != std::string::npos) variants.insert(kind);
       }
     }
+    if (family == "mixed") variants.insert(in.g.drawn_family);
   }
-  EXPECT_EQ(corridor.size(), 2u);
-  EXPECT_GE(lot.size(), 2u);
+  EXPECT_TRUE(turned) << "scenes should be rotated";
+  if (family == "cluttered") {
+    EXPECT_TRUE(non_convex) << "cluttered should hold unions of convex pieces";
+  }
+  if (family == "corridor") {
+    EXPECT_EQ(variants.size(), 2u);
+  }
+  if (family == "parking_lot") {
+    EXPECT_GE(variants.size(), 2u);
+  }
+  if (family == "mixed") {
+    EXPECT_GE(variants.size(), 3u);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Families, GenerateFamily, testing::ValuesIn(GeneratorFamilies()),
+                         [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
 TEST(Generate, SameArgumentsGiveTheSameBytesAndOtherSeedsDiffer) {
   for (const std::string& f : GeneratorFamilies()) {
@@ -248,14 +259,6 @@ TEST(Generate, SameArgumentsGiveTheSameBytesAndOtherSeedsDiffer) {
     EXPECT_NE(a.yaml, GenerateScenario(f, 3, 78).yaml) << f;
     EXPECT_NE(a.yaml, GenerateScenario(f, 4, 77).yaml) << f;
   }
-}
-
-TEST(Generate, MixedDrawsSeveralFamilies) {
-  std::set<std::string> drawn;
-  for (const Instance& in : Instances()) {
-    if (in.g.family == "mixed") drawn.insert(in.g.drawn_family);
-  }
-  EXPECT_GE(drawn.size(), 3u);
 }
 
 TEST(Generate, UnknownFamilyOrNegativeIndexThrowsNamingIt) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <regex>
@@ -16,6 +17,7 @@
 #include "../common/catmobile.h"
 #include "io/pipeline.h"
 #include "io/scenario.h"
+#include "model/error.h"
 #include "plan/auto_plan.h"
 #include "plan/fourier_basis.h"
 #include "plan/path_check.h"
@@ -192,6 +194,82 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-4);
   EXPECT_LE(r.goal_gap_position, o.goal_position_tolerance);
   EXPECT_LE(r.goal_gap_angle, o.goal_heading_tolerance);
+}
+
+// Reversing with one or two trailers under StabilizingSteer (held over
+// steps of 0.16 wheelbases, as the search does): from hitch angles 5-13
+// degrees off, the last jackknife angle settles at its reference and no
+// angle grows; with the steering held fixed instead, the hitch angle runs
+// away. (Three trailers are not stabilized by the cascade at every
+// reference: the search keeps only the primitives that stay within the
+// limits.)
+TEST(FrontEnd, StabilizingSteerHoldsTheLastJackknifeAngleReversing) {
+  for (int n = 1; n <= 2; ++n) {
+    const Vehicle v = Catmobile(n).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    for (double reference : {Deg(-12), Deg(0), Deg(12)}) {
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+      for (int t = 1; t <= n; ++t) x[StateIndex::Heading(t)] = Deg(t % 2 ? 8.0 : -5.0);
+      const std::vector<double> caps(n - 1, Deg(40));
+      double worst = 0;
+      for (int k = 0; k < 150; ++k) {  // 24 wheelbases
+        const double steer = x[StateIndex::kSteer];
+        const double cmd = std::clamp(StabilizingSteer(v, x, reference, Deg(35), caps), steer - 0.2, steer + 0.2);
+        x = DriveSegment(v, x, {-1, 0.16, steer, cmd}, 2);
+        for (int t = 1; t <= n; ++t) worst = std::max(worst, std::abs(Vehicle::Jackknife(x, t)));
+      }
+      EXPECT_NEAR(Vehicle::Jackknife(x, n), reference, Deg(0.5)) << n << " trailers, reference " << reference;
+      EXPECT_LT(worst, Deg(45)) << n << " trailers";
+    }
+  }
+  // Open loop: the steering fixed, the hitch angle runs away.
+  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+  x[StateIndex::Heading(1)] = Deg(8);
+  x = DriveSegment(v, x, {-1, 6.0, 0.0, 0.0}, 60);
+  EXPECT_GT(std::abs(Vehicle::Jackknife(x, 1)), Deg(45));
+  // No trailers: no cascade; too few caps: an error naming them.
+  EXPECT_EQ(StabilizingSteer(Catmobile(0), Eigen::VectorXd::Zero(4), 0.1, 0.5, {}), 0.0);
+  EXPECT_THROW(StabilizingSteer(Catmobile(2), Eigen::VectorXd::Zero(6), 0.1, 0.5, {}), Error);
+}
+
+// Backing the car and trailer into a bay behind the start: the path the
+// search finds reverses with stabilized primitives (several short
+// linear-steering sub-steps each), is exact under DriveSegment and clear
+// at every fine sample.
+TEST(FrontEnd, BacksATrailerWithStabilizedPrimitivesExactly) {
+  PlanProblem p = Courtyard();
+  p.start << 3.0, -3.5, 0.0, 0.0, 0.0;
+  p.goal << 0.5, -2.0, 0.0, 0.0, 0.0;
+  p.obstacles = {{"bay_n", {ConvexPolygon::Box(-4.0, -0.2, -1.1, -0.9, "bay_n")}},
+                 {"bay_s", {ConvexPolygon::Box(-4.0, -0.2, -3.1, -2.9, "bay_s")}}};
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by max_expansions: the same on a loaded machine
+  const FrontEndResult r = SearchPath(p, o);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+  ASSERT_EQ(r.states.cols(), static_cast<int>(r.segments.size()) + 1);
+  int reverse = 0;
+  std::vector<Eigen::VectorXd> samples;
+  for (size_t i = 0; i < r.segments.size(); ++i) {
+    const FrontEndSegment& s = r.segments[i];
+    reverse += s.direction < 0;
+    if (i > 0) {
+      EXPECT_EQ(s.steer_start, r.segments[i - 1].steer_end) << "segment " << i;  // continuous
+    }
+    // Each segment from the search's own state (reversing amplifies any
+    // difference, so the states are compared segment by segment): one RK4
+    // steps of at most 0.16 wheelbases against 40 (RK4 truncation).
+    Eigen::MatrixXd fine;
+    const Eigen::VectorXd x = DriveSegment(p.vehicle, r.states.col(static_cast<int>(i)), s, 40, &fine);
+    for (int k = 0; k < fine.cols(); ++k) samples.push_back(fine.col(k));
+    EXPECT_LT((x - r.states.col(static_cast<int>(i) + 1)).norm(), 1e-4) << "segment " << i;
+  }
+  EXPECT_GE(reverse, 3);
+  Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
+  for (size_t i = 0; i < samples.size(); ++i) all.col(static_cast<int>(i)) = samples[i];
+  const PathCheck check = CheckPath(p, all);
+  EXPECT_FALSE(check.collided);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+  EXPECT_LE(check.steer_excess, 0.0);
 }
 
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
