@@ -47,10 +47,15 @@ install(FILES ${PROJECT_BINARY_DIR}/cartrailerConfig.cmake ${PROJECT_BINARY_DIR}
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cartrailer)
 
 # A sanitized build's static libraries need the sanitizer runtime in the
-# consumer's link too.
+# consumer's link, and the consumer's own code the same flags: Eigen picks
+# its allocator by __SANITIZE_ADDRESS__, so a header-inlined destructor
+# compiled without it frees what the library allocated the other way (an
+# ODR violation ASan reports as a bad free).
 if(CARTRAILER_SANITIZE)
+  target_compile_options(cartrailer_package INTERFACE -fsanitize=address,undefined)
   target_link_options(cartrailer_package INTERFACE -fsanitize=address,undefined)
 endif()
 if(CARTRAILER_TSAN)
+  target_compile_options(cartrailer_package INTERFACE -fsanitize=thread)
   target_link_options(cartrailer_package INTERFACE -fsanitize=thread)
 endif()

@@ -32,6 +32,8 @@ ct_library(ct_report report ct_io)
 file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cartrailer ${CT_CLI_SOURCES})
 target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
+# CLI11 is header-only and large: parsed once for the command files.
+target_precompile_headers(cartrailer PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
 
 # The report inlines the vendored uPlot from the source tree (a per-file
 # definition, so that ct_report can reuse ct_model's precompiled header).

@@ -1,6 +1,6 @@
 include(GoogleTest)
 file(GLOB_RECURSE CT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(cartrailer_tests ${CT_TEST_SOURCES})
+add_executable(cartrailer_tests ${CT_TEST_SOURCES} common/spectral.cpp)
 target_link_libraries(cartrailer_tests PRIVATE ct_report GTest::gtest_main)
 # GCC 12 reports false -Warray-bounds / -Wstringop-overflow on inlined
 # std::string concatenation at -O3 (GCC bugs 105651, 105329); the tests build
@@ -13,17 +13,6 @@ target_precompile_headers(cartrailer_tests PRIVATE <Eigen/Dense> <gtest/gtest.h>
 target_compile_definitions(cartrailer_tests PRIVATE
   CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CT_CLI="$<TARGET_FILE:cartrailer>")
 add_dependencies(cartrailer_tests cartrailer)
-# The sanitized build: the independent reference computations of these tests
-# (complex eigen-decompositions, SVDs, fine integrations) are test code, and
-# instrumenting their Eigen templates more than doubles the build's longest
-# compiles; the library code they check stays instrumented. Without the
-# sanitizer flags they cannot use the sanitized precompiled header.
-if(CARTRAILER_SANITIZE)
-  set(ct_uninstrumented control/lqr_test.cpp control/tracking_test.cpp control/linearization_test.cpp
-      trajectory/trajectory_test.cpp)
-  set_source_files_properties(${ct_uninstrumented} PROPERTIES
-    COMPILE_OPTIONS "-fno-sanitize=address,undefined" SKIP_PRECOMPILE_HEADERS ON)
-endif()
 gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The real-time runtime's tests alone, for the ThreadSanitizer run of

@@ -4,6 +4,7 @@
 // matrix), the cost-to-go equals the simulated closed-loop cost, and no
 // other gains do better.
 #include "../common/catmobile.h"
+#include "../common/spectral.h"
 #include "control/lqr.h"
 
 #include <gtest/gtest.h>
@@ -28,10 +29,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // The CATmobile of paper-experiments.md (tests/common/catmobile.h).
 Vehicle CatMobile(int num_trailers) { return test_support::Catmobile(num_trailers); }
 
-double Cond(const Eigen::MatrixXcd& M) {
-  const Eigen::VectorXd sv = M.jacobiSvd().singularValues();
-  return sv[0] / sv[sv.size() - 1];
-}
+using test_support::Cond;
+using test_support::Eig;
 
 // The stabilizing solution of the DARE
 //   P = A'PA - A'PB (B'PB + R)^-1 B'PA + Q
@@ -56,13 +55,13 @@ DareSolution SolveDareBySymplecticEigenvectors(const Eigen::MatrixXd& A,
   const Eigen::MatrixXd G = B * R.inverse() * B.transpose();
   Eigen::MatrixXd Z(2 * n, 2 * n);
   Z << A + G * AiT * Q, -G * AiT, -AiT * Q, AiT;
-  const Eigen::ComplexEigenSolver<Eigen::MatrixXd> es(Z);
+  const test_support::ComplexEigen es = Eig(Z);
   Eigen::MatrixXcd U(2 * n, n);
   int found = 0;
   for (int i = 0; i < 2 * n; ++i) {
-    if (std::abs(es.eigenvalues()[i]) < 1.0) {
+    if (std::abs(es.values[i]) < 1.0) {
       EXPECT_LT(found, n);
-      if (found < n) U.col(found) = es.eigenvectors().col(i);
+      if (found < n) U.col(found) = es.vectors.col(i);
       ++found;
     }
   }
@@ -70,7 +69,7 @@ DareSolution SolveDareBySymplecticEigenvectors(const Eigen::MatrixXd& A,
   DareSolution sol;
   const Eigen::MatrixXcd U1 = U.topRows(n), U2 = U.bottomRows(n);
   sol.cond_U1 = Cond(U1);
-  const Eigen::MatrixXcd Pc = U2 * U1.inverse();
+  const Eigen::MatrixXcd Pc = test_support::RightDivide(U2, U1);
   sol.P = 0.5 * (Pc.real() + Pc.real().transpose());
   sol.K = (B.transpose() * sol.P * B + R).ldlt().solve(B.transpose() * sol.P * A);
   // The eigenvectors lose accuracy when closed-loop eigenvalues cluster near
@@ -94,9 +93,9 @@ DareSolution SolveDareBySymplecticEigenvectors(const Eigen::MatrixXd& A,
     sol.K = (B.transpose() * sol.P * B + R).ldlt().solve(B.transpose() * sol.P * A);
     if (change <= 4 * kEps * sol.P.norm()) break;
   }
-  const Eigen::ComplexEigenSolver<Eigen::MatrixXd> cl(A - B * sol.K);
-  sol.rho = cl.eigenvalues().cwiseAbs().maxCoeff();
-  sol.cond_cl = Cond(cl.eigenvectors());
+  const test_support::ComplexEigen cl = Eig(A - B * sol.K);
+  sol.rho = cl.values.cwiseAbs().maxCoeff();
+  sol.cond_cl = Cond(cl.vectors);
   // The independent solver itself: the DARE residual is at roundoff level.
   const Eigen::MatrixXd residual = A.transpose() * sol.P * A - sol.P -
                                    A.transpose() * sol.P * B * sol.K + Q;

@@ -2,6 +2,8 @@
 #include "../common/catmobile.h"
 #include "control/tracking.h"
 
+#include "../common/spectral.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,10 +54,7 @@ LqrWeights Weights(int n) {
   return w;
 }
 
-double Cond(const Eigen::MatrixXcd& M) {
-  const Eigen::VectorXd sv = M.jacobiSvd().singularValues();
-  return sv[0] / sv[sv.size() - 1];
-}
+using test_support::Cond;
 
 // Stabilizing DARE solution by the structured doubling algorithm (Chu, Fan,
 // Lin 2005), independent of the Riccati recursion under test:
@@ -108,9 +107,9 @@ TEST(TrackingGainsTest, CruiseGainsOfAStraightPathMatchTheDareGainOfItsLineariza
   const Eigen::MatrixXd P = SolveDareByDoubling(d.A, d.B, Q, R);
   const Eigen::MatrixXd K_dare =
       (d.B.transpose() * P * d.B + R).ldlt().solve(d.B.transpose() * P * d.A);
-  const Eigen::ComplexEigenSolver<Eigen::MatrixXd> cl(d.A - d.B * K_dare);
-  const double rho = cl.eigenvalues().cwiseAbs().maxCoeff();
-  const double cond_cl = Cond(cl.eigenvectors());
+  const test_support::ComplexEigen cl = test_support::Eig(d.A - d.B * K_dare);
+  const double rho = cl.values.cwiseAbs().maxCoeff();
+  const double cond_cl = Cond(cl.vectors);
   // Rounding (as in lqr_test.cpp) plus the transient left after the cruise
   // steps: cond_cl^2 rho^(2 j) relative to a cost-to-go difference at the
   // end of the cruise no larger than P itself (P_N = Q <= P, the ramp-down
