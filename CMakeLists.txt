@@ -12,6 +12,7 @@ option(CARTRAILER_WERROR "Treat warnings as errors" OFF)
 option(CARTRAILER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CARTRAILER_TSAN "Build with ThreadSanitizer (for cartrailer_runtime_tests, see scripts/test)" OFF)
 option(CARTRAILER_BENCH "Build the benchmark programs" ON)
+option(CARTRAILER_FUZZ "Build the libFuzzer harnesses fuzz_<harness> of tests/fuzz (clang; scripts/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(CARTRAILER_WERROR)
@@ -35,6 +36,18 @@ if(CARTRAILER_TSAN)
     add_compile_options(-Wno-tsan)
   endif()
   add_link_options(-fsanitize=thread)
+endif()
+
+if(CARTRAILER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CARTRAILER_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14, see scripts/fuzz")
+  endif()
+  # Every library gets libFuzzer's coverage instrumentation and the
+  # sanitizers; the harnesses link libFuzzer itself (tests/fuzz/). A
+  # sanitizer report aborts, so libFuzzer keeps the input.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -45,3 +45,4 @@ add_test(NAME install_example
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_example.cmake)
 set_tests_properties(install_example PROPERTIES TIMEOUT 600)
+add_subdirectory(fuzz)

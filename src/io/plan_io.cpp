@@ -294,7 +294,11 @@ std::string CoefficientsCsv(const PlanResult& r) {
 }
 
 Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms) {
-  std::istringstream in(ReadText(path));
+  return ParseCoefficientsCsv(ReadText(path), path, num_terms);
+}
+
+Eigen::VectorXd ParseCoefficientsCsv(const std::string& text, const std::string& path, int num_terms) {
+  std::istringstream in(text);
   std::string line;
   std::getline(in, line);
   if (line.rfind("term,speed,steer_rate", 0) != 0) {

@@ -88,7 +88,13 @@ std::string Printable(const std::string& text, std::size_t max_chars = 40);
 std::string PathCsv(const Scenario& scenario, const PlanResult& result);
 // coefficients.csv: term,speed,steer_rate (normalized by the wheelbase).
 std::string CoefficientsCsv(const PlanResult& result);
+// Reads coefficients.csv (`--initial`, `initial_guess: {coefficients: ...}`):
+// the 2 num_terms coefficients, speed terms then steer-rate terms; a file
+// with fewer terms pads with zeros, extra terms are dropped. Throws Error
+// "<file>:<line>: ..." on a bad header, row or number.
 Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms);
+// The same from the file's text (`path` only names it in messages).
+Eigen::VectorXd ParseCoefficientsCsv(const std::string& text, const std::string& path, int num_terms);
 
 // The exact check of a plan at its nodes and half-way points.
 PathCheck CheckPlan(const Scenario& scenario, const PlanResult& result);

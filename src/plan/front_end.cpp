@@ -229,8 +229,7 @@ class Grid {
 class PoseHeuristic {
  public:
   PoseHeuristic(const Grid& grid, double wheelbase, double steer_limit, double centre_offset,
-                double half_width, const Eigen::VectorXd& goal)
-      : grid_(grid) {
+                double half_width, const Eigen::VectorXd& goal) {
     const Eigen::Vector2d lo = grid.lo(), hi = grid.hi();
     cell_ = std::max(0.5 * wheelbase, std::sqrt((hi - lo).prod() / 4000.0));
     lo_ = lo;
@@ -301,7 +300,6 @@ class PoseHeuristic {
     if (h < 0) h += kBins;
     return (j * nx_ + i) * kBins + h;
   }
-  const Grid& grid_;
   double cell_ = 1;
   Eigen::Vector2d lo_;
   int nx_ = 0, ny_ = 0;

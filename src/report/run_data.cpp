@@ -179,18 +179,32 @@ RunData LoadRun(const std::string& dir) {
       throw Error((d / required).string() + ": missing; a run directory needs scenario.yaml, plan.json and "
                   "path.csv (run cartrailer plan SCENARIO -o " + dir + ")");
   }
+  io::Scenario scenario = io::LoadScenario((d / "scenario.yaml").string());
+  RunFiles files;
+  files.dir = dir;
+  files.plan_json = io::ReadText((d / "plan.json").string());
+  files.path_csv = io::ReadText((d / "path.csv").string(), io::kMaxRunFileBytes);
+  files.trajectory_csv = ReadOptional(d, "trajectory.csv");
+  files.log_csv = ReadOptional(d, "log.csv");
+  files.summary_json = ReadOptional(d, "summary.json");
+  files.calibration_csv = ReadOptional(d, "calibration.csv");
+  return ParseRun(std::move(scenario), files);
+}
+
+RunData ParseRun(io::Scenario scenario, const RunFiles& files) {
+  const fs::path d(files.dir);
   RunData run;
-  run.dir = dir;
-  run.scenario = io::LoadScenario((d / "scenario.yaml").string());
+  run.dir = files.dir;
+  run.scenario = std::move(scenario);
   run.problem = run.scenario.problem.Scaled(1.0 / run.scenario.units.length);
   const std::vector<std::string> names = run.problem.vehicle.StateNames();
 
   const std::string plan_file = (d / "plan.json").string();
-  run.plan = ParseJsonObject(io::ReadText(plan_file), plan_file);
+  run.plan = ParseJsonObject(files.plan_json, plan_file);
   CheckPlanJson(run.plan, plan_file);
 
   const std::string path_file = (d / "path.csv").string();
-  run.path = ParseCsv(io::ReadText(path_file, io::kMaxRunFileBytes), path_file);
+  run.path = ParseCsv(files.path_csv, path_file);
   std::vector<std::string> path_cols{"s"};
   path_cols.insert(path_cols.end(), names.begin(), names.end());
   path_cols.insert(path_cols.end(), {"u1", "u2"});
@@ -205,16 +219,16 @@ RunData LoadRun(const std::string& dir) {
   }
   RequireIncreasing(run.path, "s", false);
 
-  if (auto text = ReadOptional(d, "trajectory.csv")) {
-    CsvTable t = ParseCsv(*text, (d / "trajectory.csv").string());
+  if (files.trajectory_csv) {
+    CsvTable t = ParseCsv(*files.trajectory_csv, (d / "trajectory.csv").string());
     std::vector<std::string> cols{"t"};
     cols.insert(cols.end(), names.begin(), names.end());
     RequireColumns(t, cols, "the desired state of scenario.yaml's vehicle");
     RequireIncreasing(t, "t", true);
     run.trajectory = std::move(t);
   }
-  if (auto text = ReadOptional(d, "log.csv")) {
-    CsvTable t = ParseCsv(*text, (d / "log.csv").string());
+  if (files.log_csv) {
+    CsvTable t = ParseCsv(*files.log_csv, (d / "log.csv").string());
     std::vector<std::string> cols{"t"};
     for (const std::string& n : names)
       for (const char* suffix : {"_desired", "_estimated", "_true"}) cols.push_back(n + suffix);
@@ -222,11 +236,11 @@ RunData LoadRun(const std::string& dir) {
     RequireIncreasing(t, "t", true);
     run.log = std::move(t);
   }
-  if (auto text = ReadOptional(d, "summary.json")) {
-    run.summary = ParseJsonObject(*text, (d / "summary.json").string());
+  if (files.summary_json) {
+    run.summary = ParseJsonObject(*files.summary_json, (d / "summary.json").string());
   }
-  if (auto text = ReadOptional(d, "calibration.csv")) {
-    CsvTable t = ParseCsv(*text, (d / "calibration.csv").string());
+  if (files.calibration_csv) {
+    CsvTable t = ParseCsv(*files.calibration_csv, (d / "calibration.csv").string());
     RequireColumns(t, {"steer_deg", "ratio"}, "the S_l/S_r function of the paper's Fig. 5");
     run.calibration = std::move(t);
   }

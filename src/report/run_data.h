@@ -54,6 +54,23 @@ struct RunData {
 // state columns do not match the scenario's vehicle.
 RunData LoadRun(const std::string& dir);
 
+// The texts of a run directory's files other than scenario.yaml; an absent
+// optional file is nullopt.
+struct RunFiles {
+  std::string dir;  // names the files in messages: "<dir>/plan.json: ..."
+  std::string plan_json;
+  std::string path_csv;
+  std::optional<std::string> trajectory_csv;
+  std::optional<std::string> log_csv;
+  std::optional<std::string> summary_json;
+  std::optional<std::string> calibration_csv;
+};
+
+// What LoadRun does once it has read the files: checks every one against
+// `scenario` (the run's scenario.yaml, loaded) and throws Error the same way.
+// For callers that hold the files in memory (tests, tests/fuzz/).
+RunData ParseRun(io::Scenario scenario, const RunFiles& files);
+
 // State histories in the scenario's units (angles in radians). Each matrix
 // has one row per sample and one column per state component
 // (StateIndex); samples are in `time` order.

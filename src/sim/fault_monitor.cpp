@@ -46,7 +46,6 @@ double LoopTimeConstant(const PidGains& g) { return g.kp > 0 && g.feedforward > 
 FaultMonitor::FaultMonitor(const FaultMonitorOptions& options, const LowerLevelConfig& config,
                            double upper_interval)
     : options_(options),
-      period_(config.period),
       drive_tau_(LoopTimeConstant(config.drive)),
       steer_tau_(LoopTimeConstant(config.steer)),
       drive_count_(config.encoders.K_drv()),

@@ -84,7 +84,6 @@ class FaultMonitor {
   void Trip(DetectedFault fault, double t, double value, double bound);
 
   FaultMonitorOptions options_;
-  double period_;
   double drive_tau_, steer_tau_;
   double drive_count_, steer_count_;  // one encoder count, m and rad
   double timeout_;
