@@ -8,11 +8,13 @@
 
 namespace cartrailer::io {
 
-CalibrationFile ReadCalibrationFile(const std::string& path) {
+CalibrationFile ReadCalibrationFile(const std::string& path) { return ParseCalibrationFile(ReadText(path), path); }
+
+CalibrationFile ParseCalibrationFile(const std::string& text, const std::string& path) {
   constexpr double kDeg = M_PI / 180.0;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ReadText(path));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw Error(path + ": not JSON (" + e.what() + "); give a calibration.json written by `cartrailer calibrate -o DIR`");
   }
@@ -26,6 +28,10 @@ CalibrationFile ReadCalibrationFile(const std::string& path) {
   CalibrationFile f;
   f.estimate = number("estimate_deg") * kDeg;
   f.truth = number("true_deg") * kDeg;
+  if (j.contains("inside_table") && !j["inside_table"].is_boolean()) {
+    throw Error(path + ": inside_table is not true or false; give a calibration.json written by "
+                "`cartrailer calibrate -o DIR`");
+  }
   f.inside_table = j.value("inside_table", false);
   return f;
 }

@@ -15,5 +15,7 @@ struct CalibrationFile {
 
 // Reads one; throws Error naming the file and the missing or bad field.
 CalibrationFile ReadCalibrationFile(const std::string& path);
+// The same from the file's text (`path` only names it in messages).
+CalibrationFile ParseCalibrationFile(const std::string& text, const std::string& path);
 
 }  // namespace cartrailer::io

@@ -547,8 +547,11 @@ json ReportData(const RunData& run, const ReportOptions& options) {
 
   d["convergence"] = json::array();
   for (const json& st : run.plan["stages"]) {
+    // plan.json is checked for the stages' names and arrays only (run_data.h):
+    // a status that is not a string is shown as "?" (value() would throw).
+    const bool has_status = st.contains("status") && st["status"].is_string();
     d["convergence"].push_back({{"name", st["name"]},
-                                {"status", st.value("status", std::string("?"))},
+                                {"status", has_status ? st["status"] : json("?")},
                                 {"iterations", st.value("iterations", json())},
                                 {"residual_norm", st.value("residual_norm", json::array())},
                                 {"violation", st.value("violation", json::array())}});

@@ -44,11 +44,26 @@ std::optional<std::string> ReadOptional(const fs::path& dir, const std::string& 
   return io::ReadText(p.string(), io::kMaxRunFileBytes);
 }
 
+// Deeper than any file plan or simulate writes (3 levels), and shallow
+// enough for the report's recursive walks of the tree (FlattenRows,
+// json::dump): a summary.json of a million nested objects overflowed the
+// stack (found by tests/fuzz/report_fuzz.cpp).
+constexpr int kMaxJsonDepth = 64;
+
 nlohmann::json ParseJsonObject(const std::string& text, const std::string& file) {
   nlohmann::json j;
+  // The parser itself keeps its own stack; the callback sees each value's depth.
+  const auto depth_check = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxJsonDepth) {
+      throw Error(file + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                  " levels; regenerate it with cartrailer plan/simulate");
+    }
+    return true;
+  };
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text, depth_check);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e400).
     throw Error(file + ": not valid JSON (" + std::string(e.what()) +
                 "); regenerate it with cartrailer plan/simulate");
   }

@@ -5,7 +5,7 @@
 # once crashed: regression tests at no fuzzing cost). With
 # -DCARTRAILER_FUZZ=ON (clang; scripts/fuzz) each is also linked with
 # libFuzzer into fuzz_<harness>.
-set(CT_FUZZ_HARNESSES scenario report coefficients key_script)
+set(CT_FUZZ_HARNESSES scenario report coefficients key_script calibration)
 
 add_custom_target(fuzz_replay_targets)
 if(CARTRAILER_FUZZ)

@@ -137,5 +137,18 @@ TEST(ReadCalibrationFile, AMissingFieldIsNamedWithTheFile) {
   std::filesystem::remove(p);
 }
 
+// json::value("inside_table", false) throws type_error for a string: `simulate
+// --calibration` ended as an internal error instead of naming the field.
+TEST(ParseCalibrationFile, AnInsideTableThatIsNotABooleanIsNamed) {
+  try {
+    ParseCalibrationFile(R"({"estimate_deg": 1.5, "true_deg": 1.0, "inside_table": "yes"})", "c.json");
+    FAIL() << "no Error for inside_table: \"yes\"";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("c.json: inside_table"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(ParseCalibrationFile(R"({"estimate_deg": 1.5, "true_deg": 1.0})", "c.json").inside_table);
+}
+
 }  // namespace
 }  // namespace cartrailer::io

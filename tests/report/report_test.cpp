@@ -320,6 +320,24 @@ TEST_F(ReportTest, MissingChartAssetsAreRejectedNamingTheFile) {
   EXPECT_FALSE(fs::exists(dir_.path() / "report.html"));
 }
 
+// plan.json is checked for its stages' names and arrays only; ReportData
+// read a stage's status with json::value(key, std::string), which throws
+// type_error for a number (found by tests/fuzz/report_fuzz.cpp): `report`
+// ended as an internal error.
+TEST(ReportHtml, AStageStatusThatIsNotAStringIsShownAsUnknown) {
+  RunFiles f;
+  f.dir = "run";
+  f.plan_json = R"({"status": "converged", "stages": [{"name": "a", "status": 5}, {"name": "b", "status": "stalled"}]})";
+  f.path_csv = "s,x,y,steer,heading0,u1,u2\n0,0,0,0,0,1,0\n1,2,0,0,0,1,0\n";
+  const RunData run =
+      ParseRun(io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml"), f);
+  const nlohmann::json data = ReportData(run, ReportOptions{});
+  EXPECT_EQ(data["convergence"][0]["status"], "?");
+  EXPECT_EQ(data["convergence"][1]["status"], "stalled");
+  const std::string html = ReportHtml(run, ReportOptions{}, ChartAssets{"/* script */", "/* style */"});
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
 TEST(DefaultAssetsDir, FindsTheVendoredLibraryFromTheBuildTree) {
   const std::string dir = DefaultAssetsDir();
   EXPECT_TRUE(fs::exists(fs::path(dir) / "uPlot.iife.min.js")) << dir;
