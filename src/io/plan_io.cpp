@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <chrono>
 #include <iostream>
@@ -297,6 +298,23 @@ Eigen::VectorXd ReadCoefficientsCsv(const std::string& path, int num_terms) {
   return ParseCoefficientsCsv(ReadText(path), path, num_terms);
 }
 
+namespace {
+
+// A whole cell (spaces and a CR around it allowed) as a double. strtod, not
+// std::stod: stod throws out_of_range for a subnormal such as 1e-310, which
+// CoefficientsCsv writes for a coefficient that small (found by
+// tests/fuzz/coefficients_fuzz.cpp), so a plan's own file was refused.
+bool ParseCell(const std::string& cell, double* value) {
+  const char* begin = cell.c_str();
+  char* end = nullptr;
+  *value = std::strtod(begin, &end);
+  if (end == begin) return false;
+  while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+  return *end == '\0';
+}
+
+}  // namespace
+
 Eigen::VectorXd ParseCoefficientsCsv(const std::string& text, const std::string& path, int num_terms) {
   std::istringstream in(text);
   std::string line;
@@ -305,35 +323,34 @@ Eigen::VectorXd ParseCoefficientsCsv(const std::string& text, const std::string&
     throw Error(path + ":1: expected the header 'term,speed,steer_rate' (a coefficients.csv of cartrailer plan)");
   }
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);
-  int row = 0;
+  int rows = 0;
+  int line_no = 1;
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    ++row;
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    ++rows;
+    const std::string where = path + ":" + std::to_string(line_no) + ": ";
     std::istringstream ls(line);
     std::string a, b, c;
     if (!std::getline(ls, a, ',') || !std::getline(ls, b, ',') || !std::getline(ls, c, ',')) {
-      throw Error(path + ":" + std::to_string(row + 1) + ": expected term,speed,steer_rate");
+      throw Error(where + "expected term,speed,steer_rate");
     }
-    int term;
-    double vs, vr;
-    try {
-      term = std::stoi(a);
-      vs = std::stod(b);
-      vr = std::stod(c);
-    } catch (const std::exception&) {
-      throw Error(path + ":" + std::to_string(row + 1) + ": expected numbers, got '" + Printable(line) + "'");
+    double term, vs, vr;
+    if (!ParseCell(a, &term) || !ParseCell(b, &vs) || !ParseCell(c, &vr)) {
+      throw Error(where + "expected numbers, got '" + Printable(line) + "'");
     }
-    if (!std::isfinite(vs) || !std::isfinite(vr)) {
-      throw Error(path + ":" + std::to_string(row + 1) + ": coefficients must be finite");
+    if (!std::isfinite(vs) || !std::isfinite(vr)) throw Error(where + "coefficients must be finite");
+    if (!(term >= 0) || term != std::floor(term)) {
+      throw Error(where + "the term index must be a whole number >= 0, got '" + Printable(a) + "'");
     }
-    if (term < 0) throw Error(path + ":" + std::to_string(row + 1) + ": negative term index");
     // A file with fewer terms pads with zeros; extra terms are truncated.
     if (term < num_terms) {
-      lambda[term] = vs;
-      lambda[num_terms + term] = vr;
+      const int i = static_cast<int>(term);
+      lambda[i] = vs;
+      lambda[num_terms + i] = vr;
     }
   }
-  if (row == 0) throw Error(path + ": no coefficients in the file");
+  if (rows == 0) throw Error(path + ": no coefficients in the file");
   return lambda;
 }
 

@@ -160,5 +160,39 @@ TEST(ExactNumber, ReadsBackToTheSameDouble) {
   }
 }
 
+// Every coefficients.csv that plan writes reads back exactly (plan
+// --initial, simulate's plan reuse). std::stod refused subnormals such as
+// 8.3e-310 with out_of_range (found by tests/fuzz/coefficients_fuzz.cpp).
+TEST(ParseCoefficientsCsv, ReadsBackWhatCoefficientsCsvWroteSubnormalsIncluded) {
+  PlanResult r;
+  r.coefficients.resize(6);
+  r.coefficients << 2.1, 8.3440269694020249e-310, -4.9406564584124654e-324, -0.0, 1e-300, 1.0 / 3.0;
+  const Eigen::VectorXd back = ParseCoefficientsCsv(CoefficientsCsv(r), "c.csv", 3);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(back[i], r.coefficients[i]) << i;
+}
+
+TEST(ParseCoefficientsCsv, RefusesBadCellsNamingTheLine) {
+  const auto message = [](const std::string& text) {
+    try {
+      ParseCoefficientsCsv(text, "c.csv", 3);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // The line number counts blank lines too.
+  EXPECT_EQ(message("term,speed,steer_rate\n\n0,1,x\n").rfind("c.csv:3: expected numbers", 0), 0u)
+      << message("term,speed,steer_rate\n\n0,1,x\n");
+  EXPECT_NE(message("term,speed,steer_rate\n0,1.5abc,2\n").find("c.csv:2: expected numbers"), std::string::npos);
+  EXPECT_NE(message("term,speed,steer_rate\n1.5,1,2\n").find("c.csv:2: the term index"), std::string::npos);
+  EXPECT_NE(message("term,speed,steer_rate\n-1,1,2\n").find("c.csv:2: the term index"), std::string::npos);
+  EXPECT_NE(message("term,speed,steer_rate\n0,1e400,2\n").find("c.csv:2: coefficients must be finite"),
+            std::string::npos);
+  // CRLF line ends and spaces around cells are read.
+  const Eigen::VectorXd v = ParseCoefficientsCsv("term,speed,steer_rate\r\n 1 , 2.5 ,-1\r\n\r\n", "c.csv", 3);
+  EXPECT_EQ(v[1], 2.5);
+  EXPECT_EQ(v[4], -1.0);
+}
+
 }  // namespace
 }  // namespace cartrailer::io
