@@ -269,8 +269,7 @@ class PoseHeuristic {
   // `wheelbase` and `steer_limit` give the body's smallest turning radius;
   // the goal is the body's pose (its axle point and heading).
   PoseHeuristic(const Grid& grid, double wheelbase, double steer_limit, double centre_offset,
-                double half_width, const Pose& goal)
-      : grid_(grid) {
+                double half_width, const Pose& goal) {
     const Eigen::Vector2d lo = grid.lo(), hi = grid.hi();
     cell_ = std::max(0.5 * wheelbase, std::sqrt((hi - lo).prod() / 4000.0));
     lo_ = lo;
@@ -341,7 +340,6 @@ class PoseHeuristic {
     if (h < 0) h += kBins;
     return (j * nx_ + i) * kBins + h;
   }
-  const Grid& grid_;
   double cell_ = 1;
   Eigen::Vector2d lo_;
   int nx_ = 0, ny_ = 0;
