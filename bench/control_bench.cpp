@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "control/linearization.h"
-#include "control/lqr.h"
-#include "control/tracking.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/control/linearization.h"
+#include "cartrailer/control/lqr.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace cartrailer {
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "io/generate.h"
-#include "report/benchmark.h"
+#include "cartrailer/io/generate.h"
+#include "cartrailer/report/benchmark.h"
 
 namespace ct = cartrailer;
 

@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "io/pipeline.h"
-#include "io/scenario.h"
-#include "plan/improve.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/improve.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace ct = cartrailer;
 

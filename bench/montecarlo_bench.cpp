@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/montecarlo.h"
+#include "cartrailer/io/montecarlo.h"
 
 namespace ct = cartrailer;
 

@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/scenario.h"
-#include "plan/planner.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/planner.h"
 
 namespace ct = cartrailer;
 

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "control/tracking.h"
-#include "io/scenario.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace ct = cartrailer;
 

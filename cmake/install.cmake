@@ -1,13 +1,13 @@
 # The installed package (README "Use as a library"): the ct_* libraries, their
-# headers under <prefix>/include/cartrailer/<folder>/, and one exported
+# headers (include/cartrailer/<folder>/) under <prefix>/include/cartrailer/<folder>/, and one exported
 # target cartrailer::cartrailer, so that a consumer writes only
 #   find_package(cartrailer REQUIRED)
 #   target_link_libraries(app PRIVATE cartrailer::cartrailer)
 #   #include <cartrailer/io/pipeline.h>
-# The sources keep their unprefixed includes ("plan/problem.h"); the installed
-# copies are rewritten to "cartrailer/plan/problem.h" at install time
-# (cmake/install_headers.cmake), so only the cartrailer/ prefix is on a
-# consumer's include path and our header names cannot clash with theirs.
+# The public headers live in include/cartrailer/<folder>/ and include each
+# other as "cartrailer/<folder>/x.h", in the tree and installed alike, so only
+# the cartrailer/ prefix is on a consumer's include path and our header names
+# cannot clash with theirs.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -31,12 +31,9 @@ install(TARGETS ${CT_INSTALLED_LIBRARIES} cartrailer_package
 install(EXPORT cartrailerTargets NAMESPACE cartrailer::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cartrailer)
 
-install(CODE "
-  set(CT_SOURCE_DIR \"${PROJECT_SOURCE_DIR}/src\")
-  set(CT_FOLDERS \"${CT_INSTALLED_FOLDERS}\")
-  set(CT_DESTINATION \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/cartrailer\")
-  include(\"${PROJECT_SOURCE_DIR}/cmake/install_headers.cmake\")
-")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cartrailer
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cartrailerConfig.cmake.in
   ${PROJECT_BINARY_DIR}/cartrailerConfig.cmake

@@ -13,11 +13,11 @@
 #include <optional>
 #include <string>
 
-#include "io/pipeline.h"
-#include "io/scenario.h"
-#include "model/error.h"
-#include "model/geometry.h"
-#include "model/vehicle.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
+#include "cartrailer/model/vehicle.h"
 
 namespace py = pybind11;
 namespace ct = cartrailer;

@@ -1,11 +1,12 @@
 # One library per pipeline folder; each uses only the folders before it
 # (STYLE.md): model -> plan -> trajectory -> control -> estimate -> sim -> io -> report -> cli.
-# Every .cpp of a folder belongs to its library.
+# Every .cpp of src/<folder>/ belongs to its library; its public headers are
+# include/cartrailer/<folder>/*.h, included as "cartrailer/<folder>/x.h".
 function(ct_library name folder)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(srcs)
     add_library(${name} ${srcs})
-    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
     target_link_libraries(${name} PUBLIC ${ARGN})
     # Eigen dominates compile time: one precompiled header for every library.
     if(name STREQUAL "ct_model")
@@ -15,7 +16,7 @@ function(ct_library name folder)
     endif()
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
     target_link_libraries(${name} INTERFACE ${ARGN})
   endif()
 endfunction()
@@ -32,6 +33,7 @@ ct_library(ct_report report ct_io)
 file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cartrailer ${CT_CLI_SOURCES})
 target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
+target_include_directories(cartrailer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # CLI11 is header-only and large: parsed once for the command files.
 target_precompile_headers(cartrailer PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
 

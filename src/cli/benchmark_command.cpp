@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "cli/generate_command.h"
-#include "model/error.h"
-#include "report/benchmark.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/report/benchmark.h"
 
 namespace cartrailer::cli {
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <memory>
 
-#include "io/generate.h"
-#include "io/plan_io.h"
-#include "model/error.h"
+#include "cartrailer/io/generate.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::cli {
 

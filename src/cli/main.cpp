@@ -14,20 +14,20 @@
 #include <filesystem>
 #include <optional>
 
-#include "control/tracking.h"
+#include "cartrailer/control/tracking.h"
 #include "cli/generate_command.h"
 #include "cli/modes.h"
 #include "cli/report_command.h"
-#include "io/limits.h"
-#include "io/pipeline.h"
-#include "plan/auto_plan.h"
-#include "io/plan_io.h"
-#include "io/scenario.h"
-#include "io/sim_io.h"
-#include "model/error.h"
-#include "sim/autonomous.h"
-#include "sim/calibration_mode.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/io/limits.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/plan/auto_plan.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/io/sim_io.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/autonomous.h"
+#include "cartrailer/sim/calibration_mode.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace ct = cartrailer;
 

@@ -15,16 +15,16 @@
 #include <optional>
 #include <sstream>
 
-#include "estimate/steering_calibration.h"
-#include "io/limits.h"
-#include "io/plan_io.h"
-#include "io/scenario.h"
-#include "model/error.h"
-#include "sim/calibration_mode.h"
-#include "sim/catmobile.h"
-#include "sim/runtime.h"
-#include "sim/teleop.h"
-#include "sim/test_mode.h"
+#include "cartrailer/estimate/steering_calibration.h"
+#include "cartrailer/io/limits.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/calibration_mode.h"
+#include "cartrailer/sim/catmobile.h"
+#include "cartrailer/sim/runtime.h"
+#include "cartrailer/sim/teleop.h"
+#include "cartrailer/sim/test_mode.h"
 
 namespace cartrailer::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <optional>
 
-#include "io/plan_io.h"
-#include "report/report.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/report/report.h"
 
 namespace cartrailer::cli {
 

@@ -1,11 +1,11 @@
-#include "control/linearization.h"
+#include "cartrailer/control/linearization.h"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

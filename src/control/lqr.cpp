@@ -1,9 +1,9 @@
-#include "control/lqr.h"
+#include "cartrailer/control/lqr.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -1,12 +1,12 @@
-#include "control/tracking.h"
+#include "cartrailer/control/tracking.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "control/linearization.h"
-#include "model/error.h"
+#include "cartrailer/control/linearization.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

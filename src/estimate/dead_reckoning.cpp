@@ -1,10 +1,10 @@
-#include "estimate/dead_reckoning.h"
+#include "cartrailer/estimate/dead_reckoning.h"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

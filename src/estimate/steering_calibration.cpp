@@ -1,4 +1,4 @@
-#include "estimate/steering_calibration.h"
+#include "cartrailer/estimate/steering_calibration.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

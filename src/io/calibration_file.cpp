@@ -1,10 +1,10 @@
-#include "io/calibration_file.h"
+#include "cartrailer/io/calibration_file.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/plan_io.h"
-#include "model/error.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::io {
 

@@ -1,4 +1,4 @@
-#include "io/generate.h"
+#include "cartrailer/io/generate.h"
 
 #include <algorithm>
 #include <array>
@@ -10,10 +10,10 @@
 #include <random>
 #include <sstream>
 
-#include "io/scenario.h"
-#include "model/error.h"
-#include "model/geometry.h"
-#include "plan/path_check.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
+#include "cartrailer/plan/path_check.h"
 
 namespace cartrailer::io {
 namespace {

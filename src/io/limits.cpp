@@ -1,4 +1,4 @@
-#include "io/limits.h"
+#include "cartrailer/io/limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <cctype>
 #include <limits>
 
-#include "io/plan_io.h"
-#include "model/error.h"
-#include "sim/autonomous.h"
-#include "sim/lower_level.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/autonomous.h"
+#include "cartrailer/sim/lower_level.h"
 
 namespace cartrailer::io {
 namespace {

@@ -1,11 +1,11 @@
-#include "io/montecarlo.h"
+#include "cartrailer/io/montecarlo.h"
 
 #include <algorithm>
 
-#include "control/tracking.h"
-#include "io/pipeline.h"
-#include "model/error.h"
-#include "sim/calibration_mode.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 namespace cartrailer::io {
 

@@ -1,12 +1,12 @@
-#include "io/pipeline.h"
+#include "cartrailer/io/pipeline.h"
 
 #include <chrono>
 #include <cmath>
 
-#include "control/tracking.h"
-#include "io/plan_io.h"
-#include "plan/auto_plan.h"
-#include "sim/calibration_mode.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/plan/auto_plan.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 namespace cartrailer::io {
 

@@ -1,4 +1,4 @@
-#include "io/plan_io.h"
+#include "cartrailer/io/plan_io.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -17,8 +17,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/scenario.h"
-#include "model/error.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::io {
 

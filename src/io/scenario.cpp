@@ -1,14 +1,14 @@
-#include "io/scenario.h"
+#include "cartrailer/io/scenario.h"
 
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-#include "io/plan_io.h"
-#include "io/yaml_reader.h"
-#include "model/error.h"
-#include "plan/path_check.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/yaml_reader.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/path_check.h"
 
 namespace cartrailer::io {
 namespace {

@@ -1,11 +1,11 @@
-#include "io/sim_io.h"
+#include "cartrailer/io/sim_io.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "control/tracking.h"
-#include "io/plan_io.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/io/plan_io.h"
 
 namespace cartrailer::io {
 namespace {

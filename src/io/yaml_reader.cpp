@@ -1,10 +1,10 @@
-#include "io/yaml_reader.h"
+#include "cartrailer/io/yaml_reader.h"
 
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::io {
 namespace {

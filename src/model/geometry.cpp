@@ -1,11 +1,11 @@
-#include "model/geometry.h"
+#include "cartrailer/model/geometry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

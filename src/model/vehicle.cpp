@@ -1,9 +1,9 @@
-#include "model/vehicle.h"
+#include "cartrailer/model/vehicle.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -1,4 +1,4 @@
-#include "plan/auto_plan.h"
+#include "cartrailer/plan/auto_plan.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "model/error.h"
-#include "model/geometry.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
 
 namespace cartrailer {
 

@@ -1,4 +1,4 @@
-#include "plan/constraints.h"
+#include "cartrailer/plan/constraints.h"
 
 #include <cmath>
 

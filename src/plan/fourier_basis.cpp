@@ -1,9 +1,9 @@
-#include "plan/fourier_basis.h"
+#include "cartrailer/plan/fourier_basis.h"
 
 #include <cmath>
 #include <string>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

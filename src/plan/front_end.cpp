@@ -1,4 +1,4 @@
-#include "plan/front_end.h"
+#include "cartrailer/plan/front_end.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,9 +10,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "model/error.h"
-#include "model/geometry.h"
-#include "plan/fourier_basis.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
+#include "cartrailer/plan/fourier_basis.h"
 
 namespace cartrailer {
 

@@ -1,11 +1,11 @@
-#include "plan/improve.h"
+#include "cartrailer/plan/improve.h"
 
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
-#include "plan/fourier_basis.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/fourier_basis.h"
 
 namespace cartrailer {
 namespace {

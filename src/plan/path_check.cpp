@@ -1,4 +1,4 @@
-#include "plan/path_check.h"
+#include "cartrailer/plan/path_check.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,8 +1,8 @@
-#include "plan/path_integrator.h"
+#include "cartrailer/plan/path_integrator.h"
 
 #include <string>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

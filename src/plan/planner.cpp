@@ -1,15 +1,15 @@
-#include "plan/planner.h"
+#include "cartrailer/plan/planner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
-#include "plan/constraints.h"
-#include "plan/fourier_basis.h"
-#include "plan/path_check.h"
-#include "plan/path_integrator.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/constraints.h"
+#include "cartrailer/plan/fourier_basis.h"
+#include "cartrailer/plan/path_check.h"
+#include "cartrailer/plan/path_integrator.h"
 
 namespace cartrailer {
 

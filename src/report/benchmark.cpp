@@ -1,4 +1,4 @@
-#include "report/benchmark.h"
+#include "cartrailer/report/benchmark.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "io/plan_io.h"
-#include "io/scenario.h"
-#include "model/error.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 namespace {

@@ -1,12 +1,12 @@
-#include "report/figures.h"
+#include "cartrailer/report/figures.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "model/error.h"
-#include "model/geometry.h"
-#include "report/svg_plot.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
+#include "cartrailer/report/svg_plot.h"
 
 namespace cartrailer::report {
 

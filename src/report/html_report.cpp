@@ -1,4 +1,4 @@
-#include "report/html_report.h"
+#include "cartrailer/report/html_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/plan_io.h"
-#include "model/error.h"
-#include "report/figures.h"
-#include "report/svg_plot.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/report/figures.h"
+#include "cartrailer/report/svg_plot.h"
 
 namespace cartrailer::report {
 

@@ -1,14 +1,14 @@
-#include "report/report.h"
+#include "cartrailer/report/report.h"
 
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
-#include "io/plan_io.h"
-#include "model/error.h"
-#include "report/figures.h"
-#include "report/html_report.h"
-#include "report/run_data.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/report/figures.h"
+#include "cartrailer/report/html_report.h"
+#include "cartrailer/report/run_data.h"
 
 namespace cartrailer::report {
 

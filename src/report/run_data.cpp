@@ -1,4 +1,4 @@
-#include "report/run_data.h"
+#include "cartrailer/report/run_data.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <set>
 
-#include "io/plan_io.h"
-#include "model/error.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 

@@ -1,4 +1,4 @@
-#include "report/svg_plot.h"
+#include "cartrailer/report/svg_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 

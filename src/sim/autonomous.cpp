@@ -1,11 +1,11 @@
-#include "sim/autonomous.h"
+#include "cartrailer/sim/autonomous.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "control/tracking.h"
-#include "model/error.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,10 +1,10 @@
-#include "sim/calibration_mode.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,9 +1,9 @@
-#include "sim/catmobile.h"
+#include "cartrailer/sim/catmobile.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,10 +1,10 @@
-#include "sim/fault_injection.h"
+#include "cartrailer/sim/fault_injection.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,10 +1,10 @@
-#include "sim/fault_monitor.h"
+#include "cartrailer/sim/fault_monitor.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

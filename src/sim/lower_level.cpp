@@ -1,10 +1,10 @@
-#include "sim/lower_level.h"
+#include "cartrailer/sim/lower_level.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,4 +1,4 @@
-#include "sim/runtime.h"
+#include "cartrailer/sim/runtime.h"
 
 #include <poll.h>
 #include <pthread.h>
@@ -14,7 +14,7 @@
 #include <memory>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

@@ -1,11 +1,11 @@
-#include "sim/teleop.h"
+#include "cartrailer/sim/teleop.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

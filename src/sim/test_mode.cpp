@@ -1,10 +1,10 @@
-#include "sim/test_mode.h"
+#include "cartrailer/sim/test_mode.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 

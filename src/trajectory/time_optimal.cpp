@@ -1,11 +1,11 @@
-#include "trajectory/time_optimal.h"
+#include "cartrailer/trajectory/time_optimal.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -1,12 +1,12 @@
-#include "trajectory/trajectory.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "model/error.h"
-#include "trajectory/time_optimal.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/trajectory/time_optimal.h"
 
 namespace cartrailer {
 namespace {

@@ -16,17 +16,17 @@
 #include <new>
 #include <string>
 
-#include "control/lqr.h"
-#include "control/tracking.h"
-#include "estimate/dead_reckoning.h"
-#include "io/pipeline.h"
-#include "io/scenario.h"
-#include "model/error.h"
-#include "plan/constraints.h"
-#include "plan/fourier_basis.h"
-#include "plan/path_integrator.h"
-#include "sim/lower_level.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/control/lqr.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/estimate/dead_reckoning.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/constraints.h"
+#include "cartrailer/plan/fourier_basis.h"
+#include "cartrailer/plan/path_integrator.h"
+#include "cartrailer/sim/lower_level.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "io/scenario.h"
+#include "cartrailer/io/scenario.h"
 
 namespace {
 

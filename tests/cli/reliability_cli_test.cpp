@@ -21,8 +21,8 @@
 #include <tuple>
 #include <vector>
 
-#include "io/limits.h"
-#include "io/scenario.h"
+#include "cartrailer/io/limits.h"
+#include "cartrailer/io/scenario.h"
 
 namespace {
 

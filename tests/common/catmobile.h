@@ -2,7 +2,7 @@
 // The CATmobile of ../shared/paper-experiments.md in SI units, for tests.
 #include <cmath>
 
-#include "model/vehicle.h"
+#include "cartrailer/model/vehicle.h"
 
 namespace cartrailer::test_support {
 

@@ -1,7 +1,7 @@
 // Linearize (paper eq. 12) against central differences of the model, and
 // Discretize (eq. 14) against fine numerical integration.
 #include "../common/catmobile.h"
-#include "control/linearization.h"
+#include "cartrailer/control/linearization.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

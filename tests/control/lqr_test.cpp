@@ -5,7 +5,7 @@
 // other gains do better.
 #include "../common/catmobile.h"
 #include "../common/spectral.h"
-#include "control/lqr.h"
+#include "cartrailer/control/lqr.h"
 
 #include <gtest/gtest.h>
 
@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "control/linearization.h"
-#include "model/error.h"
-#include "model/vehicle.h"
+#include "cartrailer/control/linearization.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/vehicle.h"
 
 namespace cartrailer {
 namespace {

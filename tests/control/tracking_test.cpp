@@ -1,6 +1,6 @@
 // ComputeTrackingGains (paper IV-B step 8) and the tracking law (eq. 17).
 #include "../common/catmobile.h"
-#include "control/tracking.h"
+#include "cartrailer/control/tracking.h"
 
 #include "../common/spectral.h"
 
@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
-#include "control/linearization.h"
-#include "model/error.h"
+#include "cartrailer/control/linearization.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -1,5 +1,5 @@
 #include "../common/catmobile.h"
-#include "estimate/dead_reckoning.h"
+#include "cartrailer/estimate/dead_reckoning.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <numbers>
 #include <vector>
 
-#include "estimate/encoders.h"
-#include "model/error.h"
-#include "model/vehicle.h"
+#include "cartrailer/estimate/encoders.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/vehicle.h"
 
 namespace cartrailer {
 namespace {

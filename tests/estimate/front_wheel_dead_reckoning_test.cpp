@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "../common/catmobile.h"
-#include "estimate/dead_reckoning.h"
-#include "estimate/steering_calibration.h"
+#include "cartrailer/estimate/dead_reckoning.h"
+#include "cartrailer/estimate/steering_calibration.h"
 
 namespace cartrailer {
 namespace {

@@ -1,4 +1,4 @@
-#include "estimate/steering_calibration.h"
+#include "cartrailer/estimate/steering_calibration.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "estimate/encoders.h"
-#include "model/error.h"
+#include "cartrailer/estimate/encoders.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "fuzz_check.h"
-#include "io/calibration_file.h"
-#include "model/error.h"
+#include "cartrailer/io/calibration_file.h"
+#include "cartrailer/model/error.h"
 
 namespace ct = cartrailer;
 

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "fuzz_check.h"
-#include "io/plan_io.h"
-#include "model/error.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
 
 namespace ct = cartrailer;
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "model/error.h"
-#include "sim/runtime.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/runtime.h"
 
 namespace ct = cartrailer;
 

@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "io/scenario.h"
-#include "model/error.h"
-#include "report/figures.h"
-#include "report/html_report.h"
-#include "report/run_data.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/report/figures.h"
+#include "cartrailer/report/html_report.h"
+#include "cartrailer/report/run_data.h"
 
 namespace ct = cartrailer;
 

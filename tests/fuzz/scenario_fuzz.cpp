@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <string>
 
-#include "io/limits.h"
-#include "io/scenario.h"
+#include "cartrailer/io/limits.h"
+#include "cartrailer/io/scenario.h"
 #include "fuzz_check.h"
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace ct = cartrailer;
 

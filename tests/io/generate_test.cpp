@@ -2,17 +2,17 @@
 // construction. One test per family checks every property of that claim
 // against the scenario as the planner loads it, with the project's exact
 // checks (one function per property).
-#include "io/generate.h"
+#include "cartrailer/io/generate.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <set>
 
-#include "io/scenario.h"
-#include "model/error.h"
-#include "model/geometry.h"
-#include "plan/path_check.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
+#include "cartrailer/plan/path_check.h"
 
 namespace cartrailer::io {
 namespace {

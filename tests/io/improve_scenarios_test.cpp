@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include "io/pipeline.h"
-#include "io/plan_io.h"
-#include "io/scenario.h"
-#include "plan/improve.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/improve.h"
 
 namespace cartrailer::io {
 namespace {

@@ -6,7 +6,7 @@
 // - fault-free runs on seeds 1-20 are never stopped (no false positive);
 // - a few Monte Carlo seeds meet the tracking targets (the 100-seed figures
 //   come from bench/montecarlo_bench).
-#include "io/montecarlo.h"
+#include "cartrailer/io/montecarlo.h"
 
 #include <gtest/gtest.h>
 

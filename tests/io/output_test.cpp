@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "io/limits.h"
-#include "io/plan_io.h"
-#include "model/error.h"
+#include "cartrailer/io/limits.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::io {
 namespace {

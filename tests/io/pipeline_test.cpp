@@ -1,6 +1,6 @@
 // The pipeline API (io/pipeline.h): SimulateScenario is the composition of
 // the library's steps that `cartrailer simulate` runs, returned as data.
-#include "io/pipeline.h"
+#include "cartrailer/io/pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "control/tracking.h"
-#include "model/error.h"
-#include "sim/calibration_mode.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 namespace cartrailer::io {
 namespace {

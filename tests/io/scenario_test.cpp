@@ -1,10 +1,10 @@
 // The scenario loader: the paper's files load with their numbers, and every
 // kind of bad input is rejected with a message naming the field and the fix.
-#include "io/scenario.h"
+#include "cartrailer/io/scenario.h"
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::io {
 namespace {

@@ -1,12 +1,12 @@
 // Convex geometry: gradients against central differences; the exact distance
 // against brute-force sampling; polygon validation.
-#include "model/geometry.h"
+#include "cartrailer/model/geometry.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

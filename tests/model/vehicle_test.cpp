@@ -1,14 +1,14 @@
 // Vehicle kinematics: Jacobians against central differences (zero, near the
 // limits, random), and the model against an independent statement of the
 // no-slip constraints it encodes.
-#include "model/vehicle.h"
+#include "cartrailer/model/vehicle.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "../common/catmobile.h"
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

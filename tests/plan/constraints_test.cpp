@@ -1,6 +1,6 @@
 // Constraint rows: Jacobians against central differences, and the sign
 // convention (positive exactly when violated).
-#include "plan/constraints.h"
+#include "cartrailer/plan/constraints.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // enclosed goals, and the automatic planner solves the paper's experiments
 // with no planner settings, deterministically, within its time limit, and
 // far from the origin.
-#include "plan/front_end.h"
+#include "cartrailer/plan/front_end.h"
 
 #include <gtest/gtest.h>
 
@@ -15,13 +15,13 @@
 #include <sstream>
 
 #include "../common/catmobile.h"
-#include "io/pipeline.h"
-#include "io/scenario.h"
-#include "model/error.h"
-#include "plan/auto_plan.h"
-#include "plan/fourier_basis.h"
-#include "plan/path_check.h"
-#include "plan/path_integrator.h"
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/auto_plan.h"
+#include "cartrailer/plan/fourier_basis.h"
+#include "cartrailer/plan/path_check.h"
+#include "cartrailer/plan/path_integrator.h"
 
 namespace cartrailer {
 namespace {

@@ -1,13 +1,13 @@
 // Path improvement (issue 9, part 2): the cost's analytic gradient against
 // central differences, at three kinds of point.
-#include "plan/improve.h"
+#include "cartrailer/plan/improve.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "plan/fourier_basis.h"
+#include "cartrailer/plan/fourier_basis.h"
 
 namespace cartrailer {
 namespace {

@@ -1,13 +1,13 @@
 // RK4 path integration: the sensitivities are the exact derivatives of the
 // discretized map (central differences), and the integration is 4th order.
-#include "plan/path_integrator.h"
+#include "cartrailer/plan/path_integrator.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "../common/catmobile.h"
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

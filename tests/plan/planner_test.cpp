@@ -2,16 +2,16 @@
 // the discrete problem, it converges quadratically near a solution, and it
 // solves the paper's experiments with paths that an independent exact
 // collision test accepts at every node and half-way between nodes.
-#include "plan/planner.h"
+#include "cartrailer/plan/planner.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "../common/catmobile.h"
-#include "io/plan_io.h"
-#include "io/scenario.h"
-#include "plan/path_check.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/path_check.h"
 
 namespace cartrailer {
 namespace {

@@ -1,7 +1,7 @@
 // The benchmark command's aggregation: quantiles, families from file names,
 // per-family and overall figures, failures, and the JSON keys, each against
 // numbers computed by hand.
-#include "report/benchmark.h"
+#include "cartrailer/report/benchmark.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 namespace {

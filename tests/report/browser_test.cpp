@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "report/report.h"
+#include "cartrailer/report/report.h"
 #include "run_fixture.h"
 
 namespace cartrailer::report {

@@ -1,15 +1,15 @@
 // WriteReport on real planned runs (and synthesized tracking runs): the SVG
 // figures, report.html, and the errors on bad run directories.
-#include "report/report.h"
+#include "cartrailer/report/report.h"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "io/scenario.h"
-#include "model/error.h"
-#include "report/html_report.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/report/html_report.h"
 #include "run_fixture.h"
 
 namespace cartrailer::report {

@@ -2,14 +2,14 @@
 // files' text): the inputs that fuzzing (tests/fuzz/report_fuzz.cpp) found
 // escaping as something other than cartrailer::Error, or crashing, are bad
 // input naming the file.
-#include "report/run_data.h"
+#include "cartrailer/report/run_data.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "io/scenario.h"
-#include "model/error.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 namespace {

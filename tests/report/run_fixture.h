@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "report/run_data.h"
+#include "cartrailer/report/run_data.h"
 
 namespace cartrailer::report::testing {
 

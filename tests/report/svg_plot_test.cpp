@@ -1,5 +1,5 @@
 // The SVG chart primitives: nice axis ticks, polyline simplification, charts.
-#include "report/svg_plot.h"
+#include "cartrailer/report/svg_plot.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <random>
 #include <regex>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::report {
 namespace {

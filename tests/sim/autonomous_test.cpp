@@ -2,16 +2,16 @@
 // reproduces the plan on the nominal profile, the LQR removes an initial
 // offset, and on the realistic profile (every mismatch on) the paper's three
 // experiments are driven without collision within the error bounds.
-#include "sim/autonomous.h"
+#include "cartrailer/sim/autonomous.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "control/tracking.h"
-#include "io/scenario.h"
-#include "io/sim_io.h"
-#include "sim/calibration_mode.h"
+#include "cartrailer/control/tracking.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/io/sim_io.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 namespace cartrailer {
 namespace {

@@ -2,7 +2,7 @@
 // unknown steering angle the estimate from the front wheels' encoders lands
 // within 0.1 deg of the truth (the bound, with the encoders'
 // quantization) for several angles, and the car ends where it started.
-#include "sim/calibration_mode.h"
+#include "cartrailer/sim/calibration_mode.h"
 
 #include <gtest/gtest.h>
 

@@ -4,17 +4,17 @@
 // is not the simulator (a blind wrapper that hides it), which must drive
 // exactly as on the simulator itself: the modes depend only on
 // VehicleInterface.
-#include "sim/fault_injection.h"
+#include "cartrailer/sim/fault_injection.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "../common/catmobile.h"
-#include "sim/calibration_mode.h"
-#include "sim/fault_monitor.h"
-#include "sim/teleop.h"
-#include "sim/test_mode.h"
+#include "cartrailer/sim/calibration_mode.h"
+#include "cartrailer/sim/fault_monitor.h"
+#include "cartrailer/sim/teleop.h"
+#include "cartrailer/sim/test_mode.h"
 
 namespace cartrailer {
 namespace {

@@ -4,7 +4,7 @@
 // upper level asks, an e-stop in the middle of an autonomous run stops the
 // car within the distance that deceleration allows, the key sources decode
 // and end, and a short wall-clock run reports its jitter.
-#include "sim/runtime.h"
+#include "cartrailer/sim/runtime.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "../common/catmobile.h"
-#include "model/error.h"
-#include "sim/autonomous.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/sim/autonomous.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 namespace cartrailer {
 namespace {

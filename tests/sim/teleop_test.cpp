@@ -2,7 +2,7 @@
 // terminal uses: the car moves as the keys say, checked against the
 // kinematics worked out by hand (distance = speed x time for the symmetric
 // speed slews; heading change = tan(steer) d / L0 for a constant steering).
-#include "sim/teleop.h"
+#include "cartrailer/sim/teleop.h"
 
 #include <gtest/gtest.h>
 

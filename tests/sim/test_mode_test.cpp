@@ -1,14 +1,14 @@
 // The test mode: the response figures against the closed forms of first-
 // and second-order step responses, the input functions, and the lower
 // level's loops on the realistic simulator reaching their set points.
-#include "sim/test_mode.h"
+#include "cartrailer/sim/test_mode.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "../common/catmobile.h"
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -3,15 +3,15 @@
 // points against an analytic answer (trapezoid, steer-limited arc) or
 // against the known path and limits.
 #include "../common/catmobile.h"
-#include "trajectory/time_optimal.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/trajectory/time_optimal.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -2,7 +2,7 @@
 // integrating a known input u(s) with fine RK4, and checks a property of the
 // set points against that known path or against physics.
 #include "../common/catmobile.h"
-#include "trajectory/trajectory.h"
+#include "cartrailer/trajectory/trajectory.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <functional>
 #include <limits>
 
-#include "model/error.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer {
 namespace {

@@ -1,0 +1,69 @@
+#pragma once
+// Planar convex geometry for the footprints, the room and the obstacles.
+//
+// The collision measure is the separating-axis gap between two convex
+// polygons: the largest, over the edge normals of both, of the gap between
+// their projections. It is negative exactly when the polygons overlap (then
+// it is minus the penetration depth, which is exact for convex polygons), and
+// when positive it is a lower bound on the true distance. So "gap >= margin"
+// at a configuration proves a clearance of at least `margin` there.
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cartrailer/model/vehicle.h"
+
+namespace cartrailer {
+
+// A convex polygon with vertices in counter-clockwise order.
+class ConvexPolygon {
+ public:
+  ConvexPolygon() = default;
+  // Checks the vertices (at least 3, finite, strictly convex, no repeated
+  // points) and orients them counter-clockwise. Throws Error naming `field`.
+  ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::string& field);
+  // An axis-aligned box [x0, x1] x [y0, y1].
+  static ConvexPolygon Box(double x0, double x1, double y0, double y1, const std::string& field);
+
+  const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
+  int size() const { return static_cast<int>(vertices_.size()); }
+  // Outward unit normal of edge i (from vertex i to vertex i+1).
+  Eigen::Vector2d EdgeNormal(int i) const;
+  // n_i . v for every v on edge i.
+  double EdgeOffset(int i) const { return EdgeNormal(i).dot(vertices_[i]); }
+  bool Contains(const Eigen::Vector2d& p) const;
+  ConvexPolygon Scaled(double factor) const;
+  // Every vertex plus `offset`.
+  ConvexPolygon Translated(const Eigen::Vector2d& offset) const;
+
+ private:
+  std::vector<Eigen::Vector2d> vertices_;
+};
+
+// The four corners of a footprint placed at `pose`, counter-clockwise from
+// the front-right corner.
+std::array<Eigen::Vector2d, 4> FootprintCorners(const Pose& pose, const Footprint& fp);
+ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp);
+
+// Separating-axis gap between a footprint at `pose` and `polygon` (see the
+// file comment). When `J_gap_pose` is not null it receives the gradient with
+// respect to (px, py, heading) of the active axis (a.e. exact).
+double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& polygon,
+                    Eigen::RowVector3d* J_gap_pose);
+
+// How far the footprint sticks out of the convex `room`: the largest over
+// corners and room edges of n.c - d. <= 0 means inside; minus it is the exact
+// distance from the footprint to the room's boundary.
+double FootprintOutside(const Pose& pose, const Footprint& fp, const ConvexPolygon& room,
+                        Eigen::RowVector3d* J_out_pose);
+
+// Exact signed distance between two convex polygons: the distance when they
+// are apart, minus the penetration depth when they overlap.
+double SignedDistance(const ConvexPolygon& a, const ConvexPolygon& b);
+
+// Exact signed clearance of a polygon inside a convex room: the distance to
+// the boundary, negative when it sticks out.
+double ClearanceInside(const ConvexPolygon& body, const ConvexPolygon& room);
+
+}  // namespace cartrailer

@@ -1,0 +1,72 @@
+#pragma once
+// The automatic planner: no hand-picked initial guess, no per-scenario
+// settings (../../docs/planner.md, "Automatic settings").
+//
+// 1. The given start (a named guess or coefficients the user chose), if any,
+//    with the given stages.
+// 2. The global front end (plan/front_end.h), rooted at the tighter end of
+//    the maneuver first: when the goal is the tighter end (a slot, a dock)
+//    the search and the Newton polish run on the reversed problem (from the
+//    goal out to the start), where a towed trailer is pulled forward and
+//    stable, and the polished path is reversed (exactly, in coefficient
+//    space: u(s) -> -u(1 - s)) and polished once more in the true direction.
+//    Then the other end, then a finer resolution.
+// 3. A portfolio of named guesses (forward-backward-forward and sinusoidal,
+//    two amplitudes, with and without an obstacle-free first stage).
+// Every start but the last runs with stall detection, so a start that leads
+// nowhere costs a few iterations; the whole search is bounded by
+// time_limit. Deterministic: the same problem gives the same path.
+//
+// All of it runs in a frame centred on the start (so coordinates of 1e9 m
+// plan like coordinates near the origin) and normalized by the wheelbase.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "cartrailer/plan/front_end.h"
+#include "cartrailer/plan/planner.h"
+#include "cartrailer/plan/problem.h"
+
+namespace cartrailer {
+
+struct AutoPlanOptions {
+  // Bounds everything (seconds). > 0.
+  double time_limit = 10.0;
+  // Stall window of every start but the last (PlannerOptions::stall_window).
+  int stall_window = 12;
+  // Iteration cap of each automatic start (never above
+  // PlannerOptions::max_iterations; the given start has exactly that).
+  int max_iterations = 150;
+  // Resolutions of the front end, coarse first (lengths in wheelbases).
+  std::vector<FrontEndOptions> front_end_levels = DefaultFrontEndLevels();
+  // Named guesses tried last.
+  bool named_guesses = true;
+  // false: only the given start (the paper's method, for reproducing it);
+  // with no given start, the automatic starts still run.
+  bool fallback = true;
+
+  static std::vector<FrontEndOptions> DefaultFrontEndLevels();
+  void Validate() const;
+};
+
+// Plans from problem.start to problem.goal. `given`, when not null, is tried
+// first with `stages`; the automatic starts use one stage with every
+// obstacle (or an obstacle-free stage first, for the named guesses). Returns
+// the first converged plan, or the best iterate over every start (lowest
+// goal error plus violation) with `message` saying which part failed.
+// Throws Error for bad input as Plan does.
+PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& stages,
+                    const Eigen::VectorXd* given, const PlannerOptions& options,
+                    const AutoPlanOptions& auto_options);
+
+// Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
+
+// FillPath (plan/planner.h) in the frame centred on problem.start, shifted
+// back: the one way every plan's path is computed from its coefficients,
+// so that a plan reused from its coefficients is the same to the last bit.
+void FillPathCentred(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
+
+// The problem shifted by `offset` (every position plus offset).
+PlanProblem Translated(const PlanProblem& problem, const Eigen::Vector2d& offset);
+
+}  // namespace cartrailer

@@ -1,0 +1,150 @@
+#pragma once
+// The planner's global front end: a Hybrid A* search (Dolgov et al. 2010)
+// over motion primitives of the vehicle's own model, which finds a
+// collision-free, kinematically feasible rough path that the Newton planner
+// then polishes (../../docs/planner.md, "Global front end").
+//
+// A primitive drives the car's rear axle a fixed distance forward or in
+// reverse while the steering moves linearly (in distance) from one level of a
+// small grid of steering angles to a neighbouring one, so that every path of
+// the search has continuous steering and is an exact solution of the model
+// (integrated with RK4 sub-steps). States keep their continuous values; the
+// closed set is a grid over (x, y, heading, steering level, jackknife angles,
+// direction). Every sample along a primitive is checked against the limits
+// and, with the separating-axis measure of model/geometry.h, against the room
+// and the obstacles with the clearance margin (plus a little extra room for
+// the polish). The heuristic is, per body, an obstacle-aware shortest
+// distance of its axle to its goal position (Dijkstra on a grid whose cells
+// are blocked where the axle cannot be), and the arc the car needs to turn
+// to its goal heading at the smallest turning radius.
+//
+// The search stops in a goal region around problem.goal; the polish closes
+// the remaining gap.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "cartrailer/plan/problem.h"
+
+namespace cartrailer {
+
+struct FrontEndOptions {
+  // Lengths are in wheelbases of the problem's vehicle (so the same settings
+  // fit a model car and a truck).
+  // Position cell of the closed set. > 0.
+  double cell_size = 0.25;
+  // Heading cells over 2 pi, at least (finer where a primitive turns less). >= 8.
+  int heading_bins = 72;
+  // Jackknife cell (rad). > 0.
+  double jackknife_bin = 10.0 * M_PI / 180.0;
+  // Steering levels spread evenly over [-limit, limit] (odd, >= 3); a
+  // primitive moves at most `max_level_change` levels.
+  int steer_levels = 5;
+  int max_level_change = 2;
+  // Distance driven by one primitive (halved, then quartered, where the full
+  // one collides). > cell_size.
+  double primitive_length = 0.6;
+  // Reversing with trailers, the primitives are steered by a stabilizing
+  // cascade (StabilizingSteer) that holds the last trailer's jackknife angle
+  // at one of steer_levels references spread over +-90 % of its limit (at
+  // most 60 degrees): open-loop steering levels jackknife within a few
+  // primitives, so the search would have to find the stabilizing zig-zag
+  // itself (closed-loop primitives as in Ljungqvist et al. 2019). The
+  // steering still moves linearly within each sub-step: paths stay exact.
+  bool stabilized_reverse = true;
+  // Collision and limit samples along a primitive, at most this far apart. > 0.
+  double sample_spacing = 0.08;
+  // Path cost: length (reverse multiplied by reverse_factor), plus cusp_cost
+  // per direction change and steer_change_cost per steering level changed.
+  double reverse_factor = 1.0;
+  double cusp_cost = 2.0;
+  double steer_change_cost = 0.05;
+  // f = g + heuristic_weight * h (weighted A*: not optimal, much faster).
+  double heuristic_weight = 2.0;
+  // Clearance kept beyond the problem's margin where the start and goal
+  // allow it, so that the polish starts strictly inside. >= 0.
+  double extra_clearance = 0.03;
+  // Limits are tightened by these so that the rough path is strictly inside.
+  double tighten_angle = 1.0 * M_PI / 180.0;
+  // Goal region: every axle within this distance of its goal position and
+  // every heading within the angle.
+  double goal_position_tolerance = 0.4;
+  double goal_heading_tolerance = 12.0 * M_PI / 180.0;
+  // Search budget.
+  int max_expansions = 200000;
+  double time_limit = 5.0;  // seconds
+  // Checks every field; throws Error naming it.
+  void Validate() const;
+};
+
+// A piece of a front-end path.
+struct FrontEndSegment {
+  int direction = 1;         // +1 forward, -1 reverse
+  double length = 0.0;       // distance travelled by the car's rear axle (problem unit), > 0
+  double steer_start = 0.0;  // rad; the steering varies linearly with distance
+  double steer_end = 0.0;
+};
+
+enum class FrontEndStatus {
+  kFound,            // a path into the goal region
+  kNoPath,           // the reachable space was exhausted: no path at this resolution
+  kExpansionLimit,   // max_expansions reached
+  kTimeLimit,        // time_limit reached
+};
+std::string ToString(FrontEndStatus status);
+
+struct FrontEndResult {
+  FrontEndStatus status = FrontEndStatus::kNoPath;
+  // The path from problem.start (empty unless found).
+  std::vector<FrontEndSegment> segments;
+  // State after each segment; column 0 is the start (state_dim x segments+1).
+  Eigen::MatrixXd states;
+  int nodes_expanded = 0;
+  int nodes_generated = 0;
+  double wall_time_ms = 0.0;
+  // Largest distance of an axle from its goal position at the path's end
+  // (problem unit), and the largest heading error (rad).
+  double goal_gap_position = 0.0;
+  double goal_gap_angle = 0.0;
+};
+
+// Searches a path from problem.start to near problem.goal. Throws Error for
+// bad options or a start/goal of the wrong size.
+FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& options);
+
+// The state after driving `segment` from `x` (RK4 with `substeps` equal
+// steps of the distance); `samples`, when not null, receives the state
+// after every sub-step as columns (substeps columns).
+Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x,
+                             const FrontEndSegment& segment, int substeps,
+                             Eigen::MatrixXd* samples = nullptr);
+
+// The steering (rad) that holds a reversing vehicle's last jackknife angle at
+// `reference` (rad): a cascade from the last trailer forward. Reversing,
+// the hitch angle beta_i obeys d beta_i / ds = -(kappa (1 + M_i cos beta_i /
+// L_i) - sin beta_i / L_i) per unit distance of the body before it (kappa its
+// curvature; L: hitch to axle, M: hitch offset), which is steady at beta_i = r
+// for kappa = sin r / (L_i + M_i cos r); the command is that curvature plus
+// 2 / (L_i + M_i) times the error (twice the gain that stabilizes it). The
+// car turns it into steering; a trailer into the hitch angle that gives it
+// that curvature in steady state, the next stage's reference, clamped to
+// +-jackknife_caps[i - 2]. The steering is clamped to +-steer_cap. With no
+// trailers it returns 0. Throws Error when jackknife_caps has fewer than
+// n - 1 entries.
+double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double reference, double steer_cap,
+                        const std::vector<double>& jackknife_caps);
+
+// Normalized Fourier coefficients (FourierBasis order, 2 * num_terms) whose
+// inputs follow `segments` on s in [0, 1]: each run of one direction gets a
+// share of s proportional to its length, the distance along a run follows
+// l(sigma) = D (sigma - sin(2 pi sigma) / (2 pi)) so that the speed is zero
+// at every cusp and at both ends, and the steering rate is the segment's
+// steering change per distance times that speed. The least-squares fit on a
+// uniform grid of s (discrete orthogonality makes it a projection). The
+// steering stays continuous: it is the integral of the fitted rate.
+Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segments, int num_terms);
+
+// The inputs of FitCoefficients before the fit, at s: (dx/ds, dsteer/ds).
+Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segments, double s);
+
+}  // namespace cartrailer

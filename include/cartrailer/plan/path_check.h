@@ -1,0 +1,34 @@
+#pragma once
+// Exact checks of a path against a problem's limits, room and obstacles, at
+// given configurations (the planner's nodes and the points half-way between).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "cartrailer/plan/problem.h"
+
+namespace cartrailer {
+
+struct PathCheck {
+  // Largest steering / jackknife excess over the limit (rad); <= 0 means within.
+  double steer_excess = -1e300;
+  double jackknife_excess = -1e300;
+  // Smallest exact clearance of any body to the room's walls and to any
+  // obstacle (length unit); negative when a body sticks out or overlaps.
+  double min_clearance = 1e300;
+  double min_wall_clearance = 1e300;
+  double min_obstacle_clearance = 1e300;
+  // Configuration index of the smallest clearance.
+  int worst_index = -1;
+  // True when a body overlaps an obstacle or leaves the room.
+  bool collided = false;
+};
+
+// `configurations` holds states as columns.
+PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations);
+
+// The first violated limit of one configuration as a message ("" when it
+// satisfies every limit and keeps `margin` from walls and obstacles).
+std::string DescribeViolation(const PlanProblem& problem, const Eigen::VectorXd& x, double margin);
+
+}  // namespace cartrailer

@@ -1,0 +1,194 @@
+#pragma once
+// The path-space Newton planner of paper section II (eqs. 1-11).
+//
+// Unknowns: the Fourier coefficients lambda (2M) of both inputs. Residual:
+//   psi(lambda) = [ x_N(lambda) - x_goal ; z(lambda) ]            eq. (9)
+// with z_i = gamma h sum_j g(c_i(x_j)), g(c) = (1 - exp(-r c))^2 for c > 0
+// (eqs. 7-8), and the update lambda <- lambda - t G^+ psi (eq. 10), G the
+// exact Jacobian of psi for the RK4-discretized path (eq. 11), G^+ its
+// Moore-Penrose pseudo-inverse, t from a backtracking line search on
+// ||psi||^2. Positions are normalized by the wheelbase inside (IV-B step 4).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "cartrailer/plan/problem.h"
+
+namespace cartrailer {
+
+enum class PlanStatus {
+  // The goal error is within goal_tolerance and every constraint (the true
+  // limits, the clearance margin) holds at every node and half-way between.
+  kConverged,
+  // max_iterations Newton steps were taken without converging.
+  kMaxIterations,
+  // The line search found no step length >= min_step that lowered ||psi||^2.
+  kStepTooSmall,
+  // The Jacobian of the goal residual lost rank (no direction moves the
+  // endpoint), or its pseudo-inverse step was not finite.
+  kSingular,
+  // ||psi|| fell by less than 10 % over the last stall_window iterations
+  // (only when stall_window > 0): a start that leads nowhere, given up early.
+  kStalled,
+  // The time limit ran out before convergence.
+  kTimeLimit,
+};
+std::string ToString(PlanStatus status);
+
+struct PlannerOptions {
+  // M of eq. (3): Fourier terms per input. Odd, >= 1.
+  int num_terms = 51;
+  // N: RK4 steps on s in [0, 1]. >= 1.
+  int num_steps = 400;
+  // Newton iterations per stage. >= 1.
+  int max_iterations = 300;
+  // Largest goal error accepted: each position component in wheelbases, each
+  // angle in rad.
+  double goal_tolerance = 1e-5;
+  // r of eq. (8), per wheelbase (lengths) or per rad (angles). > 0.
+  double penalty_sharpness = 10.0;
+  // gamma of eq. (7), per unit of the path variable. > 0.
+  double penalty_weight = 1.0;
+  // The planner aims this far inside the true limits (rad, and wheelbases),
+  // so that its iterate meets the true ones exactly despite the penalty's
+  // double root. >= 0.
+  double tighten_angle = 0.25 * M_PI / 180.0;
+  double tighten_length = 0.005;
+  // When true the residual rows are sqrt(z_i) instead of z_i (same zero
+  // set). g of eq. (8) is quadratic at the boundary, so Newton on z_i only
+  // halves a violation per step; on sqrt(z_i) it removes a linear violation
+  // in one step (../docs/planner.md).
+  // They switch to sqrt(z_i) once the goal error and the largest true
+  // violation are both below `polish_threshold` (normalized); far from a
+  // solution the paper's z_i steers better.
+  bool root_penalty = true;
+  double polish_threshold = 0.02;
+  // Each constraint's sum of eq. (7) is split over this many consecutive
+  // pieces of the path, one residual row each, so that the Newton step sees
+  // where along the path a violation sits. Reduced automatically so that the
+  // rows never outnumber the coefficients. >= 1; 1 is the paper's form.
+  int penalty_segments = 16;
+  // Goal homotopy: each Newton step aims at an endpoint at most this far
+  // (norm of the normalized goal residual) from the current one, so that
+  // the path deforms gradually and the penalties engage on the way instead
+  // of one long step through the obstacles. > 0; infinity is the paper's.
+  double max_goal_step = 0.5;
+  // Add to each geometric row's margin how far the footprint's corners move
+  // in half a step, so the path is clear between nodes too. The corner speed
+  // per unit car speed is frozen within a Newton step (its gradient is taken
+  // through the speed input only).
+  bool sweep_allowance = true;
+  // Smallest line-search step length. (0, 1].
+  double min_step = 1e-6;
+  // Give up with kStalled when the best ||psi|| of a stage fell by less than
+  // 10 % over this many iterations. 0 = never (the paper's behaviour).
+  int stall_window = 0;
+  // Wall-clock bound on Plan in seconds (kTimeLimit when reached). 0 = none.
+  double time_limit = 0.0;
+  // Checks every field; throws Error naming it.
+  void Validate() const;
+};
+
+// One stage of a staged plan (the paper's docking plans first without the
+// dock, then with it), warm-started from the stage before.
+struct PlanStage {
+  std::string name = "main";
+  // obstacle_mask[i] false leaves obstacle i out of this stage. Empty = all.
+  std::vector<bool> obstacle_mask;
+  // Overrides PlannerOptions::max_iterations when > 0.
+  int max_iterations = 0;
+  // Overrides PlanProblem::clearance_margin when >= 0 (continuation: a
+  // smaller margin first, then the full one). Length unit.
+  double clearance_margin = -1.0;
+  // Overrides PlanProblem::steer_limit when > 0 (continuation over the
+  // steering limit: a wide limit first, tightened stage by stage). rad.
+  double steer_limit = -1.0;
+};
+
+struct IterationRecord {
+  double residual_norm = 0;  // ||psi|| before the step
+  double goal_error = 0;     // ||x_N - x_goal|| (normalized)
+  double violation = 0;      // largest true-constraint violation at the nodes (normalized)
+  double step = 0;           // accepted line-search step length (0 on the last record)
+};
+
+struct StageResult {
+  std::string name;
+  PlanStatus status = PlanStatus::kMaxIterations;
+  int iterations = 0;
+  double wall_time_ms = 0;
+  std::vector<IterationRecord> history;
+};
+
+// One start tried by the automatic planner (plan/auto_plan.h).
+struct PlanAttempt {
+  std::string kind;    // e.g. "given", "front_end", "front_end_reversed", "forward_backward_forward"
+  PlanStatus status = PlanStatus::kMaxIterations;
+  int iterations = 0;
+  double wall_time_ms = 0;
+  std::string detail;  // what the start was (front-end figures, amplitudes)
+};
+
+// The global front end's figures (plan/front_end.h), summed over its runs.
+struct FrontEndReport {
+  int runs = 0;             // searches run (each direction and resolution)
+  int found = 0;            // searches that found a path
+  int nodes_expanded = 0;
+  double wall_time_ms = 0;
+  std::string last_status;  // status of the last search ("" when none ran)
+};
+
+struct PlanResult {
+  // Converged only if the last stage converged.
+  PlanStatus status = PlanStatus::kMaxIterations;
+  // The best iterate found (lowest ||psi|| of the last stage): the solution
+  // when converged. Normalized coefficients (speed in wheelbases per unit s).
+  Eigen::VectorXd coefficients;
+  // States at the N+1 nodes (columns), in the problem's units.
+  Eigen::MatrixXd nodes;
+  // States half-way between consecutive nodes (N columns), problem units.
+  Eigen::MatrixXd midpoints;
+  // Inputs at the nodes: speed = dx/ds (length unit), steer_rate = dsteer/ds.
+  Eigen::MatrixXd inputs;
+  int iterations = 0;
+  double wall_time_ms = 0;
+  // Final figures of the best iterate, in the problem's units.
+  double goal_error_position = 0;  // |endpoint - goal| of (x, y)
+  double goal_error_angle = 0;     // largest |angle error| (rad)
+  std::vector<StageResult> stages;
+  // Filled by the automatic planner (plan/auto_plan.h): every start tried,
+  // the front end's figures, and when not converged why, in a sentence.
+  std::vector<PlanAttempt> attempts;
+  FrontEndReport front_end;
+  std::string message;
+};
+
+// Plans a path from problem.start to problem.goal. Throws Error for bad input
+// (wrong sizes, a start or goal that violates a limit); a plan that does not
+// converge returns its best iterate with a status saying why.
+PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
+                const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options);
+
+// Direction changes of the car along a plan: sign changes of the node
+// speeds, ignoring speeds below 1e-9 of the largest.
+int CountCusps(const PlanResult& result);
+
+// Recomputes result->nodes, midpoints, inputs and the goal errors from
+// result->coefficients (num_terms and num_steps of `options`).
+void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
+
+// The residual psi (eq. 9) and its Jacobian G (eq. 11) of one stage at
+// `lambda`, on a problem already normalized by the wheelbase: for tests and
+// derivative checks. `root_penalty` selects the sqrt(z_i) rows.
+void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
+                  const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
+                  Eigen::MatrixXd* G);
+
+// Named initial guesses (normalized coefficients). shape is
+// "forward_backward_forward" (u_speed = a cos 2 pi s), "sinusoidal"
+// (u_speed = a sin 2 pi s, u_steer_rate = b cos 2 pi s) or "zero".
+// `speed_amplitude` a in wheelbases per unit s, `steer_amplitude` b in rad.
+Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
+                             double steer_amplitude);
+
+}  // namespace cartrailer
