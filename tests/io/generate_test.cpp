@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <set>
 
 #include "cartrailer/io/scenario.h"
@@ -28,8 +29,11 @@ struct Instance {
 // Ten instances of `family`, generated once per test process (ctest runs
 // each test in its own: one test per family checks every property, so each
 // instance is generated once in the whole run).
-std::vector<Instance> Instances(const std::string& family) {
-  std::vector<Instance> out;
+const std::vector<Instance>& Instances(const std::string& family) {
+  static std::map<std::string, std::vector<Instance>> cache;
+  auto [it, fresh] = cache.try_emplace(family);
+  std::vector<Instance>& out = it->second;
+  if (!fresh) return out;
   for (int i = 0; i < 10; ++i) {
     Instance in;
     in.g = GenerateScenario(family, i, 2024);
@@ -233,6 +237,14 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
     if (family == "mixed") variants.insert(in.g.drawn_family);
   }
   EXPECT_TRUE(turned) << "scenes should be rotated";
+  // Deterministic: the same arguments give the same bytes (scenario and
+  // witness); another index or another seed gives another scenario.
+  const std::vector<Instance>& ins = Instances(family);
+  const GeneratedScenario again = GenerateScenario(family, 0, 2024);
+  EXPECT_EQ(again.yaml, ins[0].g.yaml);
+  EXPECT_EQ(WitnessCsv(again), WitnessCsv(ins[0].g));
+  EXPECT_NE(ins[0].g.yaml, ins[1].g.yaml);
+  EXPECT_NE(GenerateScenario(family, 0, 2025).yaml, ins[0].g.yaml);
   if (family == "cluttered") {
     EXPECT_TRUE(non_convex) << "cluttered should hold unions of convex pieces";
   }
@@ -249,17 +261,6 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
 
 INSTANTIATE_TEST_SUITE_P(Families, GenerateFamily, testing::ValuesIn(GeneratorFamilies()),
                          [](const testing::TestParamInfo<std::string>& i) { return i.param; });
-
-TEST(Generate, SameArgumentsGiveTheSameBytesAndOtherSeedsDiffer) {
-  for (const std::string& f : GeneratorFamilies()) {
-    const GeneratedScenario a = GenerateScenario(f, 3, 77);
-    const GeneratedScenario b = GenerateScenario(f, 3, 77);
-    EXPECT_EQ(a.yaml, b.yaml) << f;
-    EXPECT_EQ(WitnessCsv(a), WitnessCsv(b)) << f;
-    EXPECT_NE(a.yaml, GenerateScenario(f, 3, 78).yaml) << f;
-    EXPECT_NE(a.yaml, GenerateScenario(f, 4, 77).yaml) << f;
-  }
-}
 
 TEST(Generate, UnknownFamilyOrNegativeIndexThrowsNamingIt) {
   try {
