@@ -61,9 +61,10 @@ find_package(GTest REQUIRED)
 # position-independent; -fno-semantic-interposition keeps GCC inlining and
 # calling our functions directly as in a non-PIC build (nothing interposes
 # them), so the planner is as fast as without the module (bench/plan_bench).
-# Off by default until the module is verified in the sanitized test run;
-# -DCARTRAILER_PYTHON=ON builds it (and its python_unittest).
-option(CARTRAILER_PYTHON "Build the Python module when pybind11 is found" OFF)
+# On by default (scripts/setup installs pybind11); the sanitized test run
+# builds it and runs its python_unittest under ASan + UBSan.
+# -DCARTRAILER_PYTHON=OFF leaves it out.
+option(CARTRAILER_PYTHON "Build the Python module when pybind11 is found" ON)
 if(CARTRAILER_PYTHON AND NOT CARTRAILER_TSAN)
   # Debian's interpreter, the one scripts/setup gives numpy and pybind11
   # (a pyenv or venv python3 first on PATH may have neither); override with

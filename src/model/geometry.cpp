@@ -99,6 +99,7 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
                         "vertices in order around the boundary");
   }
   vertices_ = std::move(vertices);
+  CacheEdges();
 }
 
 ConvexPolygon ConvexPolygon::Box(double x0, double x1, double y0, double y1,
@@ -115,9 +116,15 @@ ConvexPolygon ConvexPolygon::Box(double x0, double x1, double y0, double y1,
   return ConvexPolygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, field);
 }
 
-Eigen::Vector2d ConvexPolygon::EdgeNormal(int i) const {
-  const Eigen::Vector2d e = vertices_[(i + 1) % size()] - vertices_[i];
-  return Eigen::Vector2d(e.y(), -e.x()).normalized();
+void ConvexPolygon::CacheEdges() {
+  const int n = size();
+  normals_.resize(n);
+  offsets_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d e = vertices_[(i + 1) % n] - vertices_[i];
+    normals_[i] = Eigen::Vector2d(e.y(), -e.x()).normalized();
+    offsets_[i] = normals_[i].dot(vertices_[i]);
+  }
 }
 
 bool ConvexPolygon::Contains(const Eigen::Vector2d& p) const {
@@ -130,12 +137,14 @@ bool ConvexPolygon::Contains(const Eigen::Vector2d& p) const {
 ConvexPolygon ConvexPolygon::Translated(const Eigen::Vector2d& offset) const {
   ConvexPolygon out = *this;
   for (auto& v : out.vertices_) v += offset;
+  out.CacheEdges();
   return out;
 }
 
 ConvexPolygon ConvexPolygon::Scaled(double factor) const {
   ConvexPolygon out = *this;
   for (auto& v : out.vertices_) v *= factor;
+  out.CacheEdges();
   return out;
 }
 

@@ -16,6 +16,16 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // same path on a loaded machine (the time limit is only a safety bound).
   FrontEndOptions coarse;
   coarse.max_expansions = 15000;
+  // Then the same budget with other primitive sets and weights: which
+  // search finds a path first varies from scene to scene (measured on the
+  // generated families, docs/planner.md), so diversity at a small budget
+  // each beats one search with a larger one.
+  FrontEndOptions seven = coarse;
+  seven.steer_levels = 7;
+  FrontEndOptions seven_greedy = seven;
+  seven_greedy.heuristic_weight = 3.0;
+  FrontEndOptions nine_greedy = seven_greedy;
+  nine_greedy.steer_levels = 9;
   FrontEndOptions fine;
   fine.max_expansions = 40000;
   fine.cell_size = 0.15;
@@ -27,7 +37,7 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   fine.extra_clearance = 0.01;
   fine.goal_position_tolerance = 0.25;
   fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
-  return {coarse, fine};
+  return {coarse, seven, seven_greedy, nine_greedy, fine};
 }
 
 void AutoPlanOptions::Validate() const {

@@ -1,6 +1,7 @@
 #include "cartrailer/plan/constraints.h"
 
 #include <cmath>
+#include <limits>
 
 namespace cartrailer {
 
@@ -40,6 +41,12 @@ ConstraintSet::ConstraintSet(const PlanProblem& problem, double tighten_angle,
           {problem.obstacles[o].name + ":" + BodyName(b), ConstraintKind::kObstacle, b, o});
     }
   }
+  for (int b = 0; b <= nt; ++b) {
+    const Footprint fp = problem.vehicle.BodyFootprint(b);
+    radius_.push_back(std::hypot(0.5 * (fp.front + fp.rear), 0.5 * fp.width));
+    centre_offset_.push_back(0.5 * (fp.front - fp.rear));
+  }
+  centre_.resize(nt + 1);
 }
 
 void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
@@ -55,6 +62,13 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
   const std::vector<Pose>& P = given ? *poses : poses_;
   const std::vector<Eigen::MatrixXd>& JP = given && J_pose ? *J_pose : J_pose_;
   const double margin = problem_.clearance_margin + tighten_length_;
+  const bool screen = screening_ && !problem_.obstacles.empty();
+  if (screen) {
+    for (size_t b = 0; b < centre_.size(); ++b) {
+      centre_[b] = P[b].position +
+                   centre_offset_[b] * Eigen::Vector2d(std::cos(P[b].heading), std::sin(P[b].heading));
+    }
+  }
   Eigen::RowVector3d g;
   for (int r = 0; r < size(); ++r) {
     const ConstraintRow& row = rows_[r];
@@ -86,14 +100,33 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
         const Footprint fp = problem_.vehicle.BodyFootprint(row.body);
         double worst = -std::numeric_limits<double>::infinity();
         Eigen::RowVector3d worst_g = Eigen::RowVector3d::Zero();
+        const double extra = sweep ? (*sweep)[row.body] : 0.0;
         for (const ConvexPolygon& piece : problem_.obstacles[row.obstacle].pieces) {
+          if (screen) {
+            // Every corner is within radius of the centre, so each edge
+            // line's gap is at least n.centre - offset - radius, and the
+            // separating-axis gap is the largest gap over these lines (and
+            // the footprint's).
+            double bound = -std::numeric_limits<double>::infinity();
+            for (int e = 0; e < piece.size(); ++e) {
+              bound = std::max(bound, piece.EdgeNormal(e).dot(centre_[row.body]) - piece.EdgeOffset(e));
+            }
+            bound -= radius_[row.body];
+            if (margin - bound + extra <= 0) {
+              if (margin - bound > worst) {
+                worst = margin - bound;
+                worst_g.setZero();
+              }
+              continue;
+            }
+          }
           const double v = margin - FootprintGap(P[row.body], fp, piece, J_c_x ? &g : nullptr);
           if (v > worst) {
             worst = v;
             if (J_c_x) worst_g = -g;
           }
         }
-        (*c)[r] = worst + (sweep ? (*sweep)[row.body] : 0.0);
+        (*c)[r] = worst + extra;
         if (J_c_x) J_c_x->row(r).noalias() = worst_g * JP[row.body];
         break;
       }

@@ -12,6 +12,25 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
   PathCheck out;
   const Vehicle& v = problem.vehicle;
   std::vector<Pose> poses;
+  // Circles around every obstacle piece and body: a piece whose circle is
+  // farther from the body's than the smallest obstacle clearance found so far
+  // (and than 0) cannot change any figure, and is not measured exactly.
+  struct Circle {
+    Eigen::Vector2d centre;
+    double radius;
+  };
+  std::vector<std::vector<Circle>> piece_circles;
+  for (const Obstacle& o : problem.obstacles) {
+    piece_circles.emplace_back();
+    for (const ConvexPolygon& piece : o.pieces) {
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (const auto& q : piece.vertices()) c += q;
+      c /= piece.size();
+      double r = 0;
+      for (const auto& q : piece.vertices()) r = std::max(r, (q - c).norm());
+      piece_circles.back().push_back({c, r});
+    }
+  }
   for (int k = 0; k < configurations.cols(); ++k) {
     const Eigen::VectorXd x = configurations.col(k);
     out.steer_excess = std::max(out.steer_excess, std::abs(x[StateIndex::kSteer]) - problem.steer_limit);
@@ -21,15 +40,29 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
     }
     v.BodyPoses(x, &poses, nullptr);
     for (int b = 0; b < v.num_bodies(); ++b) {
-      const ConvexPolygon body = FootprintPolygon(poses[b], v.BodyFootprint(b));
+      const Footprint fp = v.BodyFootprint(b);
+      const ConvexPolygon body = FootprintPolygon(poses[b], fp);
       if (problem.room) {
         const double d = ClearanceInside(body, *problem.room);
         out.min_wall_clearance = std::min(out.min_wall_clearance, d);
         if (d < out.min_clearance) { out.min_clearance = d; out.worst_index = k; }
         if (d < 0) out.collided = true;
       }
-      for (const Obstacle& o : problem.obstacles) {
-        for (const ConvexPolygon& piece : o.pieces) {
+      const Eigen::Vector2d body_centre =
+          poses[b].position + 0.5 * (fp.front - fp.rear) *
+                                  Eigen::Vector2d(std::cos(poses[b].heading), std::sin(poses[b].heading));
+      const double body_radius = std::hypot(0.5 * (fp.front + fp.rear), 0.5 * fp.width);
+      for (size_t oi = 0; oi < problem.obstacles.size(); ++oi) {
+        const Obstacle& o = problem.obstacles[oi];
+        for (size_t pi = 0; pi < o.pieces.size(); ++pi) {
+          const ConvexPolygon& piece = o.pieces[pi];
+          const Circle& pc = piece_circles[oi][pi];
+          // Less a slack far above the rounding of either computation, at
+          // any distance from the origin.
+          const double scale = body_centre.cwiseAbs().maxCoeff() + pc.centre.cwiseAbs().maxCoeff() +
+                               body_radius + pc.radius;
+          const double bound = (body_centre - pc.centre).norm() - body_radius - pc.radius - 1e-10 * scale;
+          if (bound >= std::max(0.0, out.min_obstacle_clearance)) continue;
           const double d = SignedDistance(body, piece);
           out.min_obstacle_clearance = std::min(out.min_obstacle_clearance, d);
           if (d < out.min_clearance) { out.min_clearance = d; out.worst_index = k; }

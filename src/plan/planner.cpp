@@ -86,6 +86,8 @@ class StageSolver {
         integrator_(problem.vehicle, basis_, options.num_steps) {
     n_ = problem.vehicle.state_dim();
     p_ = tight_.size();
+    // Rows <= 0 add nothing to psi or G: far obstacles are screened out.
+    tight_.set_screening(true);
     segments_ = 1;
     if (p_ > 0) {
       segments_ = std::clamp((2 * options.num_terms - n_) / p_, 1, options.penalty_segments);

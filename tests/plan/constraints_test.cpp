@@ -60,6 +60,43 @@ TEST(ConstraintSet, JacobianMatchesCentralDifferencesAtRandomAndNearLimitStates)
   EXPECT_GT(violated, 20);  // the sample exercises the active side too
 }
 
+// Screening changes nothing the planner sees: a row > 0 is exact (value and
+// Jacobian), a row <= 0 stays <= 0; and far pieces are indeed screened out
+// (their rows then differ from the exact measure).
+TEST(ConstraintSet, ScreeningKeepsEveryPositiveRowExactAndEveryOtherRowNonPositive) {
+  const PlanProblem p = DockProblem();
+  const ConstraintSet exact(p, 0.01, 0.002);
+  ConstraintSet screened(p, 0.01, 0.002);
+  screened.set_screening(true);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int positive = 0, screened_rows = 0;
+  Eigen::VectorXd sweep(3);
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::VectorXd x(6);
+    x << 2.0 * u(rng), 1.5 * u(rng) - 0.5, 0.3 * u(rng), 3 * u(rng), 0, 0;
+    x[4] = x[3] + 1.3 * u(rng);
+    x[5] = x[4] + 1.2 * u(rng);
+    sweep << 0.02 * (1 + u(rng)), 0.02 * (1 + u(rng)), 0.0;
+    Eigen::VectorXd ce, cs;
+    Eigen::MatrixXd Je, Js;
+    exact.Evaluate(x, &ce, &Je, &sweep);
+    screened.Evaluate(x, &cs, &Js, &sweep);
+    for (int r = 0; r < exact.size(); ++r) {
+      if (ce[r] > 0) {
+        ++positive;
+        EXPECT_EQ(cs[r], ce[r]) << exact.rows()[r].name;
+        EXPECT_EQ(Js.row(r), Je.row(r)) << exact.rows()[r].name;
+      } else {
+        EXPECT_LE(cs[r], 0.0) << exact.rows()[r].name << " exact " << ce[r];
+        screened_rows += cs[r] != ce[r];
+      }
+    }
+  }
+  EXPECT_GT(positive, 50);
+  EXPECT_GT(screened_rows, 200);
+}
+
 TEST(ConstraintSet, RowsArePositiveExactlyWhenTheTrueLimitIsBroken) {
   PlanProblem p = DockProblem();
   const ConstraintSet set(p, 0.0, 0.0);

@@ -28,17 +28,21 @@ class ConvexPolygon {
 
   const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
   int size() const { return static_cast<int>(vertices_.size()); }
-  // Outward unit normal of edge i (from vertex i to vertex i+1).
-  Eigen::Vector2d EdgeNormal(int i) const;
+  // Outward unit normal of edge i (from vertex i to vertex i+1); computed
+  // once per polygon (the separating-axis tests ask for them at every node).
+  const Eigen::Vector2d& EdgeNormal(int i) const { return normals_[i]; }
   // n_i . v for every v on edge i.
-  double EdgeOffset(int i) const { return EdgeNormal(i).dot(vertices_[i]); }
+  double EdgeOffset(int i) const { return offsets_[i]; }
   bool Contains(const Eigen::Vector2d& p) const;
   ConvexPolygon Scaled(double factor) const;
   // Every vertex plus `offset`.
   ConvexPolygon Translated(const Eigen::Vector2d& offset) const;
 
  private:
+  void CacheEdges();
   std::vector<Eigen::Vector2d> vertices_;
+  std::vector<Eigen::Vector2d> normals_;
+  std::vector<double> offsets_;
 };
 
 // The four corners of a footprint placed at `pose`, counter-clockwise from

@@ -44,6 +44,16 @@ class ConstraintSet {
                 const Eigen::VectorXd* sweep = nullptr, const std::vector<Pose>* poses = nullptr,
                 const std::vector<Eigen::MatrixXd>* J_pose = nullptr) const;
 
+  // Screening (off by default): an obstacle piece that a cheap bound proves
+  // far enough from a body -- the body's circumscribed circle beyond one of
+  // the piece's edge lines by the margin plus the sweep, which implies the
+  // separating-axis gap is too -- is not measured exactly; it contributes
+  // that bound, which keeps the row <= 0, with a zero gradient. A row > 0
+  // is therefore always exact (value and Jacobian), and a row <= 0 stays
+  // <= 0: the planner's penalties, which vanish for rows <= 0, are the
+  // same to the last bit, for a fraction of the separating-axis tests.
+  void set_screening(bool on) { screening_ = on; }
+
  private:
   const PlanProblem& problem_;
   double tighten_angle_;
@@ -51,6 +61,12 @@ class ConstraintSet {
   std::vector<ConstraintRow> rows_;
   mutable std::vector<Pose> poses_;
   mutable std::vector<Eigen::MatrixXd> J_pose_;
+  bool screening_ = false;
+  // Per body: circumscribed radius of its footprint, and the distance of the
+  // footprint's centre ahead of the body's axle point; the centres of the
+  // current call.
+  std::vector<double> radius_, centre_offset_;
+  mutable std::vector<Eigen::Vector2d> centre_;
 };
 
 }  // namespace cartrailer

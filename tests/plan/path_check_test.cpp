@@ -1,0 +1,98 @@
+// The exact check against a brute-force reference that measures every body
+// against every piece at every configuration (CheckPath skips pieces whose
+// bounding circles prove they cannot change a figure).
+#include "cartrailer/plan/path_check.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../common/catmobile.h"
+
+namespace cartrailer {
+namespace {
+
+using test_support::Catmobile;
+using test_support::Deg;
+
+PathCheck Reference(const PlanProblem& problem, const Eigen::MatrixXd& configurations) {
+  PathCheck out;
+  const Vehicle& v = problem.vehicle;
+  std::vector<Pose> poses;
+  for (int k = 0; k < configurations.cols(); ++k) {
+    const Eigen::VectorXd x = configurations.col(k);
+    out.steer_excess = std::max(out.steer_excess, std::abs(x[StateIndex::kSteer]) - problem.steer_limit);
+    for (int i = 1; i <= v.num_trailers(); ++i) {
+      out.jackknife_excess =
+          std::max(out.jackknife_excess, std::abs(Vehicle::Jackknife(x, i)) - problem.JackknifeLimit(i));
+    }
+    v.BodyPoses(x, &poses, nullptr);
+    for (int b = 0; b < v.num_bodies(); ++b) {
+      const ConvexPolygon body = FootprintPolygon(poses[b], v.BodyFootprint(b));
+      std::vector<std::pair<double, bool>> d;  // clearance, is a wall
+      if (problem.room) d.push_back({ClearanceInside(body, *problem.room), true});
+      for (const Obstacle& o : problem.obstacles) {
+        for (const ConvexPolygon& piece : o.pieces) d.push_back({SignedDistance(body, piece), false});
+      }
+      for (const auto& [c, wall] : d) {
+        (wall ? out.min_wall_clearance : out.min_obstacle_clearance) =
+            std::min(wall ? out.min_wall_clearance : out.min_obstacle_clearance, c);
+        if (c < out.min_clearance) {
+          out.min_clearance = c;
+          out.worst_index = k;
+        }
+        out.collided |= c < 0;
+      }
+    }
+  }
+  return out;
+}
+
+void ExpectSame(const PathCheck& a, const PathCheck& b) {
+  EXPECT_EQ(a.steer_excess, b.steer_excess);
+  EXPECT_EQ(a.jackknife_excess, b.jackknife_excess);
+  EXPECT_EQ(a.min_clearance, b.min_clearance);
+  EXPECT_EQ(a.min_wall_clearance, b.min_wall_clearance);
+  EXPECT_EQ(a.min_obstacle_clearance, b.min_obstacle_clearance);
+  EXPECT_EQ(a.worst_index, b.worst_index);
+  EXPECT_EQ(a.collided, b.collided);
+}
+
+// A car with two trailers among many small pieces, on random walks that
+// sometimes overlap them; and the same far from the origin.
+TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double far : {0.0, 1e7}) {
+    for (int trial = 0; trial < 12; ++trial) {
+      PlanProblem p;
+      p.vehicle = Catmobile(2);
+      p.steer_limit = Deg(12);
+      p.jackknife_limits = {Deg(70), Deg(60)};
+      const Eigen::Vector2d o(far, -far);
+      p.room = ConvexPolygon::Box(o.x() - 4, o.x() + 4, o.y() - 4, o.y() + 4, "room");
+      for (int k = 0; k < 25; ++k) {
+        const double cx = o.x() + 3.5 * u(rng), cy = o.y() + 3.5 * u(rng), r = 0.05 + 0.2 * (1 + u(rng));
+        p.obstacles.push_back({"obstacle",
+                               {ConvexPolygon({{cx - r, cy - r}, {cx + r, cy - 0.5 * r}, {cx, cy + r}}, "tri")}});
+      }
+      Eigen::MatrixXd x(6, 60);
+      Eigen::VectorXd s(6);
+      s << o.x() + u(rng), o.y() + u(rng), Deg(10) * u(rng), 3 * u(rng), 0, 0;
+      s[4] = s[3] + 0.5 * u(rng);
+      s[5] = s[4] + 0.5 * u(rng);
+      for (int k = 0; k < x.cols(); ++k) {
+        s[0] += 0.05 * std::cos(s[3]);
+        s[1] += 0.05 * std::sin(s[3]);
+        s[3] += 0.05 * u(rng);
+        s[4] += 0.05 * u(rng);
+        s[5] += 0.05 * u(rng);
+        x.col(k) = s;
+      }
+      ExpectSame(CheckPath(p, x), Reference(p, x));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cartrailer
