@@ -30,8 +30,10 @@ double SampledDistance(const ConvexPolygon& a, const ConvexPolygon& b) {
     }
     return pts;
   };
+  const std::vector<Eigen::Vector2d> pa = sample(a), pb = sample(b);
   double best = 1e300;
-  for (const auto& p : sample(a)) for (const auto& q : sample(b)) best = std::min(best, (p - q).norm());
+  for (const auto& p : pa) for (const auto& q : pb) best = std::min(best, (p - q).squaredNorm());
+  best = std::sqrt(best);
   return best;
 }
 
