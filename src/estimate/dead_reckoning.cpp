@@ -1,5 +1,6 @@
 #include "cartrailer/estimate/dead_reckoning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -17,7 +18,27 @@ namespace {
   throw Error(msg.str());
 }
 
+void RequireNonNegative(double value, const char* field, bool strictly) {
+  if (std::isfinite(value) && (strictly ? value > 0.0 : value >= 0.0)) return;
+  std::ostringstream msg;
+  msg << "dead reckoning: " << field << " = " << value << " must be finite and " << (strictly ? "> 0" : ">= 0")
+      << "; see DeadReckoningOptions for its meaning and default";
+  throw Error(msg.str());
+}
+
 }  // namespace
+
+void ValidateDeadReckoningOptions(const DeadReckoningOptions& o) {
+  if (o.front_wheel_distance) ValidateSteeringGeometry(o.geometry);
+  if (!o.jackknife_fusion) return;
+  RequireNonNegative(o.scale_stddev, "scale_stddev", true);
+  RequireNonNegative(o.initial_jackknife_stddev, "initial_jackknife_stddev", false);
+  RequireNonNegative(o.initial_heading_stddev, "initial_heading_stddev", false);
+  RequireNonNegative(o.initial_position_stddev, "initial_position_stddev", false);
+  RequireNonNegative(o.travel_noise_fraction, "travel_noise_fraction", false);
+  RequireNonNegative(o.steer_noise, "steer_noise", true);
+  RequireNonNegative(o.edge_noise, "edge_noise", true);
+}
 
 DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
                              const Eigen::VectorXd& x0, const EncoderCounts& counts0)
@@ -26,7 +47,8 @@ DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
 DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
                              const Eigen::VectorXd& x0, const EncoderCounts& counts0,
                              const DeadReckoningOptions& options)
-    : wheelbase_(vehicle.params().wheelbase),
+    : vehicle_(vehicle),
+      wheelbase_(vehicle.params().wheelbase),
       K_drv_(spec.K_drv()),
       K_str_(spec.K_str()),
       K_jack_(spec.K_jack()),
@@ -39,7 +61,7 @@ DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
       last_front_left_(counts0.front_left),
       last_front_right_(counts0.front_right) {
   ValidateEncoderSpec(spec);
-  if (options_.front_wheel_distance) ValidateSteeringGeometry(options_.geometry);
+  ValidateDeadReckoningOptions(options_);
   if (x0.size() != vehicle.state_dim()) {
     std::ostringstream msg;
     msg << "dead reckoning: x0 has size " << x0.size() << "; give a state of size "
@@ -64,6 +86,101 @@ DeadReckoning::DeadReckoning(const Vehicle& vehicle, const EncoderSpec& spec,
     jackknife0_[i - 1] = Vehicle::Jackknife(x0, i);
     jackknife_count0_[i - 1] = counts0.jackknife[i - 1];
   }
+  if (options_.jackknife_fusion) InitFilter(counts0);
+}
+
+// The prior: independent errors of the position, the car's heading, each
+// initial jackknife angle e_i, each hitch encoder's edge phase and the
+// travel scale, mapped to the filter's state. Heading i's error is the car's
+// minus e_1..e_i (heading_i = heading_{i-1} - jackknife_i), and
+// b_i = e_i + phase_i: the encoder's edges sit at the true initial angle
+// plus whole counts (plus the phase the counter had at power-up).
+void DeadReckoning::InitFilter(const EncoderCounts& counts0) {
+  const int n = num_trailers_;
+  const int dim = static_cast<int>(x_hat_.size());
+  const int N = dim + 1 + n;
+  const int primitives = 3 + 2 * n + 1;  // x, y, heading0, e_1..n, phase_1..n, k
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(N, primitives);
+  Eigen::VectorXd var(primitives);
+  G(StateIndex::kX, 0) = 1.0;
+  G(StateIndex::kY, 1) = 1.0;
+  var[0] = var[1] = options_.initial_position_stddev * options_.initial_position_stddev;
+  for (int i = 0; i <= n; ++i) G(StateIndex::Heading(i), 2) = 1.0;
+  var[2] = options_.initial_heading_stddev * options_.initial_heading_stddev;
+  const double phase_stddev = K_jack_ / std::sqrt(12.0);  // uniform over one count
+  for (int j = 1; j <= n; ++j) {
+    for (int i = j; i <= n; ++i) G(StateIndex::Heading(i), 2 + j) = -1.0;
+    G(BIndex(j), 2 + j) = 1.0;
+    G(BIndex(j), 2 + n + j) = 1.0;
+    var[2 + j] = options_.initial_jackknife_stddev * options_.initial_jackknife_stddev;
+    var[2 + n + j] = phase_stddev * phase_stddev;
+  }
+  G(KIndex(), primitives - 1) = 1.0;
+  var[primitives - 1] = options_.scale_stddev * options_.scale_stddev;
+  P_ = G * var.asDiagonal() * G.transpose();
+  F_ = Eigen::MatrixXd::Identity(N, N);
+  FP_.resize(N, N);
+  J_.resize(dim, dim);
+  f1_.resize(dim);
+  x_step_.resize(dim);
+  PHt_.resize(N);
+  g_.resize(dim);
+  phase_.assign(n, 0.0);
+  last_jackknife_count_.assign(counts0.jackknife.begin(), counts0.jackknife.end());
+}
+
+// Prediction over one step: the mean by the model's kinematics per unit
+// travel (eq. 1) at the step's steering, times k ds_measured; the covariance
+// by its Jacobian F = I + ds J_f1_x (state), d/dk = ds_measured f1, and the
+// noises of the travel (along f1) and of the steering (along ds df1/dsteer).
+void DeadReckoning::Predict(double ds_measured, double steer_step) {
+  const int dim = static_cast<int>(x_hat_.size());
+  const int N = static_cast<int>(P_.rows());
+  x_step_ = x_hat_;
+  x_step_[StateIndex::kSteer] = steer_step;
+  vehicle_.DriveColumn(x_step_, &f1_, &J_);
+  const double ds = scale_ * ds_measured;
+  for (int r = 0; r < dim; ++r) {
+    if (r == StateIndex::kSteer) continue;
+    x_hat_[r] += ds * f1_[r];
+  }
+  F_.setIdentity();
+  F_.topLeftCorner(dim, dim) += ds * J_;
+  F_.col(StateIndex::kSteer).setZero();  // the steering is measured: not a filter state
+  F_(StateIndex::kSteer, StateIndex::kSteer) = 1.0;
+  F_.col(KIndex()).head(dim) = ds_measured * f1_;
+  FP_.noalias() = F_.lazyProduct(P_);
+  P_.noalias() = FP_.lazyProduct(F_.transpose());
+  const double travel_sd = options_.travel_noise_fraction * std::abs(ds_measured);
+  g_ = ds * J_.col(StateIndex::kSteer);
+  const double steer_var = options_.steer_noise * options_.steer_noise;
+  for (int r = 0; r < dim; ++r) {
+    for (int c = 0; c < dim; ++c) {
+      P_(r, c) += travel_sd * travel_sd * f1_[r] * f1_[c] + steer_var * g_[r] * g_[c];
+    }
+  }
+  for (int r = 0; r < N; ++r) {
+    for (int c = r + 1; c < N; ++c) P_(r, c) = P_(c, r) = 0.5 * (P_(r, c) + P_(c, r));
+  }
+}
+
+// One edge of hitch encoder `trailer` (1-based): the jackknife angle h(x) =
+// heading_{i-1} - heading_i - b_i has the value `measured` (rad), with the
+// variance of a uniform position within `swing` plus edge_noise^2.
+void DeadReckoning::FuseEdge(int trailer, double measured, double swing) {
+  const int front = StateIndex::Heading(trailer - 1), back = StateIndex::Heading(trailer), b = BIndex(trailer);
+  const int N = static_cast<int>(P_.rows());
+  PHt_ = P_.col(front) - P_.col(back) - P_.col(b);
+  const double S = PHt_[front] - PHt_[back] - PHt_[b] + swing * swing / 12.0 + options_.edge_noise * options_.edge_noise;
+  const double innovation = measured - (x_hat_[front] - x_hat_[back] - phase_[trailer - 1]);
+  const int dim = static_cast<int>(x_hat_.size());
+  for (int r = 0; r < dim; ++r) x_hat_[r] += PHt_[r] / S * innovation;
+  scale_ += PHt_[KIndex()] / S * innovation;
+  for (int j = 1; j <= num_trailers_; ++j) phase_[j - 1] += PHt_[BIndex(j)] / S * innovation;
+  for (int r = 0; r < N; ++r) {
+    for (int c = 0; c < N; ++c) P_(r, c) -= PHt_[r] * PHt_[c] / S;
+  }
+  ++num_edges_;
 }
 
 void DeadReckoning::Update(const EncoderCounts& counts) {
@@ -88,17 +205,37 @@ void DeadReckoning::Update(const EncoderCounts& counts) {
                                                      (counts.front_right - last_front_right_));
     ds = arcs / (rate.left + rate.right);
   }
-  x_hat_[StateIndex::kX] += std::cos(heading_prev) * ds;
-  x_hat_[StateIndex::kY] += std::sin(heading_prev) * ds;
-  x_hat_[StateIndex::Heading(0)] = heading_prev + std::tan(steer_step) * ds / wheelbase_;
-  x_hat_[StateIndex::kSteer] = steer_new;
-  // Trailers: measured jackknife angles (paper IV-C, last sentence), chained
-  // from the car backwards: heading_i = heading_{i-1} - jackknife_i.
-  for (int i = 1; i <= num_trailers_; ++i) {
-    const double jackknife =
-        jackknife0_[i - 1] +
-        K_jack_ * static_cast<double>(counts.jackknife[i - 1] - jackknife_count0_[i - 1]);
-    x_hat_[StateIndex::Heading(i)] = x_hat_[StateIndex::Heading(i - 1)] - jackknife;
+  if (options_.jackknife_fusion) {
+    Predict(ds, steer_step);
+    x_hat_[StateIndex::kSteer] = steer_new;
+    for (int i = 1; i <= num_trailers_; ++i) {
+      const std::int64_t before = last_jackknife_count_[i - 1], now = counts.jackknife[i - 1];
+      last_jackknife_count_[i - 1] = now;
+      if (now == before) continue;
+      // The last edge crossed: count `now` going up, `now + 1` going down.
+      // The truth has moved past it by part of this step's swing (the
+      // model's jackknife rate times ds, at most one count).
+      const std::int64_t edge = now > before ? now : now + 1;
+      const double direction = now > before ? 1.0 : -1.0;
+      const double swing =
+          std::min(std::abs((f1_[StateIndex::Heading(i - 1)] - f1_[StateIndex::Heading(i)]) * scale_ * ds), K_jack_);
+      const double measured = jackknife0_[i - 1] +
+                              K_jack_ * static_cast<double>(edge - jackknife_count0_[i - 1]) + 0.5 * direction * swing;
+      FuseEdge(i, measured, swing);
+    }
+  } else {
+    x_hat_[StateIndex::kX] += std::cos(heading_prev) * ds;
+    x_hat_[StateIndex::kY] += std::sin(heading_prev) * ds;
+    x_hat_[StateIndex::Heading(0)] = heading_prev + std::tan(steer_step) * ds / wheelbase_;
+    x_hat_[StateIndex::kSteer] = steer_new;
+    // Trailers: measured jackknife angles (paper IV-C, last sentence), chained
+    // from the car backwards: heading_i = heading_{i-1} - jackknife_i.
+    for (int i = 1; i <= num_trailers_; ++i) {
+      const double jackknife =
+          jackknife0_[i - 1] +
+          K_jack_ * static_cast<double>(counts.jackknife[i - 1] - jackknife_count0_[i - 1]);
+      x_hat_[StateIndex::Heading(i)] = x_hat_[StateIndex::Heading(i - 1)] - jackknife;
+    }
   }
   last_drive_count_ = counts.drive;
   last_front_left_ = counts.front_left;

@@ -36,6 +36,10 @@ DeadReckoningOptions DeadReckoningFor(const Vehicle& vehicle, const LowerLevelCo
   DeadReckoningOptions o;
   o.front_wheel_distance = config.front_wheel_distance;
   o.geometry.wheelbase = vehicle.params().wheelbase;  // the other dimensions: the CATmobile's
+  o.jackknife_fusion = config.jackknife_fusion;
+  // The drive wheel slips (a few per cent, correlated over tens of ms); the
+  // front wheels roll free.
+  o.travel_noise_fraction = config.front_wheel_distance ? 0.005 : 0.05;
   return o;
 }
 

@@ -27,8 +27,24 @@
 // x3 the mean of the steering estimates before and after the step; the
 // heading then advances with that same midpoint angle. Derivation in
 // docs/simulator.md ("Dead reckoning from the front wheels").
+//
+// With DeadReckoningOptions::jackknife_fusion (issue 11 item 8) the estimate
+// is an extended Kalman filter whose state is the configuration (steering
+// excluded: it is measured), the travel scale k (true travel = k times the
+// wheels' K_drv travel: a wrong wheel radius, which no wheel encoder can see)
+// and one phase b_i per hitch encoder. The prediction is the dead reckoning
+// above, with ds scaled by k and the trailers' headings integrated with the
+// model (eq. 1, Vehicle::DriveColumn) instead of read from the encoders. The
+// measurement is the hitch encoders' edges: when count i changes, the true
+// jackknife angle has just crossed a known edge, jackknife_i(0) + b_i +
+// K_jack * edge, to within the step's own swing. How fast the jackknife swings
+// per unit of travel is fixed by the model, so the edges observe k, and
+// through the filter's correlations the position and headings that k
+// integrated. With no trailer it is exactly the dead reckoning above.
+// Derivation in docs/simulator.md ("Fusing the hitch encoders").
 #include <Eigen/Dense>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "cartrailer/estimate/encoders.h"
@@ -44,7 +60,31 @@ struct DeadReckoningOptions {
   // The front axle's geometry (its wheelbase is the car's; validated when
   // front_wheel_distance is set).
   SteeringGeometry geometry;
+  // Extended Kalman filter on the hitch encoders' edges (file comment). Off:
+  // the trailers' headings are read from the hitch encoders.
+  bool jackknife_fusion = false;
+  // Its priors and noises (validated when jackknife_fusion is set; every
+  // value finite and >= 0, those marked > 0 strictly):
+  // standard deviation of the travel scale k about 1 (a wheel radius off by
+  // up to a few per cent: tyre wear, load, pressure). > 0.
+  double scale_stddev = 0.02;
+  // Initial jackknife angles' error (the start is believed, not measured), rad.
+  double initial_jackknife_stddev = 0.25 * std::numbers::pi / 180.0;
+  // Initial car heading's error, rad; and position's, m.
+  double initial_heading_stddev = 0.2 * std::numbers::pi / 180.0;
+  double initial_position_stddev = 0.01;
+  // Travel noise per step: this fraction of the step's travel (slip of the
+  // drive wheel, or the front wheels' rolling) plus one road count.
+  double travel_noise_fraction = 0.005;
+  // Steering estimate's noise per step, rad (quantization, servo backlash). > 0.
+  double steer_noise = 0.05 * std::numbers::pi / 180.0;
+  // Edge timing: the edge lies somewhere in the step's swing (uniform, its
+  // variance swing^2 / 12) plus this floor, rad. > 0.
+  double edge_noise = 0.01 * std::numbers::pi / 180.0;
 };
+
+// Throws Error naming the field when an option is out of range.
+void ValidateDeadReckoningOptions(const DeadReckoningOptions& options);
 
 class DeadReckoning {
  public:
@@ -69,8 +109,18 @@ class DeadReckoning {
   const Eigen::VectorXd& estimate() const { return x_hat_; }
   // Number of updates since construction.
   std::int64_t num_updates() const { return num_updates_; }
+  // The travel scale k: true travel over the encoders' K_drv travel. 1
+  // unless jackknife_fusion is set.
+  double travel_scale() const { return scale_; }
+  // The filter's covariance, (state_dim + 1 + n) square: the configuration
+  // (the steering's row and column are 0), then k, then b_1..b_n. Empty
+  // unless jackknife_fusion is set.
+  const Eigen::MatrixXd& covariance() const { return P_; }
+  // Hitch-encoder edges fused so far (0 unless jackknife_fusion is set).
+  std::int64_t num_edges() const { return num_edges_; }
 
  private:
+  Vehicle vehicle_;
   double wheelbase_;
   double K_drv_;
   double K_str_;
@@ -86,6 +136,19 @@ class DeadReckoning {
   std::vector<double> jackknife0_;
   std::vector<std::int64_t> jackknife_count0_;
   std::int64_t num_updates_ = 0;
+
+  // jackknife_fusion: the filter (sized once in the constructor).
+  void InitFilter(const EncoderCounts& counts0);
+  void Predict(double ds_measured, double steer_step);
+  void FuseEdge(int trailer, double measured, double swing);
+  int KIndex() const { return static_cast<int>(x_hat_.size()); }
+  int BIndex(int trailer) const { return KIndex() + trailer; }
+  double scale_ = 1.0;
+  std::vector<double> phase_;              // b_i, rad
+  std::vector<std::int64_t> last_jackknife_count_;
+  Eigen::MatrixXd P_, F_, FP_, J_;         // filter, N x N; J_ state_dim square
+  Eigen::VectorXd f1_, x_step_, PHt_, g_;  // scratch
+  std::int64_t num_edges_ = 0;
 };
 
 }  // namespace cartrailer

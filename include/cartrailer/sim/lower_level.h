@@ -50,6 +50,11 @@ struct LowerLevelConfig {
   // the drive wheel's slip) rather than the drive wheel (the paper's IV-C).
   // On by default: issue 11 item 8 (docs/simulator.md).
   bool front_wheel_distance = true;
+  // Dead reckoning fuses the hitch encoders (an extended Kalman filter that
+  // also estimates the travel scale, DeadReckoningOptions::jackknife_fusion);
+  // off: the trailers' headings are read from them. On by default: issue 11
+  // item 8 (docs/simulator.md).
+  bool jackknife_fusion = true;
   void Validate() const;
 };
 
