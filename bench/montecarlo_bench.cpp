@@ -6,8 +6,9 @@
 // one printed line each.
 //   montecarlo_bench                       all three experiments, 100 seeds
 //   CT_MC_SEEDS=20 montecarlo_bench --benchmark_filter=dock
-// The second argument is the dead reckoning: 1 from the front wheels (the
-// default), 0 the paper's drive-wheel dead reckoning, for comparison.
+// The second argument is the dead reckoning: 2 from the front wheels with the
+// hitch encoders fused (the default), 1 from the front wheels alone, 0 the
+// paper's drive-wheel dead reckoning, for comparison.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -36,7 +37,10 @@ void MonteCarlo(benchmark::State& state) {
   const int seeds = Seeds();
   ct::LowerLevelConfig lower;
   lower.front_wheel_distance = state.range(1) != 0;
-  const char* dead_reckoning = lower.front_wheel_distance ? "front wheels" : "drive wheel";
+  lower.jackknife_fusion = state.range(1) == 2;
+  const char* dead_reckoning = lower.jackknife_fusion        ? "front wheels + hitch fusion"
+                               : lower.front_wheel_distance ? "front wheels"
+                                                            : "drive wheel";
   ct::io::MonteCarloSummary m;
   for (auto _ : state) m = ct::io::RunMonteCarlo(e, ct::RealisticProfile(), 1, seeds, lower);
   constexpr double kInch = 0.0254;
@@ -55,7 +59,7 @@ void MonteCarlo(benchmark::State& state) {
               name, dead_reckoning, seeds, m.collisions, m.stopped, m.worst_final_error / kInch, m.median_final_error / kInch,
               m.worst_max_error / kInch, m.median_max_error / kInch, m.worst_drive_ratio, m.worst_steer_ratio);
 }
-BENCHMARK(MonteCarlo)->ArgsProduct({{0, 1, 2}, {1, 0}})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(MonteCarlo)->ArgsProduct({{0, 1, 2}, {2, 1, 0}})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

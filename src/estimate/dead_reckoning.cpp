@@ -123,41 +123,64 @@ void DeadReckoning::InitFilter(const EncoderCounts& counts0) {
   J_.resize(dim, dim);
   f1_.resize(dim);
   x_step_.resize(dim);
+  x_next_.resize(dim);
+  step_workspace_.f1_x.resize(dim);
+  step_workspace_.x_mid.resize(dim);
+  step_workspace_.J_f1_x.resize(dim, dim);
+  step_workspace_.J_product.resize(dim, dim);
   PHt_.resize(N);
   g_.resize(dim);
   phase_.assign(n, 0.0);
   last_jackknife_count_.assign(counts0.jackknife.begin(), counts0.jackknife.end());
 }
 
-// Prediction over one step: the mean by the model's kinematics per unit
-// travel (eq. 1) at the step's steering, times k ds_measured; the covariance
-// by its Jacobian F = I + ds J_f1_x (state), d/dk = ds_measured f1, and the
-// noises of the travel (along f1) and of the steering (along ds df1/dsteer).
+void DeadReckoningStep(const Vehicle& vehicle, const Eigen::VectorXd& x, double scale, double ds_measured,
+                       Eigen::VectorXd* x_next, Eigen::MatrixXd* J_xnext_x, Eigen::VectorXd* J_xnext_scale,
+                       Eigen::VectorXd* J_xnext_steer, DeadReckoningStepWorkspace* w) {
+  const int dim = vehicle.state_dim();
+  Require(x.size() == dim, "dead reckoning step: x must have size state_dim");
+  const double h = scale * ds_measured;
+  vehicle.DriveColumn(x, &w->f1_x, &w->J_f1_x);  // f1(x), J_f1_x(x)
+  w->x_mid = x + (0.5 * h) * w->f1_x;             // its steer is x's: f1 has no steer row
+  // J_xnext_scale holds f1(x_mid) and J_xnext_x holds J_f1_x(x_mid) until
+  // they are combined.
+  vehicle.DriveColumn(w->x_mid, J_xnext_scale, J_xnext_x);
+  *x_next = x + h * *J_xnext_scale;
+  (*x_next)[StateIndex::kSteer] = x[StateIndex::kSteer];
+  // d x_mid / d steer = e_steer + (h / 2) J_f1_x(x) e_steer (in x_mid, no
+  // longer needed), then d x_next / d steer = h J_f1_x(x_mid) d x_mid / d steer.
+  w->x_mid = (0.5 * h) * w->J_f1_x.col(StateIndex::kSteer);
+  w->x_mid[StateIndex::kSteer] += 1.0;
+  *J_xnext_steer = h * J_xnext_x->lazyProduct(w->x_mid);
+  // d x_next / d scale = ds_measured (f1(x_mid) + (h / 2) J_f1_x(x_mid) f1(x)).
+  *J_xnext_scale = ds_measured * (*J_xnext_scale + (0.5 * h) * J_xnext_x->lazyProduct(w->f1_x));
+  // I + h J_b (I + (h / 2) J_a) = I + h J_b + (h^2 / 2) J_b J_a.
+  w->J_product = J_xnext_x->lazyProduct(w->J_f1_x);
+  *J_xnext_x = h * *J_xnext_x + (0.5 * h * h) * w->J_product;
+  J_xnext_x->diagonal().array() += 1.0;
+  J_xnext_x->col(StateIndex::kSteer).setZero();
+  (*J_xnext_x)(StateIndex::kSteer, StateIndex::kSteer) = 1.0;
+}
+
+// Prediction over one step (DeadReckoningStep): the covariance by its
+// Jacobian, with k's column d x_next / dk, plus the noises of the travel
+// (along f1) and of the steering (along d x_next / d steer).
 void DeadReckoning::Predict(double ds_measured, double steer_step) {
   const int dim = static_cast<int>(x_hat_.size());
   const int N = static_cast<int>(P_.rows());
   x_step_ = x_hat_;
   x_step_[StateIndex::kSteer] = steer_step;
-  vehicle_.DriveColumn(x_step_, &f1_, &J_);
-  const double ds = scale_ * ds_measured;
-  for (int r = 0; r < dim; ++r) {
-    if (r == StateIndex::kSteer) continue;
-    x_hat_[r] += ds * f1_[r];
-  }
-  F_.setIdentity();
-  F_.topLeftCorner(dim, dim) += ds * J_;
-  F_.col(StateIndex::kSteer).setZero();  // the steering is measured: not a filter state
-  F_(StateIndex::kSteer, StateIndex::kSteer) = 1.0;
-  F_.col(KIndex()).head(dim) = ds_measured * f1_;
+  DeadReckoningStep(vehicle_, x_step_, scale_, ds_measured, &x_next_, &J_, &f1_, &g_, &step_workspace_);
+  x_hat_ = x_next_;
+  // f1_ is d x_next / dk, about ds_measured f1: the travel noise is along it.
+  F_.topLeftCorner(dim, dim) = J_;
+  F_.col(KIndex()).head(dim) = f1_;
   FP_.noalias() = F_.lazyProduct(P_);
   P_.noalias() = FP_.lazyProduct(F_.transpose());
-  const double travel_sd = options_.travel_noise_fraction * std::abs(ds_measured);
-  g_ = ds * J_.col(StateIndex::kSteer);
+  const double travel_var = options_.travel_noise_fraction * options_.travel_noise_fraction;
   const double steer_var = options_.steer_noise * options_.steer_noise;
   for (int r = 0; r < dim; ++r) {
-    for (int c = 0; c < dim; ++c) {
-      P_(r, c) += travel_sd * travel_sd * f1_[r] * f1_[c] + steer_var * g_[r] * g_[c];
-    }
+    for (int c = 0; c < dim; ++c) P_(r, c) += travel_var * f1_[r] * f1_[c] + steer_var * g_[r] * g_[c];
   }
   for (int r = 0; r < N; ++r) {
     for (int c = r + 1; c < N; ++c) P_(r, c) = P_(c, r) = 0.5 * (P_(r, c) + P_(c, r));
@@ -218,7 +241,7 @@ void DeadReckoning::Update(const EncoderCounts& counts) {
       const std::int64_t edge = now > before ? now : now + 1;
       const double direction = now > before ? 1.0 : -1.0;
       const double swing =
-          std::min(std::abs((f1_[StateIndex::Heading(i - 1)] - f1_[StateIndex::Heading(i)]) * scale_ * ds), K_jack_);
+          std::min(std::abs((f1_[StateIndex::Heading(i - 1)] - f1_[StateIndex::Heading(i)]) * scale_), K_jack_);
       const double measured = jackknife0_[i - 1] +
                               K_jack_ * static_cast<double>(edge - jackknife_count0_[i - 1]) + 0.5 * direction * swing;
       FuseEdge(i, measured, swing);

@@ -279,6 +279,29 @@ TEST(EstimateAllocation, DeadReckoningUpdateAllocatesNothing) {
   EXPECT_EQ(dr.num_updates(), 200);
 }
 
+TEST(EstimateAllocation, DeadReckoningUpdateWithJackknifeFusionAllocatesNothing) {
+  const Planned& d = Dock();
+  const Vehicle& v = d.scenario.problem.vehicle;
+  EncoderCounts counts = CountsFor(v);
+  DeadReckoningOptions o;
+  o.front_wheel_distance = true;
+  o.geometry.wheelbase = v.params().wheelbase;
+  o.jackknife_fusion = true;
+  DeadReckoning dr(v, EncoderSpec{}, d.tg.trajectory.x_d.col(0), counts, o);
+  EXPECT_EQ(AllocationsOf([&] {
+              for (int k = 1; k <= 200; ++k) {
+                counts.front_left += 3;
+                counts.front_right += 4;
+                counts.steer += (k % 3) - 1;
+                for (auto& j : counts.jackknife) j += (k % 5 == 0) ? 1 : 0;  // an edge every 5 updates
+                dr.Update(counts);
+              }
+            }),
+            0);
+  EXPECT_EQ(dr.num_updates(), 200);
+  EXPECT_EQ(dr.num_edges(), 40 * v.num_trailers());
+}
+
 TEST(LowerLevelAllocation, OneFiveMillisecondTickAllocatesNothing) {
   const Planned& d = Dock();
   const Vehicle& v = d.scenario.problem.vehicle;

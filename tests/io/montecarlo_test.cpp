@@ -4,8 +4,9 @@
 // - every injected fault is detected within its bound, stops the car (the
 //   e-stop's deceleration) without collision, and says why;
 // - fault-free runs on seeds 1-20 are never stopped (no false positive);
-// - a few Monte Carlo seeds meet the tracking targets (the 100-seed figures
-//   come from bench/montecarlo_bench).
+// - a few Monte Carlo seeds meet the tracking targets (no collision, final
+//   error <= 1 in, largest <= 2 in; the 100-seed figures come from
+//   bench/montecarlo_bench).
 #include "cartrailer/io/montecarlo.h"
 
 #include <gtest/gtest.h>
@@ -123,6 +124,30 @@ TEST_P(FaultFree, RealisticRunsOnSeedsOneToTwentyAreNeverStoppedAndKeepAMarginTo
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FaultFree, ::testing::ValuesIn(kExperiments));
+
+class TrackingTarget : public ::testing::TestWithParam<const char*> {};
+
+// Issue 11 item 8's target on a few seeds (the 100 are the benchmark's,
+// docs/simulator.md): no collision, final error <= 1 in, largest <= 2 in.
+// The dock trailer meets it only with the hitch encoders fused into dead
+// reckoning (its 0.9 % wheel-radius error otherwise leaves it at 0.8-1.05 in
+// on these seeds); the test of that is the second half.
+TEST_P(TrackingTarget, RealisticRunsOnSeedsOneToThreeEndWithinOneInchAndNeverStrayTwo) {
+  const MonteCarloSummary m = RunMonteCarlo(Experiment(GetParam()), RealisticProfile(), 1, 3);
+  EXPECT_EQ(m.collisions, 0);
+  for (const MonteCarloRun& r : m.runs) {
+    EXPECT_LE(r.summary.final_position_error, 1.0 * kInch) << "seed " << r.seed;
+    EXPECT_LE(r.summary.max_position_error, 2.0 * kInch) << "seed " << r.seed;
+  }
+  if (std::string(GetParam()) != "dock_trailer") return;
+  LowerLevelConfig unfused;
+  unfused.jackknife_fusion = false;
+  const MonteCarloSummary without = RunMonteCarlo(Experiment(GetParam()), RealisticProfile(), 1, 3, unfused);
+  EXPECT_GT(without.worst_final_error, 1.0 * kInch);  // seed 3: 1.05 in
+  EXPECT_LT(m.worst_final_error, 0.5 * without.worst_final_error);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, TrackingTarget, ::testing::ValuesIn(kExperiments));
 
 TEST(MonteCarlo, TheMedianIsTheMiddleRunAndTheWorstTheLargest) {
   const MonteCarloSummary m = RunMonteCarlo(Experiment("parallel_park"), RealisticProfile(), 3, 3);

@@ -86,6 +86,27 @@ struct DeadReckoningOptions {
 // Throws Error naming the field when an option is out of range.
 void ValidateDeadReckoningOptions(const DeadReckoningOptions& options);
 
+// The filter's prediction over one step (jackknife_fusion): from x (size
+// vehicle.state_dim(); its steer is the steering the step is integrated
+// with) the car travels h = scale * ds_measured (m) along the model's drive
+// column f1 (eq. 1), by the explicit midpoint rule (the truth rolls with the
+// curvature of the step's middle; an Euler step lags by h / 2, which a
+// filter reads as a travel scale of 1 - h / (2 L)):
+//   x_mid = x + (h / 2) f1(x),  x_next = x + h f1(x_mid), x_next's steer = x's;
+//   J_xnext_x = I + h J_f1_x(x_mid) (I + (h / 2) J_f1_x(x)), its steer column
+//     zero and (steer, steer) = 1 (the steering is measured, not predicted);
+//   J_xnext_scale = d x_next / d scale;
+//   J_xnext_steer = d x_next / d steer (the column J_xnext_x leaves out).
+// The outputs and the workspace are resized when their size differs (so it
+// allocates nothing once they have it); none may alias x.
+struct DeadReckoningStepWorkspace {
+  Eigen::VectorXd f1_x, x_mid;
+  Eigen::MatrixXd J_f1_x, J_product;
+};
+void DeadReckoningStep(const Vehicle& vehicle, const Eigen::VectorXd& x, double scale, double ds_measured,
+                       Eigen::VectorXd* x_next, Eigen::MatrixXd* J_xnext_x, Eigen::VectorXd* J_xnext_scale,
+                       Eigen::VectorXd* J_xnext_steer, DeadReckoningStepWorkspace* workspace);
+
 class DeadReckoning {
  public:
   // vehicle: supplies the wheelbase L0 and the number of trailers n.
@@ -146,8 +167,9 @@ class DeadReckoning {
   double scale_ = 1.0;
   std::vector<double> phase_;              // b_i, rad
   std::vector<std::int64_t> last_jackknife_count_;
-  Eigen::MatrixXd P_, F_, FP_, J_;         // filter, N x N; J_ state_dim square
-  Eigen::VectorXd f1_, x_step_, PHt_, g_;  // scratch
+  Eigen::MatrixXd P_, F_, FP_, J_;             // filter, N x N; J_ state_dim square
+  Eigen::VectorXd f1_, x_step_, x_next_, PHt_, g_;  // scratch
+  DeadReckoningStepWorkspace step_workspace_;
   std::int64_t num_edges_ = 0;
 };
 
