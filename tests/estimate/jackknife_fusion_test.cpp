@@ -8,7 +8,8 @@
 //   encoders count with a radius 1 % off and an arbitrary phase; the filter
 //   recovers the travel scale and lands near the true pose, where the plain
 //   dead reckoning is off by about the 1 %;
-// - with no trailer it is the plain dead reckoning; its covariance stays
+// - with no trailer it is the plain dead reckoning (at the midpoint
+//   heading); its covariance stays
 //   symmetric and positive semi-definite; bad options are refused by name.
 #include <gtest/gtest.h>
 
@@ -200,14 +201,14 @@ TEST(JackknifeFusion, OnExactMotionWithAOnePercentRadiusErrorRecoversTheScaleAnd
                 (d.plain - d.truth)[StateIndex::Heading(0)] * 180 / M_PI);
     ASSERT_LT(d.largest_jackknife, Deg(80.0));  // a drive the model holds (no jackknifing)
     EXPECT_GT(d.edges, 100);
-    // The scale to within 0.1 % (its prior: 2 %), and inside 3 of its
-    // standard deviations.
-    EXPECT_NEAR(d.scale, true_scale, 1e-3);
+    // The scale to within 0.02 % (its prior: 2 %; measured 0.006 %), and
+    // inside 3 of its standard deviations.
+    EXPECT_NEAR(d.scale, true_scale, 2e-4);
     EXPECT_LT(std::abs(d.scale - true_scale), 3.0 * d.scale_stddev);
     // The plain dead reckoning carries the 1 % over the ~5 m net
-    // displacement; the fused one removes most of it.
+    // displacement (74 mm); the fused one removes nearly all of it (0.4 mm).
     EXPECT_GT(plain_error, 0.02);
-    EXPECT_LT(fused_error, 0.25 * plain_error);
+    EXPECT_LT(fused_error, 0.05 * plain_error);
     for (int i = 1; i <= trailers; ++i) {
       EXPECT_NEAR(Vehicle::Jackknife(d.fused, i), Vehicle::Jackknife(d.truth, i), Deg(0.2)) << "jackknife " << i;
     }

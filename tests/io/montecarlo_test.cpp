@@ -130,7 +130,7 @@ class TrackingTarget : public ::testing::TestWithParam<const char*> {};
 // Issue 11 item 8's target on a few seeds (the 100 are the benchmark's,
 // docs/simulator.md): no collision, final error <= 1 in, largest <= 2 in.
 // The dock trailer meets it only with the hitch encoders fused into dead
-// reckoning (its 0.9 % wheel-radius error otherwise leaves it at 0.8-1.05 in
+// reckoning (its 0.9 % wheel-radius error otherwise leaves it at 0.77-1.05 in
 // on these seeds); the test of that is the second half.
 TEST_P(TrackingTarget, RealisticRunsOnSeedsOneToThreeEndWithinOneInchAndNeverStrayTwo) {
   const MonteCarloSummary m = RunMonteCarlo(Experiment(GetParam()), RealisticProfile(), 1, 3);

@@ -33,8 +33,10 @@
 // excluded: it is measured), the travel scale k (true travel = k times the
 // wheels' K_drv travel: a wrong wheel radius, which no wheel encoder can see)
 // and one phase b_i per hitch encoder. The prediction is the dead reckoning
-// above, with ds scaled by k and the trailers' headings integrated with the
-// model (eq. 1, Vehicle::DriveColumn) instead of read from the encoders. The
+// above, with ds scaled by k, integrated by the midpoint rule, and the
+// trailers' headings integrated with the model (eq. 1,
+// Vehicle::DriveColumn) instead of read from the encoders
+// (DeadReckoningStep). The
 // measurement is the hitch encoders' edges: when count i changes, the true
 // jackknife angle has just crossed a known edge, jackknife_i(0) + b_i +
 // K_jack * edge, to within the step's own swing. How fast the jackknife swings
