@@ -36,13 +36,13 @@
 // above, with ds scaled by k, integrated by the midpoint rule, and the
 // trailers' headings integrated with the model (eq. 1,
 // Vehicle::DriveColumn) instead of read from the encoders
-// (DeadReckoningStep). The
-// measurement is the hitch encoders' edges: when count i changes, the true
-// jackknife angle has just crossed a known edge, jackknife_i(0) + b_i +
-// K_jack * edge, to within the step's own swing. How fast the jackknife swings
-// per unit of travel is fixed by the model, so the edges observe k, and
-// through the filter's correlations the position and headings that k
-// integrated. With no trailer it is exactly the dead reckoning above.
+// (DeadReckoningStep). The measurement is the hitch encoders' edges: when
+// count i changes, the true jackknife angle has just crossed a known edge,
+// jackknife_i(0) + b_i + K_jack * edge, to within the step's own swing. How
+// fast the jackknife swings per unit of travel is fixed by the model, so the
+// edges observe k, and through the filter's correlations the position and
+// headings that k integrated. With no trailer it is the dead reckoning above
+// at the step's midpoint heading (k stays 1).
 // Derivation in docs/simulator.md ("Fusing the hitch encoders").
 #include <Eigen/Dense>
 #include <cstdint>
@@ -75,8 +75,9 @@ struct DeadReckoningOptions {
   // Initial car heading's error, rad; and position's, m.
   double initial_heading_stddev = 0.2 * std::numbers::pi / 180.0;
   double initial_position_stddev = 0.01;
-  // Travel noise per step: this fraction of the step's travel (slip of the
-  // drive wheel, or the front wheels' rolling) plus one road count.
+  // Travel noise per step, as a fraction of the step's travel (slip of the
+  // drive wheel, or the front wheels' rolling). The lower level sets 0.5 %
+  // for the front wheels, 5 % for the drive wheel.
   double travel_noise_fraction = 0.005;
   // Steering estimate's noise per step, rad (quantization, servo backlash). > 0.
   double steer_noise = 0.05 * std::numbers::pi / 180.0;
