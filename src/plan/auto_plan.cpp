@@ -166,8 +166,23 @@ class Portfolio {
     return converged;
   }
 
-  // One front-end start: search, fit, polish (and reverse, polish again).
+  // One front-end start. When its search stopped in a goal region widened
+  // by the goal's free space and the polish did not converge from there, the
+  // search runs once more with the plain region: a rough path that ends
+  // nearer the goal, for a few more expansions.
   bool FrontEnd(bool from_goal, const FrontEndOptions& level, int level_index, double budget) {
+    bool widened = false;
+    if (FrontEndOnce(from_goal, level, level_index, budget, &widened)) return true;
+    if (!widened || Remaining() <= 0) return false;
+    FrontEndOptions plain = level;
+    plain.goal_region_by_clearance = false;
+    return FrontEndOnce(from_goal, plain, level_index, Remaining(), nullptr);
+  }
+
+  // Search, fit, polish (and reverse, polish again). `widened`, when not
+  // null, says whether the search found a path into a widened goal region.
+  bool FrontEndOnce(bool from_goal, const FrontEndOptions& level, int level_index, double budget,
+                    bool* widened) {
     const PlanProblem& p = local_;
     PlanProblem rooted = p;
     if (from_goal) std::swap(rooted.start, rooted.goal);
@@ -194,7 +209,13 @@ class Portfolio {
       return false;
     }
     front_end_.found += 1;
+    if (widened) {
+      // (normalized: lengths in wheelbases)
+      *widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
+                 fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
+    }
     detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
+    if (!level.goal_region_by_clearance) detail << ", plain goal region";
     // A towed trailer is unstable in reverse: inputs that follow the rough
     // path closely still let the hitch angles run away when integrated
     // backwards, and Newton's sensitivities blow up with them. When the

@@ -421,8 +421,17 @@ class Search {
     {
       double dp = 0, da = 0;
       GoalGap(p.start, &dp, &da);
-      pos_tol_ = std::max(0.02 * wb_, std::min(o.goal_position_tolerance * wb_, 0.3 * dp));
-      ang_tol_ = o.goal_heading_tolerance;
+      // The polish closes the rest of the gap, which takes room: the region
+      // grows where the goal has free space around it (scaled by the goal's
+      // clearance beyond the margin against a quarter wheelbase, within
+      // [1, 2.5]).
+      double scale = 1.0;
+      if (o.goal_region_by_clearance) {
+        const double slack = ExactClearance(p.goal) - p.clearance_margin;
+        scale = std::clamp(slack / (0.25 * wb_), 1.0, 2.5);
+      }
+      pos_tol_ = std::max(0.02 * wb_, std::min(scale * o.goal_position_tolerance * wb_, 0.3 * dp));
+      ang_tol_ = std::min(scale * o.goal_heading_tolerance, 30.0 * M_PI / 180);
       if (dp < 0.5 * o.goal_position_tolerance * wb_) ang_tol_ = std::min(ang_tol_, 3.0 * M_PI / 180);
     }
     // Heading cells no coarser than half the turn of a full primitive at the
@@ -560,6 +569,8 @@ class Search {
     } else if (out.status == FrontEndStatus::kNoPath && !open.empty()) {
       out.status = FrontEndStatus::kExpansionLimit;
     }
+    out.goal_region_position = pos_tol_;
+    out.goal_region_angle = ang_tol_;
     out.wall_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return out;
   }

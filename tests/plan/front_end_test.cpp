@@ -192,8 +192,32 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   // The search integrates with RK4 steps of 0.16 wheelbases, the re-drive
   // with 40 sub-steps a primitive: they agree to RK4's truncation error.
   EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-4);
-  EXPECT_LE(r.goal_gap_position, o.goal_position_tolerance);
-  EXPECT_LE(r.goal_gap_angle, o.goal_heading_tolerance);
+  EXPECT_LE(r.goal_gap_position, r.goal_region_position);
+  EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
+}
+
+// The goal region: 2.5 times the tolerances (the heading at most 30 deg)
+// where the goal has room, the tolerances themselves where its clearance
+// beyond the margin is under a quarter wheelbase, and the tolerances
+// without the scaling. The search's budget is tiny: only the region is
+// looked at.
+TEST(FrontEnd, GoalRegionGrowsWithTheGoalsFreeSpaceAndNeverShrinks) {
+  FrontEndOptions o;
+  o.max_expansions = 20;
+  const PlanProblem open = Courtyard();  // the goal is 1.5 wheelbases from the block, more from the walls
+  const FrontEndResult wide = SearchPath(open, o);
+  EXPECT_NEAR(wide.goal_region_position, 2.5 * o.goal_position_tolerance, 1e-12);
+  EXPECT_NEAR(wide.goal_region_angle, Deg(30), 1e-12);
+  PlanProblem tight = Courtyard();  // walls 0.175 beside the trailer, 0.25 beside the car
+  tight.obstacles.push_back({"north", {ConvexPolygon::Box(5.0, 10.0, 0.6, 1.0, "north")}});
+  tight.obstacles.push_back({"south", {ConvexPolygon::Box(5.0, 10.0, -1.0, -0.6, "south")}});
+  const FrontEndResult narrow = SearchPath(tight, o);
+  EXPECT_NEAR(narrow.goal_region_position, o.goal_position_tolerance, 1e-12);
+  EXPECT_NEAR(narrow.goal_region_angle, o.goal_heading_tolerance, 1e-12);
+  o.goal_region_by_clearance = false;
+  const FrontEndResult fixed = SearchPath(open, o);
+  EXPECT_NEAR(fixed.goal_region_position, o.goal_position_tolerance, 1e-12);
+  EXPECT_NEAR(fixed.goal_region_angle, o.goal_heading_tolerance, 1e-12);
 }
 
 // Reversing with one or two trailers under StabilizingSteer (held over

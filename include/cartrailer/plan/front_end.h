@@ -70,6 +70,13 @@ struct FrontEndOptions {
   // every heading within the angle.
   double goal_position_tolerance = 0.4;
   double goal_heading_tolerance = 12.0 * M_PI / 180.0;
+  // Both tolerances grow with the goal's free space: scaled by its
+  // clearance beyond the margin over a quarter wheelbase, clamped to
+  // [1, 2.5] (heading at most 30 degrees). The polish closes the gap, which
+  // is easy in the open: the search stops sooner there. (Shrinking the
+  // region at tight goals was tried: the search then failed more often
+  // than the polish gained.)
+  bool goal_region_by_clearance = true;
   // Search budget.
   int max_expansions = 200000;
   double time_limit = 5.0;  // seconds
@@ -106,6 +113,10 @@ struct FrontEndResult {
   // (problem unit), and the largest heading error (rad).
   double goal_gap_position = 0.0;
   double goal_gap_angle = 0.0;
+  // The goal region the search stopped in: its position (problem unit) and
+  // heading (rad) tolerances, after the scaling by the goal's clearance.
+  double goal_region_position = 0.0;
+  double goal_region_angle = 0.0;
 };
 
 // Searches a path from problem.start to near problem.goal. Throws Error for

@@ -1,0 +1,42 @@
+// A sample of generated scenarios planned with default settings (issue 8's
+// "small sample in the test run"; the 200-per-family run is the benchmark,
+// docs/planner.md). tests/data/generated/ holds, per family, the first
+// instance of `cartrailer generate FAMILY --count 15 --seed 11` that
+// converged in that benchmark (instance 0; for dock instance 1, dock_0 is
+// one of the set's failures): a guard that they keep converging, not a
+// success rate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/scenario.h"
+
+namespace cartrailer::io {
+namespace {
+
+class GeneratedSample : public testing::TestWithParam<std::string> {};
+
+TEST_P(GeneratedSample, ConvergesWithDefaultSettingsAndPassesTheExactCheck) {
+  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + GetParam() + ".yaml");
+  PlanScenarioOptions o;
+  o.time_limit = 900;  // the searches are bounded by expansions: the same plan on a loaded or sanitized build
+  const ScenarioPlan plan = PlanScenario(s, o);
+  ASSERT_TRUE(plan.converged()) << ToString(plan.result.status) << ": " << plan.result.message;
+  EXPECT_FALSE(plan.check.collided);
+  EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(plan.check.steer_excess, 0.0);
+  EXPECT_LE(plan.check.jackknife_excess, 0.0);
+  // goal_tolerance bounds each component, in wheelbases and rad.
+  const double wheelbase = s.problem.vehicle.params().wheelbase;
+  EXPECT_LE(plan.result.goal_error_position, std::sqrt(2.0) * s.planner.goal_tolerance * wheelbase);
+  EXPECT_LE(plan.result.goal_error_angle, s.planner.goal_tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,
+                         testing::Values("parallel_park_0", "dock_1", "corridor_0", "parking_lot_0", "cluttered_0",
+                                         "mixed_0"));
+
+}  // namespace
+}  // namespace cartrailer::io
