@@ -16,9 +16,15 @@ set(ct_python_env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} CT_SOURCE_DIR=${PROJECT
 if(CARTRAILER_SANITIZE)
   # The interpreter is not instrumented: the ASan runtime must be loaded
   # first, and CPython's own allocations at exit are not ours to report.
+  # libstdc++ is preloaded with it: python3 does not link it, and ASan's
+  # __cxa_throw interceptor finds the real one only if it is loaded when
+  # ASan starts ("CHECK failed: real___cxa_throw != 0" on the first C++
+  # exception otherwise).
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE ct_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND ct_python_env LD_PRELOAD=${ct_libasan} ASAN_OPTIONS=detect_leaks=0)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                  OUTPUT_VARIABLE ct_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND ct_python_env LD_PRELOAD=${ct_libasan}:${ct_libstdcxx} ASAN_OPTIONS=detect_leaks=0)
 endif()
 add_test(NAME python_unittest
   COMMAND ${CMAKE_COMMAND} -E env ${ct_python_env} ${Python3_EXECUTABLE} -m unittest -v test_cartrailer

@@ -10,7 +10,11 @@
 //    goal out to the start), where a towed trailer is pulled forward and
 //    stable, and the polished path is reversed (exactly, in coefficient
 //    space: u(s) -> -u(1 - s)) and polished once more in the true direction.
-//    Then the other end, then a finer resolution.
+//    Then the other end; after the named guesses of 3., other primitive sets (seven and nine
+//    steering levels, a greedier heuristic weight) at the same budget, then
+//    a finer resolution. A search that stopped in a goal region widened by
+//    the goal's free space, and whose polish failed, runs once more with the
+//    plain region.
 // 3. A portfolio of named guesses (forward-backward-forward and sinusoidal,
 //    two amplitudes, with and without an obstacle-free first stage).
 // Every start but the last runs with stall detection, so a start that leads
