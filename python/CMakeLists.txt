@@ -1,7 +1,10 @@
 # The Python module `cartrailer` (python/cartrailer_module.cpp), built when
 # pybind11 is found. The ct_* libraries are static; a shared module needs them
 # position-independent (set in the top-level CMakeLists.txt).
-pybind11_add_module(cartrailer_python cartrailer_module.cpp)
+# NO_EXTRAS: no link-time optimization (pybind11's default), which gains
+# nothing here -- the libraries are not LTO objects -- and made the link of
+# the sanitized module a serial LTO pass of minutes in the test run.
+pybind11_add_module(cartrailer_python NO_EXTRAS cartrailer_module.cpp)
 set_target_properties(cartrailer_python PROPERTIES OUTPUT_NAME cartrailer
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(cartrailer_python PRIVATE ct_io)

@@ -67,6 +67,9 @@ py::dict PlanDict(const ct::io::Scenario& s, const ct::io::ScenarioPlan& sp) {
 
 PYBIND11_MODULE(cartrailer, m) {
   m.doc() = "cartrailer: plan, time and track maneuvers of a car towing 0..n trailers (CATmobile)";
+  // numpy at import time: pybind11 would import it at the first array
+  // returned (about 0.1 s inside the first plan() call).
+  py::module_::import("numpy");
   static py::exception<ct::Error> error(m, "Error", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
