@@ -405,7 +405,8 @@ class Search {
     // Where an end has less separating-axis clearance than the margin (the
     // measure is a lower bound on the distance the scenario was checked
     // with), the search keeps what the end has; the polish meets the margin.
-    const double end_clear = std::min(ExactClearance(p.start), ExactClearance(p.goal));
+    const double goal_clear = ExactClearance(p.goal);
+    const double end_clear = std::min(ExactClearance(p.start), goal_clear);
     margin_ = std::min(p.clearance_margin, 0.999 * end_clear) +
               std::clamp(0.5 * (end_clear - p.clearance_margin), 0.0, o.extra_clearance * wb_);
     // Heuristic maps: each body's axle to its goal position.
@@ -427,7 +428,7 @@ class Search {
       // [1, 2.5]).
       double scale = 1.0;
       if (o.goal_region_by_clearance) {
-        const double slack = ExactClearance(p.goal) - p.clearance_margin;
+        const double slack = goal_clear - p.clearance_margin;
         scale = std::clamp(slack / (0.25 * wb_), 1.0, 2.5);
       }
       pos_tol_ = std::max(0.02 * wb_, std::min(scale * o.goal_position_tolerance * wb_, 0.3 * dp));
