@@ -34,6 +34,8 @@ file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(cartrailer ${CT_CLI_SOURCES})
 target_link_libraries(cartrailer PRIVATE ct_report CLI11::CLI11)
 target_include_directories(cartrailer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# One translation unit: every command file instantiates CLI11 (header-only).
+set_target_properties(cartrailer PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # CLI11 is header-only and large: parsed once for the command files.
 target_precompile_headers(cartrailer PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+namespace fault_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -65,3 +66,4 @@ TEST(FaultCli, AnInjectedFaultStopsTheRunWithExitOneAndIsInTheSummary) {
 }
 
 }  // namespace
+}  // namespace fault_cli_test

@@ -10,6 +10,7 @@
 
 #include "cartrailer/io/scenario.h"
 
+namespace generate_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -129,3 +130,4 @@ TEST(BenchmarkCli, BadInputExitsWithStatusTwo) {
 }
 
 }  // namespace
+}  // namespace generate_cli_test

@@ -13,6 +13,7 @@
 #include <sstream>
 
 
+namespace modes_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -128,3 +129,4 @@ TEST(TeleopCli, AScriptInSimulatedTimeDrivesTheScenarioCarAndWritesTheLog) {
 }
 
 }  // namespace
+}  // namespace modes_cli_test

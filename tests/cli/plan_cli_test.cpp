@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+namespace plan_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -87,3 +88,4 @@ TEST(PlanCli, NonConvergenceExitsWithStatusOneAndWritesTheBestIterate) {
 }
 
 }  // namespace
+}  // namespace plan_cli_test

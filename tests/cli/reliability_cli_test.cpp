@@ -24,6 +24,7 @@
 #include "cartrailer/io/limits.h"
 #include "cartrailer/io/scenario.h"
 
+namespace reliability_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -532,3 +533,4 @@ TEST(ReliabilityCli, SimulateReusingAPlanGivesByteIdenticalResultsToAFreshRun) {
 }
 
 }  // namespace
+}  // namespace reliability_cli_test

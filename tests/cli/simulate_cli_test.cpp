@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+namespace simulate_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -78,3 +79,4 @@ TEST(SimulateCli, TakesTheCalibrationOfAnEarlierCalibrateRun) {
 }
 
 }  // namespace
+}  // namespace simulate_cli_test

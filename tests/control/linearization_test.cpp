@@ -13,7 +13,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::linearization_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -233,4 +233,4 @@ TEST(DiscretizeTest, RejectsBadShapesAndStepsNamingThem) {
   EXPECT_NE(message(A, Eigen::MatrixXd::Ones(2, 2), 0.1).find("B is 2 x 2"), std::string::npos);
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::linearization_test

@@ -19,7 +19,7 @@
 #include "cartrailer/model/error.h"
 #include "cartrailer/model/vehicle.h"
 
-namespace cartrailer {
+namespace cartrailer::lqr_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -306,4 +306,4 @@ TEST(LqrTest, RejectsBadWeightsAndShapesNamingThem) {
   EXPECT_NE(message(bad).find("Q is not symmetric"), std::string::npos) << message(bad);
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::lqr_test

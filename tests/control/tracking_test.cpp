@@ -15,7 +15,7 @@
 #include "cartrailer/control/linearization.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::tracking_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -265,4 +265,4 @@ TEST(TrackingLawTest, StabilizesAReversingTrailerThatJackknivesOpenLoop) {
   RecordProperty("closed_angle_position", std::to_string(closed_err[0]) + " " + std::to_string(closed_err[1]));
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::tracking_test

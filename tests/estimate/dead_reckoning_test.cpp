@@ -14,7 +14,7 @@
 #include "cartrailer/model/error.h"
 #include "cartrailer/model/vehicle.h"
 
-namespace cartrailer {
+namespace cartrailer::dead_reckoning_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -225,4 +225,4 @@ TEST(DeadReckoning, RejectsMismatchedInputsNamingTheField) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::dead_reckoning_test

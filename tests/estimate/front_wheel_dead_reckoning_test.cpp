@@ -13,7 +13,7 @@
 #include "cartrailer/estimate/dead_reckoning.h"
 #include "cartrailer/estimate/steering_calibration.h"
 
-namespace cartrailer {
+namespace cartrailer::front_wheel_dead_reckoning_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -86,4 +86,4 @@ TEST(FrontWheelDeadReckoning, WithoutSlipBothEstimatesAgreeWithTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::front_wheel_dead_reckoning_test

@@ -22,7 +22,7 @@
 #include "cartrailer/estimate/steering_calibration.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::jackknife_fusion_test {
 namespace {
 
 using test_support::Catmobile;
@@ -262,4 +262,4 @@ TEST(JackknifeFusion, OptionsOutOfRangeAreRefusedNamingTheField) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::jackknife_fusion_test

@@ -12,7 +12,7 @@
 #include "cartrailer/estimate/encoders.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::steering_calibration_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -408,4 +408,4 @@ TEST(Calibration, FlagsSteeringBeyondTable) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::steering_calibration_test

@@ -15,7 +15,7 @@
 #include "cartrailer/model/geometry.h"
 #include "cartrailer/plan/path_check.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::generate_test {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -284,4 +284,4 @@ TEST(Generate, WitnessCsvHasOneRowPerSampleInScenarioUnits) {
 }
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::generate_test

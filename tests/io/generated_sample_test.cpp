@@ -13,7 +13,7 @@
 #include "cartrailer/io/pipeline.h"
 #include "cartrailer/io/scenario.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::generated_sample_test {
 namespace {
 
 class GeneratedSample : public testing::TestWithParam<std::string> {};
@@ -39,4 +39,4 @@ INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,
                                          "mixed_0"));
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::generated_sample_test

@@ -11,7 +11,7 @@
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/improve.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::improve_scenarios_test {
 namespace {
 
 class ImproveScenario : public ::testing::TestWithParam<const char*> {};
@@ -51,4 +51,4 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
 INSTANTIATE_TEST_SUITE_P(Paper, ImproveScenario,
                          ::testing::Values("parallel_park", "dock_trailer", "double_trailer_park"));
 
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::improve_scenarios_test

@@ -15,7 +15,7 @@
 #include <cstdio>
 #include <map>
 
-namespace cartrailer::io {
+namespace cartrailer::io::montecarlo_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -162,4 +162,4 @@ TEST(MonteCarlo, TheMedianIsTheMiddleRunAndTheWorstTheLargest) {
 }
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::montecarlo_test

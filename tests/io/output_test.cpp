@@ -18,7 +18,7 @@
 #include "cartrailer/io/plan_io.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::output_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -195,4 +195,4 @@ TEST(ParseCoefficientsCsv, RefusesBadCellsNamingTheLine) {
 }
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::output_test

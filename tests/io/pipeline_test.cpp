@@ -12,7 +12,7 @@
 #include "cartrailer/model/error.h"
 #include "cartrailer/sim/calibration_mode.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::pipeline_test {
 namespace {
 
 const Scenario& Dock() {
@@ -151,4 +151,4 @@ TEST(ParseCalibrationFile, AnInsideTableThatIsNotABooleanIsNamed) {
 }
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::pipeline_test

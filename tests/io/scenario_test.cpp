@@ -6,7 +6,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer::io {
+namespace cartrailer::io::scenario_test {
 namespace {
 
 const char* kValid = R"(
@@ -129,4 +129,4 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
 
 }  // namespace
-}  // namespace cartrailer::io
+}  // namespace cartrailer::io::scenario_test

@@ -8,7 +8,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::geometry_test {
 namespace {
 
 const Footprint kCar{1.4, 0.35, 0.7};
@@ -140,4 +140,4 @@ TEST(Geometry, RejectsDegenerateNonConvexAndNonFinitePolygonsNamingTheField) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::geometry_test

@@ -10,7 +10,7 @@
 #include "../common/catmobile.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::vehicle_test {
 namespace {
 
 using test_support::Catmobile;
@@ -165,4 +165,4 @@ TEST(Vehicle, StateNamesFollowTheBodies) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::vehicle_test

@@ -8,7 +8,7 @@
 
 #include "../common/catmobile.h"
 
-namespace cartrailer {
+namespace cartrailer::constraints_test {
 namespace {
 
 using test_support::Catmobile;
@@ -128,4 +128,4 @@ TEST(ConstraintSet, SweepAddsToTheMarginOfTheGeometricRowsOfItsBody) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::constraints_test

@@ -23,7 +23,7 @@
 #include "cartrailer/plan/path_check.h"
 #include "cartrailer/plan/path_integrator.h"
 
-namespace cartrailer {
+namespace cartrailer::front_end_test {
 namespace {
 
 using test_support::Catmobile;
@@ -401,4 +401,4 @@ TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::front_end_test

@@ -9,7 +9,7 @@
 
 #include "cartrailer/plan/fourier_basis.h"
 
-namespace cartrailer {
+namespace cartrailer::improve_test {
 namespace {
 
 // Central difference of PlanCost along each coordinate.
@@ -80,4 +80,4 @@ TEST(ImproveTest, LengthCostIsThePathLengthInWheelbases) {
               0.02 * o.cusp_weight);
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::improve_test

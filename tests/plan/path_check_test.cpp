@@ -9,7 +9,7 @@
 
 #include "../common/catmobile.h"
 
-namespace cartrailer {
+namespace cartrailer::path_check_test {
 namespace {
 
 using test_support::Catmobile;
@@ -95,4 +95,4 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::path_check_test

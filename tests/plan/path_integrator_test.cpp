@@ -9,7 +9,7 @@
 #include "../common/catmobile.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::path_integrator_test {
 namespace {
 
 using test_support::Catmobile;
@@ -104,4 +104,4 @@ TEST(FourierBasis, RejectsEvenOrNonPositiveTermCounts) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::path_integrator_test

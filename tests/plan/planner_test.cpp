@@ -13,7 +13,7 @@
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/path_check.h"
 
-namespace cartrailer {
+namespace cartrailer::planner_test {
 namespace {
 
 using test_support::Catmobile;
@@ -219,4 +219,4 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, PaperExperiment,
                                            "double_trailer_park"));
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::planner_test

@@ -11,7 +11,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer::report {
+namespace cartrailer::report::benchmark_test {
 namespace {
 
 TEST(Benchmark, QuantilesInterpolateBetweenTheClosestRanks) {
@@ -130,4 +130,4 @@ TEST(Benchmark, AScenarioThatDoesNotLoadIsABadInputRunWithItsMessage) {
 }
 
 }  // namespace
-}  // namespace cartrailer::report
+}  // namespace cartrailer::report::benchmark_test

@@ -14,7 +14,7 @@
 #include "cartrailer/report/report.h"
 #include "run_fixture.h"
 
-namespace cartrailer::report {
+namespace cartrailer::report::browser_test {
 namespace {
 
 using testing::AssetsDir;
@@ -130,4 +130,4 @@ INSTANTIATE_TEST_SUITE_P(PaperExperiments, BrowserTest,
                          });
 
 }  // namespace
-}  // namespace cartrailer::report
+}  // namespace cartrailer::report::browser_test

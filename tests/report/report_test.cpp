@@ -12,7 +12,7 @@
 #include "cartrailer/report/html_report.h"
 #include "run_fixture.h"
 
-namespace cartrailer::report {
+namespace cartrailer::report::report_test {
 namespace {
 
 using testing::AssetsDir;
@@ -344,4 +344,4 @@ TEST(DefaultAssetsDir, FindsTheVendoredLibraryFromTheBuildTree) {
 }
 
 }  // namespace
-}  // namespace cartrailer::report
+}  // namespace cartrailer::report::report_test

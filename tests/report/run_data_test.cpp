@@ -11,7 +11,7 @@
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer::report {
+namespace cartrailer::report::run_data_test {
 namespace {
 
 const io::Scenario& ParallelPark() {
@@ -82,4 +82,4 @@ TEST(ParseRun, JsonNestedTooDeeplyIsBadInputNotAStackOverflow) {
 }
 
 }  // namespace
-}  // namespace cartrailer::report
+}  // namespace cartrailer::report::run_data_test

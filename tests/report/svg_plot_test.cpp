@@ -9,7 +9,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer::report {
+namespace cartrailer::report::svg_plot_test {
 namespace {
 
 int Count(const std::string& text, const std::string& needle) {
@@ -160,4 +160,4 @@ TEST(ChartSvg, RejectsSeriesOfMismatchedLength) {
 TEST(XmlEscape, EscapesMarkup) { EXPECT_EQ(XmlEscape("a<b & \"c\""), "a&lt;b &amp; &quot;c&quot;"); }
 
 }  // namespace
-}  // namespace cartrailer::report
+}  // namespace cartrailer::report::svg_plot_test

@@ -13,7 +13,7 @@
 #include "cartrailer/io/sim_io.h"
 #include "cartrailer/sim/calibration_mode.h"
 
-namespace cartrailer {
+namespace cartrailer::autonomous_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -117,4 +117,4 @@ INSTANTIATE_TEST_SUITE_P(Paper, RealisticExperiment,
                          ::testing::Values("parallel_park", "dock_trailer", "double_trailer_park"));
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::autonomous_test

@@ -10,7 +10,7 @@
 
 #include "../common/catmobile.h"
 
-namespace cartrailer {
+namespace cartrailer::calibration_mode_test {
 namespace {
 
 using test_support::Catmobile;
@@ -49,4 +49,4 @@ TEST(CalibrationDrive, EstimatesSeveralUnknownSteeringAnglesWithinATenthOfADegre
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::calibration_mode_test

@@ -16,7 +16,7 @@
 #include "cartrailer/sim/teleop.h"
 #include "cartrailer/sim/test_mode.h"
 
-namespace cartrailer {
+namespace cartrailer::fault_test {
 namespace {
 
 using test_support::Catmobile;
@@ -195,4 +195,4 @@ TEST(FaultInjectingPlant, CorruptsTheDriveCountOnlyFromTheOnset) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::fault_test

@@ -17,7 +17,7 @@
 #include "cartrailer/sim/autonomous.h"
 #include "cartrailer/trajectory/trajectory.h"
 
-namespace cartrailer {
+namespace cartrailer::runtime_test {
 namespace {
 
 using test_support::Catmobile;
@@ -314,4 +314,4 @@ TEST(Runtime, RejectsAnUpperIntervalThatIsNotAMultipleOfThePeriodNamingBoth) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::runtime_test

@@ -10,7 +10,7 @@
 
 #include "../common/catmobile.h"
 
-namespace cartrailer {
+namespace cartrailer::teleop_test {
 namespace {
 
 using test_support::Catmobile;
@@ -92,4 +92,4 @@ TEST(Teleop, OnTheRealisticCarTheSameKeysMoveItTheSameWayWithinItsMismatches) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::teleop_test

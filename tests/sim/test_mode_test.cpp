@@ -10,7 +10,7 @@
 #include "../common/catmobile.h"
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::test_mode_test {
 namespace {
 
 using test_support::Catmobile;
@@ -144,4 +144,4 @@ TEST(TestMode, RejectsASteeringInputBeyondTheHardStopsNamingTheAmplitude) {
 }
 
 }  // namespace
-}  // namespace cartrailer
+}  // namespace cartrailer::test_mode_test

@@ -13,7 +13,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::time_optimal_test {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -274,4 +274,4 @@ TEST(TimeOptimalTest, ProfileOnAGridMatchesTheClosedFormBangBang) {
   EXPECT_THROW(TimeOptimalSpeedProfile(bad), Error);
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::time_optimal_test

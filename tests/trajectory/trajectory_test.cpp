@@ -12,7 +12,7 @@
 
 #include "cartrailer/model/error.h"
 
-namespace cartrailer {
+namespace cartrailer::trajectory_test {
 namespace {
 
 constexpr double kInch = 0.0254;
@@ -407,4 +407,4 @@ TEST(TrajectoryTest, EvaluateInterpolatesBetweenSetPointsAndHoldsOutside) {
   EXPECT_EQ(SetPointInterval(traj, traj.times[k] + 0.5 * traj.dt), k);
 }
 
-}  // namespace cartrailer
+}  // namespace cartrailer::trajectory_test
