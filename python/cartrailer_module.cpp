@@ -48,6 +48,7 @@ py::dict PlanDict(const ct::io::Scenario& s, const ct::io::ScenarioPlan& sp) {
   d["midpoints"] = r.midpoints;      // state_dim x N
   d["inputs"] = r.inputs;            // 2 x (N+1): speed dx/ds (m), steer_rate dsteer/ds (rad)
   d["coefficients"] = r.coefficients;  // 2M, normalized (wheelbases per unit s)
+  d["integrated_from"] = ct::ToString(r.origin);  // "start" or "goal" (the nodes' first or last column is exact)
   d["message"] = r.message;
   py::list attempts;
   for (const ct::PlanAttempt& a : r.attempts) {
@@ -152,7 +153,7 @@ PYBIND11_MODULE(cartrailer, m) {
       },
       py::arg("scenario"), py::arg("time_limit") = py::none(),
       "Plans as `cartrailer plan` does; returns a dict (status, iterations, wall_time_ms, goal errors, "
-      "min_clearance, attempts, nodes, inputs, coefficients)");
+      "min_clearance, attempts, nodes, inputs, coefficients, integrated_from)");
 
   m.def(
       "simulate",

@@ -36,6 +36,8 @@ class PlanMatchesTheProgram(unittest.TestCase):
         self.assertEqual(self.result["status"], "converged")
         self.assertEqual(self.result["status"], self.plan_json["status"])
         self.assertEqual(self.result["iterations"], self.plan_json["iterations"])
+        self.assertEqual(self.result["integrated_from"], self.plan_json["integrated_from"])
+        self.assertEqual(self.result["integrated_from"], "start")
 
     def test_path_equals_the_programs_path_csv_within_1e_12(self):
         r, unit = self.result, self.scenario.length_unit

@@ -2,11 +2,11 @@ include(GoogleTest)
 file(GLOB_RECURSE CT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(cartrailer_tests ${CT_TEST_SOURCES} common/spectral.cpp)
 target_link_libraries(cartrailer_tests PRIVATE ct_report GTest::gtest_main)
-# GCC 12 reports false -Warray-bounds / -Wstringop-overflow on inlined
+# GCC 12 reports false -Warray-bounds / -Wstringop-overflow / -overread on inlined
 # std::string concatenation at -O3 (GCC bugs 105651, 105329); the tests build
 # many paths that way.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(cartrailer_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  target_compile_options(cartrailer_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
 target_precompile_headers(cartrailer_tests PRIVATE <Eigen/Dense> <gtest/gtest.h> <vector> <string>
                           <nlohmann/json.hpp>)

@@ -76,6 +76,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
   // Read the earlier run under the folder's lock, so its files all come from
   // one run (another run may be publishing); plan without holding it.
   std::optional<Eigen::VectorXd> earlier;
+  ct::PathOrigin earlier_origin = ct::PathOrigin::kStart;
   {
     const ct::io::OutputLock lock(out_dir);
     if (fs::exists(dir / "plan.json") && fs::exists(dir / "coefficients.csv") && fs::exists(dir / "scenario.yaml")) {
@@ -84,6 +85,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
           const nlohmann::json j = nlohmann::json::parse(ct::io::ReadText((dir / "plan.json").string()));
           if (j.value("status", "") == "converged") {
             earlier = ct::io::ReadCoefficientsCsv((dir / "coefficients.csv").string(), s.planner.num_terms);
+            if (j.value("integrated_from", "start") == "goal") earlier_origin = ct::PathOrigin::kGoal;
           }
         }
       } catch (const std::exception&) {
@@ -98,6 +100,7 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
     only_given.front_end_levels.clear();
     only_given.named_guesses = false;
     only_given.time_limit = s.time_limit;
+    only_given.given_origin = earlier_origin;
     ct::PlanResult r = ct::PlanAuto(s.problem, s.stages, &*earlier, s.planner, only_given);
     if (r.status == ct::PlanStatus::kConverged) {
       *reused = true;

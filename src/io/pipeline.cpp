@@ -22,6 +22,15 @@ ImproveResult ImproveScenarioPlan(const Scenario& s, const PlanResult& plan) {
   ImproveOptions options = s.improve;
   options.max_speed = s.trajectory.max_speed;
   options.max_steer_rate = s.trajectory.max_steer_rate;
+  if (plan.origin == PathOrigin::kGoal) {
+    // The reversed problem, where this path is integrated from its start:
+    // the corrections stay there.
+    PlanProblem reversed = s.problem;
+    std::swap(reversed.start, reversed.goal);
+    ImproveResult r = ImprovePlan(reversed, s.stages, s.planner, ReversedPlan(plan), options);
+    r.plan = ReversedPlan(r.plan);
+    return r;
+  }
   return ImprovePlan(s.problem, s.stages, s.planner, plan, options);
 }
 

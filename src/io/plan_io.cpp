@@ -388,6 +388,9 @@ nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck&
   j["iterations"] = r.iterations;
   j["wall_time_ms"] = r.wall_time_ms;
   j["units"] = {{"length", s.units.length_name}, {"angle", s.units.angle_name}};
+  // "goal": the path is integrated from the goal (PathOrigin), and the goal
+  // errors are those at the start; a reader of coefficients.csv needs it.
+  j["integrated_from"] = ToString(r.origin);
   j["goal_error"] = r.goal_error_position / L;
   j["goal_error_angle"] = r.goal_error_angle / A;
   const double margin = s.problem.clearance_margin;

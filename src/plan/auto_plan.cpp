@@ -48,21 +48,6 @@ void AutoPlanOptions::Validate() const {
   for (const FrontEndOptions& o : front_end_levels) o.Validate();
 }
 
-Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda) {
-  // phi_0 = 1 and phi_{2k-1} = cos(2 pi k s) are even about s = 1/2, so
-  // -u(1 - s) negates their coefficients; phi_{2k} = sin(2 pi k s) is odd and
-  // keeps them (fourier_basis.h).
-  Eigen::VectorXd out = lambda;
-  const int M = static_cast<int>(lambda.size()) / 2;
-  for (int input = 0; input < 2; ++input) {
-    for (int i = 0; i < M; ++i) {
-      const bool even_about_half = i == 0 || i % 2 == 1;
-      if (even_about_half) out[input * M + i] = -lambda[input * M + i];
-    }
-  }
-  return out;
-}
-
 PlanProblem Translated(const PlanProblem& p, const Eigen::Vector2d& offset) {
   PlanProblem out = p;
   out.start.head(2) += offset;
@@ -252,7 +237,20 @@ class Portfolio {
     back.wall_time_ms += first_ms;
     back.iterations += first_iterations;
     detail << ", polished reversed in " << first_iterations << " iterations";
-    return Record(std::move(back), kind, detail.str());
+    if (back.status == PlanStatus::kConverged || !auto_.origin_at_goal) {
+      return Record(std::move(back), kind, detail.str());
+    }
+    // Integrated from the start, the path drifts away from the converged
+    // one: backing trailers, an error of 1e-7 at the start grows to a
+    // jackknife (docs/planner.md), and no Newton step from there returns.
+    // The path itself is a solution: it is kept integrated from the goal,
+    // where it runs forward.
+    detail << "; from the start " << ToString(back.status) << " after " << back.iterations - first_iterations
+           << " iterations, so integrated from the goal";
+    PlanResult from_goal_end = ReversedPlan(r);
+    from_goal_end.wall_time_ms = back.wall_time_ms;
+    from_goal_end.iterations = first_iterations;
+    return Record(std::move(from_goal_end), kind, detail.str());
   }
 
   struct NamedStart {
@@ -284,6 +282,12 @@ class Portfolio {
   }
 
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
+    if (auto_.given_origin == PathOrigin::kGoal) {
+      PlanProblem reversed = local_;
+      std::swap(reversed.start, reversed.goal);
+      PlanResult r = Run(reversed, stages, ReverseCoefficients(lambda), false, 0);
+      return Record(ReversedPlan(r), "given", "the given coefficients and stages, integrated from the goal");
+    }
     PlanResult r = Run(local_, stages, lambda, false, 0);
     return Record(std::move(r), "given", "the scenario's initial guess and stages");
   }

@@ -392,7 +392,49 @@ int CountCusps(const PlanResult& r) {
   return cusps;
 }
 
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda) {
+  // phi_0 = 1 and phi_{2k-1} = cos(2 pi k s) are even about s = 1/2, so
+  // -u(1 - s) negates their coefficients; phi_{2k} = sin(2 pi k s) is odd and
+  // keeps them (fourier_basis.h).
+  Eigen::VectorXd out = lambda;
+  const int M = static_cast<int>(lambda.size()) / 2;
+  for (int input = 0; input < 2; ++input) {
+    for (int i = 0; i < M; ++i) {
+      const bool even_about_half = i == 0 || i % 2 == 1;
+      if (even_about_half) out[input * M + i] = -lambda[input * M + i];
+    }
+  }
+  return out;
+}
+
+std::string ToString(PathOrigin origin) { return origin == PathOrigin::kGoal ? "goal" : "start"; }
+
+PlanResult ReversedPlan(const PlanResult& r) {
+  PlanResult out = r;
+  out.origin = r.origin == PathOrigin::kStart ? PathOrigin::kGoal : PathOrigin::kStart;
+  out.coefficients = ReverseCoefficients(r.coefficients);
+  out.nodes = r.nodes.rowwise().reverse();
+  out.midpoints = r.midpoints.rowwise().reverse();
+  // x(s) = y(1 - s): dx/ds = -dy/ds there, for the speed and the steering rate.
+  out.inputs = -r.inputs.rowwise().reverse();
+  return out;
+}
+
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
+  if (result->origin == PathOrigin::kGoal) {
+    // The reversed problem's path from its start (our goal), seen backwards.
+    PlanProblem reversed = problem;
+    std::swap(reversed.start, reversed.goal);
+    PlanResult r = ReversedPlan(*result);
+    FillPath(reversed, options, &r);
+    const PlanResult back = ReversedPlan(r);
+    result->nodes = back.nodes;
+    result->midpoints = back.midpoints;
+    result->inputs = back.inputs;
+    result->goal_error_position = back.goal_error_position;
+    result->goal_error_angle = back.goal_error_angle;
+    return;
+  }
   const double L0 = problem.vehicle.params().wheelbase;
   const PlanProblem normalized = problem.Scaled(1.0 / L0);
   const Eigen::VectorXd& lambda = result->coefficients;

@@ -532,5 +532,32 @@ TEST(ReliabilityCli, SimulateReusingAPlanGivesByteIdenticalResultsToAFreshRun) {
   fs::remove_all(dir);
 }
 
+TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdenticalResults) {
+  // plan.json's integrated_from is read back with the coefficients
+  // (tests/io/reversing_plan_test.cpp: this plan backs three trailers).
+  const fs::path dir = TempDir("reuse_goal");
+  const std::string scenario = std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml";
+  const fs::path fresh = dir / "fresh", reuse = dir / "reuse";
+  // (Exit 1 when the simulated run collides: the CATmobile's steering hard
+  // stops are +-15 degrees and this vehicle plans up to 21.9; the same either way.)
+  const int fresh_status = RunCli("simulate " + scenario + " --profile nominal -o " + fresh.string(), dir).status;
+  ASSERT_TRUE(fresh_status == 0 || fresh_status == 1) << fresh_status;
+  ASSERT_EQ(nlohmann::json::parse(Slurp(fresh / "plan.json"))["integrated_from"], "goal");
+  fs::create_directories(reuse);
+  for (const char* f : {"scenario.yaml", "plan.json", "coefficients.csv"}) fs::copy_file(fresh / f, reuse / f);
+  EXPECT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + reuse.string(), dir).status, fresh_status);
+  nlohmann::json a = nlohmann::json::parse(Slurp(fresh / "summary.json"));
+  nlohmann::json b = nlohmann::json::parse(Slurp(reuse / "summary.json"));
+  ASSERT_EQ(b["plan_reused"], true);  // else this test checks nothing
+  for (nlohmann::json* j : {&a, &b}) {
+    for (const char* k : {"wall_time_ms", "plan_reused", "plan_iterations"}) j->erase(k);
+  }
+  EXPECT_EQ(a.dump(2), b.dump(2));
+  for (const char* f : {"log.csv", "trajectory.csv", "gains.csv", "path.csv", "coefficients.csv"}) {
+    EXPECT_TRUE(Slurp(fresh / f) == Slurp(reuse / f)) << f << " differs";
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace reliability_cli_test

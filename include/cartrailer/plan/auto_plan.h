@@ -47,6 +47,13 @@ struct AutoPlanOptions {
   // false: only the given start (the paper's method, for reproducing it);
   // with no given start, the automatic starts still run.
   bool fallback = true;
+  // The end `given` is integrated from (PlanResult::origin of the plan it
+  // came from): a plan reused from its coefficients.
+  PathOrigin given_origin = PathOrigin::kStart;
+  // A rough path polished in the reversed problem whose path does not
+  // converge again integrated from the start is kept integrated from the
+  // goal (PathOrigin::kGoal). false: such a start fails.
+  bool origin_at_goal = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;
@@ -61,9 +68,6 @@ struct AutoPlanOptions {
 PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                     const Eigen::VectorXd* given, const PlannerOptions& options,
                     const AutoPlanOptions& auto_options);
-
-// Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
-Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
 
 // FillPath (plan/planner.h) in the frame centred on problem.start, shifted
 // back: the one way every plan's path is computed from its coefficients,

@@ -138,6 +138,21 @@ struct FrontEndReport {
   std::string last_status;  // status of the last search ("" when none ran)
 };
 
+// Which end a plan's path is integrated from. The inputs are the same
+// functions of s either way; a path that backs trailers a long way is
+// unstable integrated from the start (a hitch-angle error of 1e-7 grows to
+// a jackknife along it), and stable integrated from the goal, where the same
+// motion runs forward in the reversed problem (docs/planner.md).
+enum class PathOrigin {
+  // nodes.col(0) is the start; nodes.col(N) is within goal_tolerance of the goal.
+  kStart,
+  // nodes.col(N) is the goal (to the round-off of the frame centred on the
+  // start, as every plan is integrated); nodes.col(0) is within
+  // goal_tolerance of the start.
+  kGoal,
+};
+std::string ToString(PathOrigin origin);  // "start", "goal"
+
 struct PlanResult {
   // Converged only if the last stage converged.
   PlanStatus status = PlanStatus::kMaxIterations;
@@ -152,6 +167,9 @@ struct PlanResult {
   Eigen::MatrixXd inputs;
   int iterations = 0;
   double wall_time_ms = 0;
+  // The end the nodes are integrated from (kGoal: the goal errors below are
+  // measured at the start, the end the integration arrives at).
+  PathOrigin origin = PathOrigin::kStart;
   // Final figures of the best iterate, in the problem's units.
   double goal_error_position = 0;  // |endpoint - goal| of (x, y)
   double goal_error_angle = 0;     // largest |angle error| (rad)
@@ -174,8 +192,19 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
 int CountCusps(const PlanResult& result);
 
 // Recomputes result->nodes, midpoints, inputs and the goal errors from
-// result->coefficients (num_terms and num_steps of `options`).
+// result->coefficients (num_terms and num_steps of `options`), integrating
+// from the end that result->origin names.
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
+
+// Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
+
+// The same plan seen from the other end: `r` is a plan of the problem with
+// start and goal swapped; the result is the plan of the problem itself with
+// the same path (coefficients reversed, nodes, midpoints and inputs in the
+// other order, inputs negated) and the other origin. An involution, exact
+// to the last bit. Everything else (status, stages, attempts) is kept.
+PlanResult ReversedPlan(const PlanResult& r);
 
 // The residual psi (eq. 9) and its Jacobian G (eq. 11) of one stage at
 // `lambda`, on a problem already normalized by the wheelbase: for tests and
