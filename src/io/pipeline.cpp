@@ -95,6 +95,13 @@ SimulationResult SimulateScenario(const Scenario& s, const SimulateScenarioOptio
   SimulationResult r;
   // Bad input before any work.
   r.profile = ProfileByName(options.profile);
+  // The simulated car is the CATmobile with the scenario's dimensions. Its
+  // steering hard stops are the CATmobile's (+-15 deg) or, for a vehicle
+  // planned to steer further, 2 deg beyond the scenario's steering limit:
+  // a vehicle whose limit is 30 deg steers that far.
+  const double vehicle_stops = s.problem.steer_limit + 2.0 * M_PI / 180.0;
+  const bool wider_stops = std::isfinite(vehicle_stops) && vehicle_stops > r.profile.steer_hard_stop;
+  if (wider_stops) r.profile.steer_hard_stop = vehicle_stops;
   const SimProfile& profile = r.profile;
   if (options.plan) {
     r.plan = *options.plan;
@@ -121,6 +128,8 @@ SimulationResult SimulateScenario(const Scenario& s, const SimulateScenarioOptio
   const auto t0 = std::chrono::steady_clock::now();
   AutonomousOptions a = options.autonomous;
   a.seed = options.seed;
+  // (The lower level's set-point clamp is the CATmobile's stops too.)
+  if (wider_stops) a.runtime.steer_limit = std::max(a.runtime.steer_limit, profile.steer_hard_stop);
   // As on the real car (paper IV-D), a run with mismatches starts with the
   // calibration drive, whose estimate of the initial steering angle the
   // controller then believes.

@@ -129,6 +129,37 @@ class Portfolio {
     return Plan(p, stages, lambda, o);
   }
 
+  // The polish of a rough path. When it stops next to a solution (the goal
+  // within 1 % of a wheelbase and no true limit or margin violated at the
+  // nodes) its residual is the sweep allowance's: the aim of clearing the
+  // margin by the corners' travel to the half-way points as well, which a
+  // slot as tight as the margin does not leave room for. From its best
+  // iterate the polish then runs once more aiming at the exact check alone
+  // (every node and half-way point keeps the margin), which is what
+  // converged means either way.
+  PlanResult Polish(const PlanProblem& p, const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda,
+                    std::ostringstream* detail) {
+    PlanResult r = Run(p, stages, lambda, true, auto_.max_iterations);
+    if (r.status == PlanStatus::kConverged || !auto_.exact_check_aim || !options_.sweep_allowance ||
+        Remaining() <= 0 || r.stages.empty()) {
+      return r;
+    }
+    bool near = false;
+    for (const IterationRecord& it : r.stages.back().history) {
+      near = near || (it.goal_error < 0.01 && it.violation <= 0.0);
+    }
+    if (!near) return r;
+    PlannerOptions exact = options_;
+    exact.sweep_allowance = false;
+    PlanResult again = Run(p, stages, r.coefficients, true, auto_.max_iterations, &exact);
+    if (again.status != PlanStatus::kConverged) return r;
+    again.iterations += r.iterations;
+    again.wall_time_ms += r.wall_time_ms;
+    *detail << ", " << ToString(r.status) << " next to a solution after " << r.iterations
+            << " iterations, then converged aiming at the exact check alone";
+    return again;
+  }
+
   // Records an attempt; keeps the result when it is the best so far.
   // `keep` false: a result of the reversed problem, which is never the best
   // iterate (it is a path from the goal).
@@ -225,7 +256,7 @@ class Portfolio {
     segments.front().steer_start = polish.start[StateIndex::kSteer];
     const Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
     const std::vector<PlanStage> main(1);
-    PlanResult r = Run(polish, main, lambda, true, auto_.max_iterations);
+    PlanResult r = Polish(polish, main, lambda, &detail);
     if (!polish_from_goal || r.status != PlanStatus::kConverged) {
       r.wall_time_ms += fe.wall_time_ms;
       return Record(std::move(r), kind, detail.str(), !polish_from_goal);
@@ -233,7 +264,7 @@ class Portfolio {
     // Reverse the polished path and polish it in the true direction.
     const double first_ms = r.wall_time_ms + fe.wall_time_ms;
     const int first_iterations = r.iterations;
-    PlanResult back = Run(p, main, ReverseCoefficients(r.coefficients), true, auto_.max_iterations);
+    PlanResult back = Polish(p, main, ReverseCoefficients(r.coefficients), &detail);
     back.wall_time_ms += first_ms;
     back.iterations += first_iterations;
     detail << ", polished reversed in " << first_iterations << " iterations";

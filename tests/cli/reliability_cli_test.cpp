@@ -538,16 +538,19 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   const fs::path dir = TempDir("reuse_goal");
   const std::string scenario = std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml";
   const fs::path fresh = dir / "fresh", reuse = dir / "reuse";
-  // (Exit 1 when the simulated run collides: the CATmobile's steering hard
-  // stops are +-15 degrees and this vehicle plans up to 21.9; the same either way.)
-  const int fresh_status = RunCli("simulate " + scenario + " --profile nominal -o " + fresh.string(), dir).status;
-  ASSERT_TRUE(fresh_status == 0 || fresh_status == 1) << fresh_status;
+  ASSERT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + fresh.string(), dir).status, 0);
   ASSERT_EQ(nlohmann::json::parse(Slurp(fresh / "plan.json"))["integrated_from"], "goal");
   fs::create_directories(reuse);
   for (const char* f : {"scenario.yaml", "plan.json", "coefficients.csv"}) fs::copy_file(fresh / f, reuse / f);
-  EXPECT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + reuse.string(), dir).status, fresh_status);
+  EXPECT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + reuse.string(), dir).status, 0);
   nlohmann::json a = nlohmann::json::parse(Slurp(fresh / "summary.json"));
   nlohmann::json b = nlohmann::json::parse(Slurp(reuse / "summary.json"));
+  // This vehicle's steering limit is 21.93 deg: the simulated car steers
+  // past the CATmobile's +-15 deg hard stops (2 deg beyond the limit), and
+  // backs the three trailers down the corridor without touching it.
+  EXPECT_EQ(a["collided"], false);
+  EXPECT_GT(21.93 + a["max_steer_excess_deg"].get<double>(), 16.0);
+  EXPECT_LE(a["max_steer_excess_deg"].get<double>(), 0.0);
   ASSERT_EQ(b["plan_reused"], true);  // else this test checks nothing
   for (nlohmann::json* j : {&a, &b}) {
     for (const char* k : {"wall_time_ms", "plan_reused", "plan_iterations"}) j->erase(k);

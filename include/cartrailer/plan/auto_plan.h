@@ -54,6 +54,11 @@ struct AutoPlanOptions {
   // converge again integrated from the start is kept integrated from the
   // goal (PathOrigin::kGoal). false: such a start fails.
   bool origin_at_goal = true;
+  // A polish of a rough path that stops next to a solution (goal within 1 %
+  // of a wheelbase, no true violation) runs once more without the sweep
+  // allowance (PlannerOptions::sweep_allowance), aiming at the exact check
+  // alone. false: it does not.
+  bool exact_check_aim = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;

@@ -1,0 +1,65 @@
+// The polish's retry aimed at the exact check alone (AutoPlanOptions::
+// exact_check_aim, docs/planner.md). tests/data/generated/dock_11.yaml is
+// instance 11 of `cartrailer generate dock --count 200 --seed 2026`: its
+// first rough path's polish stops next to a solution, held off it only by
+// the sweep allowance (the dock is as tight as the margin).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/plan_io.h"
+#include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/auto_plan.h"
+
+namespace cartrailer::io::polish_retry_test {
+namespace {
+
+const Scenario& Dock() {
+  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_11.yaml");
+  return s;
+}
+
+// The first front-end level alone, no named guesses: one rough path.
+AutoPlanOptions FirstSearchOnly(bool exact_check_aim) {
+  AutoPlanOptions a;
+  a.front_end_levels.resize(1);
+  a.named_guesses = false;
+  a.time_limit = 900;  // bounded by expansions and iterations
+  a.exact_check_aim = exact_check_aim;
+  return a;
+}
+
+TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
+  const Scenario& s = Dock();
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_NE(r.attempts.back().detail.find("then converged aiming at the exact check alone"), std::string::npos)
+      << r.attempts.back().detail;
+  // Converged means the exact check passed: by the independent check too.
+  const PathCheck c = CheckPlan(s, r);
+  EXPECT_FALSE(c.collided);
+  EXPECT_GE(c.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(c.steer_excess, 0.0);
+  EXPECT_LE(c.jackknife_excess, 0.0);
+}
+
+TEST(PolishRetry, WithoutTheRetryTheSameRoughPathDoesNotConverge) {
+  const Scenario& s = Dock();
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(false));
+  EXPECT_NE(r.status, PlanStatus::kConverged);
+}
+
+TEST(PolishRetry, TheDefaultPlanConverges) {
+  const Scenario& s = Dock();
+  PlanScenarioOptions o;
+  o.time_limit = 900;
+  const ScenarioPlan plan = PlanScenario(s, o);
+  ASSERT_TRUE(plan.converged()) << plan.result.message;
+  EXPECT_FALSE(plan.check.collided);
+  EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
+}
+
+}  // namespace
+}  // namespace cartrailer::io::polish_retry_test
