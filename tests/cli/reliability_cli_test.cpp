@@ -501,18 +501,21 @@ TEST(ReliabilityCli, ConcurrentRunsOnOneFolderNeverLeaveAMix) {
 
 // A simulate that reuses an earlier run's plan computes exactly what a fresh
 // one does: every number read back is written with 17 significant digits.
-TEST(ReliabilityCli, SimulateReusingAPlanGivesByteIdenticalResultsToAFreshRun) {
-  const fs::path dir = TempDir("reuse");
-  const std::string scenario = std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml";
+// Runs `simulate scenario args` into dir/fresh, then into dir/reuse holding
+// only fresh's scenario, plan.json and coefficients.csv, and compares every
+// output; returns fresh's summary.json.
+nlohmann::json ExpectReusedPlanGivesTheSameRun(const std::string& scenario, const std::string& args,
+                                               const fs::path& dir) {
   const fs::path fresh = dir / "fresh", reuse = dir / "reuse";
-  ASSERT_EQ(RunCli("simulate " + scenario + " --profile realistic --seed 7 -o " + fresh.string(), dir).status, 0);
+  EXPECT_EQ(RunCli("simulate " + scenario + " " + args + " -o " + fresh.string(), dir).status, 0);
   fs::create_directories(reuse);
   for (const char* f : {"scenario.yaml", "plan.json", "coefficients.csv"}) fs::copy_file(fresh / f, reuse / f);
-  ASSERT_EQ(RunCli("simulate " + scenario + " --profile realistic --seed 7 -o " + reuse.string(), dir).status, 0);
+  EXPECT_EQ(RunCli("simulate " + scenario + " " + args + " -o " + reuse.string(), dir).status, 0);
   nlohmann::json a = nlohmann::json::parse(Slurp(fresh / "summary.json"));
   nlohmann::json b = nlohmann::json::parse(Slurp(reuse / "summary.json"));
+  const nlohmann::json fresh_summary = a;
   EXPECT_EQ(a["plan_reused"], false);
-  ASSERT_EQ(b["plan_reused"], true);  // else this test checks nothing
+  EXPECT_EQ(b["plan_reused"], true);  // else this test checks nothing
   for (nlohmann::json* j : {&a, &b}) {
     for (const char* k : {"wall_time_ms", "plan_reused", "plan_iterations"}) j->erase(k);
   }
@@ -520,8 +523,15 @@ TEST(ReliabilityCli, SimulateReusingAPlanGivesByteIdenticalResultsToAFreshRun) {
   for (const char* f : {"log.csv", "trajectory.csv", "gains.csv", "path.csv", "coefficients.csv"}) {
     EXPECT_TRUE(Slurp(fresh / f) == Slurp(reuse / f)) << f << " differs";
   }
+  return fresh_summary;
+}
+
+TEST(ReliabilityCli, SimulateReusingAPlanGivesByteIdenticalResultsToAFreshRun) {
+  const fs::path dir = TempDir("reuse");
+  ExpectReusedPlanGivesTheSameRun(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml",
+                                  "--profile realistic --seed 7", dir);
   // 17 significant digits read back to the same double.
-  std::istringstream coefficients(Slurp(fresh / "coefficients.csv"));
+  std::istringstream coefficients(Slurp(dir / "fresh" / "coefficients.csv"));
   std::string line;
   std::getline(coefficients, line);
   std::getline(coefficients, line);
@@ -536,29 +546,15 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   // plan.json's integrated_from is read back with the coefficients
   // (tests/io/reversing_plan_test.cpp: this plan backs three trailers).
   const fs::path dir = TempDir("reuse_goal");
-  const std::string scenario = std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml";
-  const fs::path fresh = dir / "fresh", reuse = dir / "reuse";
-  ASSERT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + fresh.string(), dir).status, 0);
-  ASSERT_EQ(nlohmann::json::parse(Slurp(fresh / "plan.json"))["integrated_from"], "goal");
-  fs::create_directories(reuse);
-  for (const char* f : {"scenario.yaml", "plan.json", "coefficients.csv"}) fs::copy_file(fresh / f, reuse / f);
-  EXPECT_EQ(RunCli("simulate " + scenario + " --profile nominal -o " + reuse.string(), dir).status, 0);
-  nlohmann::json a = nlohmann::json::parse(Slurp(fresh / "summary.json"));
-  nlohmann::json b = nlohmann::json::parse(Slurp(reuse / "summary.json"));
+  const nlohmann::json a = ExpectReusedPlanGivesTheSameRun(
+      std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml", "--profile nominal", dir);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "fresh" / "plan.json"))["integrated_from"], "goal");
   // This vehicle's steering limit is 21.93 deg: the simulated car steers
   // past the CATmobile's +-15 deg hard stops (2 deg beyond the limit), and
   // backs the three trailers down the corridor without touching it.
   EXPECT_EQ(a["collided"], false);
   EXPECT_GT(21.93 + a["max_steer_excess_deg"].get<double>(), 16.0);
   EXPECT_LE(a["max_steer_excess_deg"].get<double>(), 0.0);
-  ASSERT_EQ(b["plan_reused"], true);  // else this test checks nothing
-  for (nlohmann::json* j : {&a, &b}) {
-    for (const char* k : {"wall_time_ms", "plan_reused", "plan_iterations"}) j->erase(k);
-  }
-  EXPECT_EQ(a.dump(2), b.dump(2));
-  for (const char* f : {"log.csv", "trajectory.csv", "gains.csv", "path.csv", "coefficients.csv"}) {
-    EXPECT_TRUE(Slurp(fresh / f) == Slurp(reuse / f)) << f << " differs";
-  }
   fs::remove_all(dir);
 }
 
