@@ -25,8 +25,15 @@ gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60
 # The real-time runtime's tests alone, for the ThreadSanitizer run of
 # scripts/test (sim/runtime.h claims race freedom): one file on ct_sim, so a
 # TSan build compiles only the libraries up to sim.
-add_executable(cartrailer_runtime_tests EXCLUDE_FROM_ALL sim/runtime_test.cpp)
-target_link_libraries(cartrailer_runtime_tests PRIVATE ct_sim GTest::gtest_main)
+# It is compiled from the sources of the folders it runs (trajectory to sim)
+# on ct_model, not linked against ct_sim: that would compile the planner
+# too, whose code it never calls (the trajectory headers only name
+# PlanResult), about 90 s of a TSan build's CPU.
+file(GLOB CT_RUNTIME_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/trajectory/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/control/*.cpp ${PROJECT_SOURCE_DIR}/src/estimate/*.cpp ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
+add_executable(cartrailer_runtime_tests EXCLUDE_FROM_ALL sim/runtime_test.cpp ${CT_RUNTIME_SOURCES})
+target_link_libraries(cartrailer_runtime_tests PRIVATE ct_model GTest::gtest_main)
+target_precompile_headers(cartrailer_runtime_tests REUSE_FROM ct_model)
 
 # Heap-allocation counts of the functions documented as allocating nothing
 # (alloc/alloc_tests.cpp): a separate executable because it replaces the
