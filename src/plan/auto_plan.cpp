@@ -26,6 +26,11 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   seven_greedy.heuristic_weight = 3.0;
   FrontEndOptions nine_greedy = seven_greedy;
   nine_greedy.steer_levels = 9;
+  // The coarse search again with ten times the budget: of the benchmark's
+  // scenarios where no search found a path, the coarse one from the
+  // tighter end finds one within 26000-144000 expansions (docs/planner.md).
+  FrontEndOptions coarse_long = coarse;
+  coarse_long.max_expansions = 150000;
   FrontEndOptions fine;
   fine.max_expansions = 40000;
   fine.cell_size = 0.15;
@@ -37,7 +42,7 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   fine.extra_clearance = 0.01;
   fine.goal_position_tolerance = 0.25;
   fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
-  return {coarse, seven, seven_greedy, nine_greedy, fine};
+  return {coarse, seven, coarse_long, seven_greedy, nine_greedy, fine};
 }
 
 void AutoPlanOptions::Validate() const {

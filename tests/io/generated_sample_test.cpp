@@ -34,6 +34,29 @@ TEST_P(GeneratedSample, ConvergesWithDefaultSettingsAndPassesTheExactCheck) {
   EXPECT_LE(plan.result.goal_error_angle, s.planner.goal_tolerance);
 }
 
+// tests/data/generated/dock_66.yaml (instance 66 of `cartrailer generate
+// dock --count 200 --seed 2026`): none of the searches at 15000 expansions
+// finds a path; the coarse search with ten times the budget (the third
+// front-end level) does, and the polish converges from it.
+TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
+  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
+  PlanScenarioOptions o;
+  o.time_limit = 900;  // bounded by expansions
+  const ScenarioPlan plan = PlanScenario(s, o);
+  ASSERT_TRUE(plan.converged()) << plan.result.message;
+  ASSERT_FALSE(plan.result.attempts.empty());
+  const PlanAttempt& last = plan.result.attempts.back();
+  EXPECT_EQ(last.detail.rfind("level 2, found", 0), 0u) << last.detail;
+  for (const PlanAttempt& a : plan.result.attempts) {
+    if (&a != &last && a.kind.rfind("front_end", 0) == 0) {
+      EXPECT_NE(a.detail.find("no rough path"), std::string::npos) << a.detail;
+    }
+  }
+  EXPECT_FALSE(plan.check.collided);
+  EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(plan.check.jackknife_excess, 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,
                          testing::Values("parallel_park_0", "dock_1", "corridor_0", "parking_lot_0", "cluttered_0",
                                          "mixed_0"));

@@ -10,9 +10,14 @@
 //    goal out to the start), where a towed trailer is pulled forward and
 //    stable, and the polished path is reversed (exactly, in coefficient
 //    space: u(s) -> -u(1 - s)) and polished once more in the true direction.
-//    Then the other end; after the named guesses of 3., other primitive sets (seven and nine
-//    steering levels, a greedier heuristic weight) at the same budget, then
-//    a finer resolution. A search that stopped in a goal region widened by
+//    Then the other end; after the named guesses of 3., seven steering
+//    levels at the same budget, the coarse search with ten times its budget,
+//    other primitive sets (seven and nine levels with a greedier heuristic
+//    weight), then a finer resolution. When the polish from the start fails
+//    after the reversed problem's converged, that path is kept integrated
+//    from the goal (PathOrigin::kGoal); a polish that stops next to a
+//    solution runs once more aiming at the exact check alone. A search
+//    that stopped in a goal region widened by
 //    the goal's free space, and whose polish failed, runs once more with the
 //    plain region.
 // 3. A portfolio of named guesses (forward-backward-forward and sinusoidal,
