@@ -25,9 +25,7 @@ ImproveResult ImproveScenarioPlan(const Scenario& s, const PlanResult& plan) {
   if (plan.origin == PathOrigin::kGoal) {
     // The reversed problem, where this path is integrated from its start:
     // the corrections stay there.
-    PlanProblem reversed = s.problem;
-    std::swap(reversed.start, reversed.goal);
-    ImproveResult r = ImprovePlan(reversed, s.stages, s.planner, ReversedPlan(plan), options);
+    ImproveResult r = ImprovePlan(s.problem.Reversed(), s.stages, s.planner, ReversedPlan(plan), options);
     r.plan = ReversedPlan(r.plan);
     return r;
   }

@@ -205,8 +205,7 @@ class Portfolio {
   bool FrontEndOnce(bool from_goal, const FrontEndOptions& level, int level_index, double budget,
                     bool* widened) {
     const PlanProblem& p = local_;
-    PlanProblem rooted = p;
-    if (from_goal) std::swap(rooted.start, rooted.goal);
+    const PlanProblem rooted = from_goal ? p.Reversed() : p;
     const double L0 = p.vehicle.params().wheelbase;
     const PlanProblem normalized = rooted.Scaled(1.0 / L0);
     FrontEndOptions fo = level;
@@ -256,8 +255,7 @@ class Portfolio {
       polish_from_goal = !from_goal;
       detail << ", replayed from the other end";
     }
-    PlanProblem polish = p;
-    if (polish_from_goal) std::swap(polish.start, polish.goal);
+    const PlanProblem polish = polish_from_goal ? p.Reversed() : p;
     segments.front().steer_start = polish.start[StateIndex::kSteer];
     const Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
     const std::vector<PlanStage> main(1);
@@ -319,9 +317,7 @@ class Portfolio {
 
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
     if (auto_.given_origin == PathOrigin::kGoal) {
-      PlanProblem reversed = local_;
-      std::swap(reversed.start, reversed.goal);
-      PlanResult r = Run(reversed, stages, ReverseCoefficients(lambda), false, 0);
+      PlanResult r = Run(local_.Reversed(), stages, ReverseCoefficients(lambda), false, 0);
       return Record(ReversedPlan(r), "given", "the given coefficients and stages, integrated from the goal");
     }
     PlanResult r = Run(local_, stages, lambda, false, 0);

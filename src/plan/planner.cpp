@@ -423,10 +423,8 @@ PlanResult ReversedPlan(const PlanResult& r) {
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
   if (result->origin == PathOrigin::kGoal) {
     // The reversed problem's path from its start (our goal), seen backwards.
-    PlanProblem reversed = problem;
-    std::swap(reversed.start, reversed.goal);
     PlanResult r = ReversedPlan(*result);
-    FillPath(reversed, options, &r);
+    FillPath(problem.Reversed(), options, &r);
     const PlanResult back = ReversedPlan(r);
     result->nodes = back.nodes;
     result->midpoints = back.midpoints;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cartrailer/model/geometry.h"
@@ -35,6 +36,12 @@ struct PlanProblem {
 
   // Multiplies every length by `factor`.
   PlanProblem Scaled(double factor) const;
+  // The same maneuver the other way: start and goal swapped.
+  PlanProblem Reversed() const {
+    PlanProblem out = *this;
+    std::swap(out.start, out.goal);
+    return out;
+  }
   double JackknifeLimit(int trailer) const {
     return trailer - 1 < static_cast<int>(jackknife_limits.size())
                ? jackknife_limits[trailer - 1]
