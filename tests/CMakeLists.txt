@@ -19,7 +19,9 @@ add_dependencies(cartrailer_tests cartrailer)
 # of one batch do not clash. GCC takes the files of a batch for headers and
 # warns when a fixture derives from a type of an anonymous namespace there.
 set_target_properties(cartrailer_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
-target_compile_options(cartrailer_tests PRIVATE -Wno-subobject-linkage)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cartrailer_tests PRIVATE -Wno-subobject-linkage)
+endif()
 gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The real-time runtime's tests alone, for the ThreadSanitizer run of

@@ -303,7 +303,7 @@ bool Clear(const Swept& sw, const std::vector<Poly>& pieces, const Vec2& shift, 
     const ConvexPolygon poly(moved, "generated obstacle");
     for (size_t k = 0; k < sw.polygons.size(); ++k) {
       if (box.Gap(sw.boxes[k]) >= c) continue;
-      if (SignedDistance(poly, sw.polygons[k]) < c) return false;
+      if (!SignedDistanceAtLeast(poly, sw.polygons[k], c)) return false;
     }
   }
   return true;

@@ -249,6 +249,14 @@ double SignedDistance(const ConvexPolygon& a, const ConvexPolygon& b) {
   return d;
 }
 
+bool SignedDistanceAtLeast(const ConvexPolygon& a, const ConvexPolygon& b, double c) {
+  // The gap along a separating axis is a lower bound of the distance; the
+  // slack covers the rounding of either figure.
+  const double slack = 1e-9 * std::max(1.0, std::abs(c));
+  if (AxisGapFrom(a, b) >= c + slack || AxisGapFrom(b, a) >= c + slack) return true;
+  return SignedDistance(a, b) >= c;
+}
+
 double ClearanceInside(const ConvexPolygon& body, const ConvexPolygon& room) {
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < room.size(); ++i) {

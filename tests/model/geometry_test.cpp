@@ -59,6 +59,37 @@ TEST(Geometry, SignedDistanceMatchesSampledDistanceWhenApartAndIsNegativeWhenOve
   EXPECT_GT(overlapping, 2);
 }
 
+TEST(Geometry, SignedDistanceAtLeastDecidesExactlyAsTheSignedDistance) {
+  // A triangle, the car and a rotated pentagon against a box, at thresholds
+  // around the true distance (at it, a hair either side, well below and
+  // above), so that both the separating-axis shortcut and the exact
+  // fallback decide.
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-3.0, 4.0), th(-3.14, 3.14);
+  int far = 0, apart = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Pose pose{{u(rng), u(rng)}, th(rng)};
+    std::vector<Eigen::Vector2d> shape;
+    const int sides = 3 + trial % 3;
+    for (int i = 0; i < sides; ++i) {
+      const double a = pose.heading + 2 * M_PI * i / sides;
+      shape.push_back(pose.position + 0.4 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    const ConvexPolygon p = trial % 4 == 0 ? FootprintPolygon(pose, kCar) : ConvexPolygon(shape, "p");
+    const double d = SignedDistance(p, box);
+    apart += d > 0;
+    for (const double c : {d, std::nextafter(d, 1e9), std::nextafter(d, -1e9), d - 0.3, d + 0.3, 0.5 * d,
+                           0.0, 0.05, 1.0}) {
+      EXPECT_EQ(SignedDistanceAtLeast(p, box, c), d >= c) << trial << " c " << c << " d " << d;
+      EXPECT_EQ(SignedDistanceAtLeast(box, p, c), SignedDistance(box, p) >= c) << trial;
+    }
+    far += d > 0.4 && SignedDistanceAtLeast(p, box, 0.5 * d);
+  }
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(far, 50);
+}
+
 TEST(Geometry, FootprintGapIsALowerBoundOnTheDistanceAndMinusThePenetrationWhenOverlapping) {
   const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
   std::mt19937 rng(9);

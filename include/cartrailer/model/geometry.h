@@ -66,6 +66,11 @@ double FootprintOutside(const Pose& pose, const Footprint& fp, const ConvexPolyg
 // are apart, minus the penetration depth when they overlap.
 double SignedDistance(const ConvexPolygon& a, const ConvexPolygon& b);
 
+// SignedDistance(a, b) >= c, decided by a separating axis alone where one
+// shows a gap beyond c (by more than rounding), so that most far pairs skip
+// the vertex-to-edge distances.
+bool SignedDistanceAtLeast(const ConvexPolygon& a, const ConvexPolygon& b, double c);
+
 // Exact signed clearance of a polygon inside a convex room: the distance to
 // the boundary, negative when it sticks out.
 double ClearanceInside(const ConvexPolygon& body, const ConvexPolygon& room);
