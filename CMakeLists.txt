@@ -8,6 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# A static library's objects compile without waiting for the libraries it
+# links (only links wait), so the layers' files build side by side.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
+
 option(CARTRAILER_WERROR "Treat warnings as errors" OFF)
 option(CARTRAILER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CARTRAILER_TSAN "Build with ThreadSanitizer (for cartrailer_runtime_tests, see scripts/test)" OFF)
@@ -94,6 +98,14 @@ enable_testing()
 add_subdirectory(tests)
 if(CARTRAILER_PYTHON)
   add_subdirectory(python)
+endif()
+# Everything ./scripts/test runs, as one goal: make builds the targets of one
+# goal in parallel, but several goals (`--target a b c`) one after another,
+# each ending on one core (the CLI's single unity file, a link).
+add_custom_target(test_targets)
+add_dependencies(test_targets cartrailer cartrailer_tests cartrailer_alloc_tests fuzz_replay_targets)
+if(CARTRAILER_PYTHON)
+  add_dependencies(test_targets cartrailer_python)
 endif()
 if(CARTRAILER_BENCH)
   find_package(benchmark REQUIRED)
