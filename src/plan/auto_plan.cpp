@@ -145,23 +145,39 @@ class Portfolio {
   PlanResult Polish(const PlanProblem& p, const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda,
                     std::ostringstream* detail) {
     PlanResult r = Run(p, stages, lambda, true, auto_.max_iterations);
-    if (r.status == PlanStatus::kConverged || !auto_.exact_check_aim || !options_.sweep_allowance ||
-        Remaining() <= 0 || r.stages.empty()) {
-      return r;
-    }
+    if (r.status == PlanStatus::kConverged || Remaining() <= 0 || r.stages.empty()) return r;
     bool near = false;
     for (const IterationRecord& it : r.stages.back().history) {
       near = near || (it.goal_error < 0.01 && it.violation <= 0.0);
     }
-    if (!near) return r;
-    PlannerOptions exact = options_;
-    exact.sweep_allowance = false;
-    PlanResult again = Run(p, stages, r.coefficients, true, auto_.max_iterations, &exact);
+    if (near && auto_.exact_check_aim && options_.sweep_allowance) {
+      PlannerOptions exact = options_;
+      exact.sweep_allowance = false;
+      PlanResult again = Run(p, stages, r.coefficients, true, auto_.max_iterations, &exact);
+      if (again.status == PlanStatus::kConverged) {
+        again.iterations += r.iterations;
+        again.wall_time_ms += r.wall_time_ms;
+        *detail << ", " << ToString(r.status) << " next to a solution after " << r.iterations
+                << " iterations, then converged aiming at the exact check alone";
+        return again;
+      }
+    }
+    // Far from a solution with the paper's penalty, whose gradient vanishes
+    // in a deep penetration (the fit of a long rough path can cut a corner
+    // by a fraction of a wheelbase): the same fit once more with the
+    // non-saturating one.
+    if (near || !auto_.deep_penalty_retry || options_.penalty_shape != PenaltyShape::kExponential ||
+        Remaining() <= 0) {
+      return r;
+    }
+    PlannerOptions deep = options_;
+    deep.penalty_shape = PenaltyShape::kQuadratic;
+    PlanResult again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
     if (again.status != PlanStatus::kConverged) return r;
     again.iterations += r.iterations;
     again.wall_time_ms += r.wall_time_ms;
-    *detail << ", " << ToString(r.status) << " next to a solution after " << r.iterations
-            << " iterations, then converged aiming at the exact check alone";
+    *detail << ", " << ToString(r.status) << " after " << r.iterations
+            << " iterations, then converged with the non-saturating penalty";
     return again;
   }
 

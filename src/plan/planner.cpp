@@ -114,7 +114,6 @@ class StageSolver {
     psi->setZero(rows());
     if (G) G->setZero(rows(), integrator_.num_coefficients());
     double worst = -1e300;
-    const double r = options_.penalty_sharpness;
     const int M = basis_.num_terms();
     const double half_step = 0.5 / integrator_.num_steps();
     auto node = [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix* S) {
@@ -136,10 +135,10 @@ class StageSolver {
         worst = std::max(worst, c_[i] - tightening_[i] - (geometric_[i] ? sweep_[body] : 0.0));
         if (c_[i] <= 0) continue;
         const int row = n_ + i * segments_ + seg;
-        const double e = std::exp(-r * c_[i]);
-        (*psi)[row] += weight_ * (1 - e) * (1 - e);  // eq. (8)
+        double dz;
+        (*psi)[row] += weight_ * Penalty(c_[i], &dz);  // eq. (8)
         if (S) {
-          const double dg = weight_ * 2 * (1 - e) * r * e;
+          const double dg = weight_ * dz;
           G->row(row).noalias() += dg * (Jc_.row(i) * *S);
           if (sweep_on_ && geometric_[i] && u_speed != 0) {
             const double d_sweep = kSweepSafety * half_step * rho_[body] * (u_speed > 0 ? 1.0 : -1.0);
@@ -156,11 +155,11 @@ class StageSolver {
         worst = std::max(worst, cm - options_.tighten_angle);
         if (cm > 0) {
           const int row = n_ + steer_row_ * segments_ + seg;
-          const double e = std::exp(-r * cm);
-          (*psi)[row] += weight_ * (1 - e) * (1 - e);
+          double dz;
+          (*psi)[row] += weight_ * Penalty(cm, &dz);
           if (S) {
             const double sg = steer >= 0 ? 1.0 : -1.0;
-            const double dg = weight_ * 2 * (1 - e) * r * e * sg;
+            const double dg = weight_ * dz * sg;
             G->row(row).noalias() += dg * S->row(StateIndex::kSteer);
             G->row(row).segment(M, M) += dg * J_steer_mid_.transpose();
           }
@@ -188,6 +187,18 @@ class StageSolver {
         (*psi)[i] = root;
       }
     }
+  }
+
+  // g of eq. (8) for a violation c > 0, and dg/dc.
+  double Penalty(double c, double* dz) const {
+    const double r = options_.penalty_sharpness;
+    if (options_.penalty_shape == PenaltyShape::kQuadratic) {
+      *dz = 2 * r * r * c;
+      return (r * c) * (r * c);
+    }
+    const double e = std::exp(-r * c);
+    *dz = 2 * (1 - e) * r * e;
+    return (1 - e) * (1 - e);
   }
 
   bool GoalReached(const Eigen::VectorXd& psi) const {

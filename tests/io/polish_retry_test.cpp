@@ -1,8 +1,12 @@
-// The polish's retry aimed at the exact check alone (AutoPlanOptions::
-// exact_check_aim, docs/planner.md). tests/data/generated/dock_11.yaml is
-// instance 11 of `cartrailer generate dock --count 200 --seed 2026`: its
+// The polish's retries (docs/planner.md). Aimed at the exact check alone
+// (AutoPlanOptions::exact_check_aim): tests/data/generated/dock_11.yaml is
+// instance 11 of `cartrailer generate dock --count 200 --seed 2026`; its
 // first rough path's polish stops next to a solution, held off it only by
-// the sweep allowance (the dock is as tight as the margin).
+// the sweep allowance (the dock is as tight as the margin). With the
+// non-saturating penalty (AutoPlanOptions::deep_penalty_retry):
+// tests/data/generated/corridor_147.yaml (instance 147 of the corridor
+// family, same seed; two trailers) whose first rough path's fit cuts into
+// a wall deeper than the paper's penalty sees.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -21,13 +25,22 @@ const Scenario& Dock() {
 }
 
 // The first front-end level alone, no named guesses: one rough path.
-AutoPlanOptions FirstSearchOnly(bool exact_check_aim) {
+AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = true) {
   AutoPlanOptions a;
   a.front_end_levels.resize(1);
   a.named_guesses = false;
   a.time_limit = 900;  // bounded by expansions and iterations
   a.exact_check_aim = exact_check_aim;
+  a.deep_penalty_retry = deep_penalty_retry;
   return a;
+}
+
+void ExpectTheIndependentCheckPasses(const Scenario& s, const PlanResult& r) {
+  const PathCheck c = CheckPlan(s, r);
+  EXPECT_FALSE(c.collided);
+  EXPECT_GE(c.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(c.steer_excess, 0.0);
+  EXPECT_LE(c.jackknife_excess, 0.0);
 }
 
 TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
@@ -38,16 +51,34 @@ TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
   EXPECT_NE(r.attempts.back().detail.find("then converged aiming at the exact check alone"), std::string::npos)
       << r.attempts.back().detail;
   // Converged means the exact check passed: by the independent check too.
-  const PathCheck c = CheckPlan(s, r);
-  EXPECT_FALSE(c.collided);
-  EXPECT_GE(c.min_clearance, s.problem.clearance_margin);
-  EXPECT_LE(c.steer_excess, 0.0);
-  EXPECT_LE(c.jackknife_excess, 0.0);
+  ExpectTheIndependentCheckPasses(s, r);
 }
 
 TEST(PolishRetry, WithoutTheRetryTheSameRoughPathDoesNotConverge) {
   const Scenario& s = Dock();
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(false));
+  EXPECT_NE(r.status, PlanStatus::kConverged);
+}
+
+const Scenario& Corridor() {
+  static const Scenario s =
+      LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_147.yaml");
+  return s;
+}
+
+TEST(PolishRetry, FarFromASolutionItConvergesWithTheNonSaturatingPenalty) {
+  const Scenario& s = Corridor();
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_NE(r.attempts.back().detail.find("then converged with the non-saturating penalty"), std::string::npos)
+      << r.attempts.back().detail;
+  ExpectTheIndependentCheckPasses(s, r);
+}
+
+TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) {
+  const Scenario& s = Corridor();
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false));
   EXPECT_NE(r.status, PlanStatus::kConverged);
 }
 

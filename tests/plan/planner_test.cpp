@@ -40,7 +40,9 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
   o.num_steps = 120;
   o.sweep_allowance = false;
   const Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
-  for (bool root : {false, true}) {
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool root = variant % 2 == 1;
+    o.penalty_shape = variant < 2 ? PenaltyShape::kExponential : PenaltyShape::kQuadratic;
     Eigen::VectorXd psi;
     Eigen::MatrixXd G;
     PlanResidual(normalized, o, lambda, root, &psi, &G);
@@ -54,9 +56,38 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
       PlanResidual(normalized, o, lm, root, &pm, nullptr);
       const Eigen::VectorXd fd = (pp - pm) / (2 * h);
       EXPECT_LT((G.col(j) - fd).cwiseAbs().maxCoeff(), 2e-5 * (1 + fd.cwiseAbs().maxCoeff()))
-          << "coefficient " << j << (root ? " (root rows)" : "");
+          << "coefficient " << j << (root ? " (root rows)" : "") << " shape " << variant / 2;
     }
   }
+}
+
+TEST(Planner, QuadraticPenaltyAgreesWithThePapersAtTheBoundaryAndKeepsGrowingInside) {
+  // One penalty row of the same iterate under both shapes: equal to first
+  // order for shallow violations (both (r c)^2 there), and where the
+  // paper's saturates (each node's term below 1) the quadratic one is
+  // larger and its gradient does not vanish.
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const PlanProblem normalized = s.problem.Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  PlannerOptions o = s.planner;
+  o.num_terms = 11;
+  o.num_steps = 120;
+  o.sweep_allowance = false;
+  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+  Eigen::VectorXd pe, pq;
+  Eigen::MatrixXd Ge, Gq;
+  o.penalty_shape = PenaltyShape::kExponential;
+  PlanResidual(normalized, o, lambda, false, &pe, &Ge);
+  o.penalty_shape = PenaltyShape::kQuadratic;
+  PlanResidual(normalized, o, lambda, false, &pq, &Gq);
+  ASSERT_EQ(pe.size(), pq.size());
+  EXPECT_EQ(pe.head(5), pq.head(5));  // the goal rows do not change
+  int deeper = 0;
+  for (int i = 5; i < pe.size(); ++i) {
+    EXPECT_GE(pq[i], pe[i]) << "row " << i;  // (r c)^2 >= (1 - e^{-r c})^2
+    EXPECT_EQ(pq[i] > 0, pe[i] > 0) << "row " << i;
+    deeper += pq[i] > 2 * pe[i] && Gq.row(i).norm() > 2 * Ge.row(i).norm();
+  }
+  EXPECT_GT(deeper, 0) << "no deep violation at this iterate";
 }
 
 TEST(Planner, ConvergesQuadraticallyOnAnUnconstrainedFreeSpaceProblem) {

@@ -64,6 +64,11 @@ struct AutoPlanOptions {
   // allowance (PlannerOptions::sweep_allowance), aiming at the exact check
   // alone. false: it does not.
   bool exact_check_aim = true;
+  // A polish of a rough path that fails otherwise runs once more from the
+  // same fit with the non-saturating penalty (PenaltyShape::kQuadratic),
+  // whose gradient still points out of a deep penetration. false: it does
+  // not.
+  bool deep_penalty_retry = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;

@@ -35,6 +35,16 @@ enum class PlanStatus {
 };
 std::string ToString(PlanStatus status);
 
+// The shape of the exterior penalty of a violation c > 0 (eq. 8).
+enum class PenaltyShape {
+  // The paper's (1 - e^{-r c})^2: bounded, so that a deep violation does not
+  // swamp the goal rows, but flat beyond r c ~ 3, where its gradient vanishes.
+  kExponential,
+  // (r c)^2: the same to first order at the boundary, growing without bound,
+  // so that its gradient still points out of a deep penetration.
+  kQuadratic,
+};
+
 struct PlannerOptions {
   // M of eq. (3): Fourier terms per input. Odd, >= 1.
   int num_terms = 51;
@@ -47,6 +57,7 @@ struct PlannerOptions {
   double goal_tolerance = 1e-5;
   // r of eq. (8), per wheelbase (lengths) or per rad (angles). > 0.
   double penalty_sharpness = 10.0;
+  PenaltyShape penalty_shape = PenaltyShape::kExponential;
   // gamma of eq. (7), per unit of the path variable. > 0.
   double penalty_weight = 1.0;
   // The planner aims this far inside the true limits (rad, and wheelbases),
