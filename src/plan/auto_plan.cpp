@@ -141,7 +141,8 @@ class Portfolio {
   // slot as tight as the margin does not leave room for. From its best
   // iterate the polish then runs once more aiming at the exact check alone
   // (every node and half-way point keeps the margin), which is what
-  // converged means either way.
+  // converged means either way. When it fails away from a solution, the
+  // same fit runs again with the non-saturating penalty (below).
   PlanResult Polish(const PlanProblem& p, const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda,
                     std::ostringstream* detail) {
     PlanResult r = Run(p, stages, lambda, true, auto_.max_iterations);
@@ -173,11 +174,21 @@ class Portfolio {
     PlannerOptions deep = options_;
     deep.penalty_shape = PenaltyShape::kQuadratic;
     PlanResult again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
+    // And without the sweep allowance, whose gradient freezes the corners'
+    // speeds: in a corridor a margin wide the first Newton step can find no
+    // descent with it.
+    bool without_sweep = false;
+    if (again.status != PlanStatus::kConverged && options_.sweep_allowance && Remaining() > 0) {
+      deep.sweep_allowance = false;
+      again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
+      without_sweep = true;
+    }
     if (again.status != PlanStatus::kConverged) return r;
     again.iterations += r.iterations;
     again.wall_time_ms += r.wall_time_ms;
     *detail << ", " << ToString(r.status) << " after " << r.iterations
-            << " iterations, then converged with the non-saturating penalty";
+            << " iterations, then converged with the non-saturating penalty"
+            << (without_sweep ? " aiming at the exact check alone" : "");
     return again;
   }
 

@@ -6,7 +6,8 @@
 // non-saturating penalty (AutoPlanOptions::deep_penalty_retry):
 // tests/data/generated/corridor_147.yaml (instance 147 of the corridor
 // family, same seed; two trailers) whose first rough path's fit cuts into
-// a wall deeper than the paper's penalty sees.
+// a wall deeper than the paper's penalty sees; and without the sweep
+// allowance as well: tests/data/generated/corridor_3.yaml (instance 3).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -56,7 +57,7 @@ TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
 
 TEST(PolishRetry, WithoutTheRetryTheSameRoughPathDoesNotConverge) {
   const Scenario& s = Dock();
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(false));
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(false, false));
   EXPECT_NE(r.status, PlanStatus::kConverged);
 }
 
@@ -80,6 +81,19 @@ TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) 
   const Scenario& s = Corridor();
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false));
   EXPECT_NE(r.status, PlanStatus::kConverged);
+}
+
+TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAndNoSweepAllowance) {
+  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_3.yaml");
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_NE(r.attempts.back().detail.find("with the non-saturating penalty aiming at the exact check alone"),
+            std::string::npos)
+      << r.attempts.back().detail;
+  ExpectTheIndependentCheckPasses(s, r);
+  EXPECT_NE(PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false)).status,
+            PlanStatus::kConverged);
 }
 
 TEST(PolishRetry, TheDefaultPlanConverges) {

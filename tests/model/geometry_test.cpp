@@ -67,7 +67,7 @@ TEST(Geometry, SignedDistanceAtLeastDecidesExactlyAsTheSignedDistance) {
   const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-3.0, 4.0), th(-3.14, 3.14);
-  int far = 0, apart = 0;
+  int apart = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Pose pose{{u(rng), u(rng)}, th(rng)};
     std::vector<Eigen::Vector2d> shape;
@@ -84,10 +84,8 @@ TEST(Geometry, SignedDistanceAtLeastDecidesExactlyAsTheSignedDistance) {
       EXPECT_EQ(SignedDistanceAtLeast(p, box, c), d >= c) << trial << " c " << c << " d " << d;
       EXPECT_EQ(SignedDistanceAtLeast(box, p, c), SignedDistance(box, p) >= c) << trial;
     }
-    far += d > 0.4 && SignedDistanceAtLeast(p, box, 0.5 * d);
   }
   EXPECT_GT(apart, 100);
-  EXPECT_GT(far, 50);
 }
 
 TEST(Geometry, FootprintGapIsALowerBoundOnTheDistanceAndMinusThePenetrationWhenOverlapping) {

@@ -64,10 +64,11 @@ struct AutoPlanOptions {
   // allowance (PlannerOptions::sweep_allowance), aiming at the exact check
   // alone. false: it does not.
   bool exact_check_aim = true;
-  // A polish of a rough path that fails otherwise runs once more from the
-  // same fit with the non-saturating penalty (PenaltyShape::kQuadratic),
-  // whose gradient still points out of a deep penetration. false: it does
-  // not.
+  // A polish of a rough path that fails away from a solution (not next to
+  // one as above) runs once more from the same fit with the non-saturating
+  // penalty (PenaltyShape::kQuadratic), whose gradient still points out of a
+  // deep penetration, and if that fails once more without the sweep
+  // allowance. false: neither runs.
   bool deep_penalty_retry = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
