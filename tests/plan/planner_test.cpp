@@ -29,17 +29,27 @@ PlanProblem FreeSpaceProblem() {
   return p;
 }
 
+// The dock trailer at an infeasible iterate, so penalty rows are active,
+// with few terms and steps; the sweep allowance (whose corner speed is
+// frozen by design) is off so that every row's gradient is exact.
+struct InfeasibleDock {
+  io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  PlanProblem normalized = s.problem.Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  PlannerOptions options = [this] {
+    PlannerOptions o = s.planner;
+    o.num_terms = 11;
+    o.num_steps = 120;
+    o.sweep_allowance = false;
+    return o;
+  }();
+  Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+};
+
 TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
-  // A constrained problem at an infeasible iterate, so penalty rows are
-  // active; the sweep allowance (whose corner speed is frozen by design)
-  // is off so that every row's gradient is exact.
-  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
-  const PlanProblem normalized = s.problem.Scaled(1.0 / s.problem.vehicle.params().wheelbase);
-  PlannerOptions o = s.planner;
-  o.num_terms = 11;
-  o.num_steps = 120;
-  o.sweep_allowance = false;
-  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+  InfeasibleDock d;
+  const PlanProblem& normalized = d.normalized;
+  PlannerOptions& o = d.options;
+  const Eigen::VectorXd& lambda = d.lambda;
   for (int variant = 0; variant < 4; ++variant) {
     const bool root = variant % 2 == 1;
     o.penalty_shape = variant < 2 ? PenaltyShape::kExponential : PenaltyShape::kQuadratic;
@@ -66,13 +76,10 @@ TEST(Planner, QuadraticPenaltyAgreesWithThePapersAtTheBoundaryAndKeepsGrowingIns
   // order for shallow violations (both (r c)^2 there), and where the
   // paper's saturates (each node's term below 1) the quadratic one is
   // larger and its gradient does not vanish.
-  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
-  const PlanProblem normalized = s.problem.Scaled(1.0 / s.problem.vehicle.params().wheelbase);
-  PlannerOptions o = s.planner;
-  o.num_terms = 11;
-  o.num_steps = 120;
-  o.sweep_allowance = false;
-  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+  InfeasibleDock d;
+  const PlanProblem& normalized = d.normalized;
+  PlannerOptions& o = d.options;
+  const Eigen::VectorXd& lambda = d.lambda;
   Eigen::VectorXd pe, pq;
   Eigen::MatrixXd Ge, Gq;
   o.penalty_shape = PenaltyShape::kExponential;
