@@ -13,9 +13,13 @@ namespace cartrailer {
 
 std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // Budgets in expansions, not seconds, so that the same scenario gives the
-  // same path on a loaded machine (the time limit is only a safety bound).
+  // same path on a loaded machine. No clock of their own: only the whole
+  // run's planner.time_limit bounds them (a per-search limit of a few
+  // seconds cut the 150000-expansion search short on a slow, sanitized
+  // build, and the plan then depended on the machine).
   FrontEndOptions coarse;
   coarse.max_expansions = 15000;
+  coarse.time_limit = std::numeric_limits<double>::infinity();
   // Then the same budget with other primitive sets and weights: which
   // search finds a path first varies from scene to scene (measured on the
   // generated families, docs/planner.md), so diversity at a small budget
@@ -31,7 +35,7 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // tighter end finds one within 26000-144000 expansions (docs/planner.md).
   FrontEndOptions coarse_long = coarse;
   coarse_long.max_expansions = 150000;
-  FrontEndOptions fine;
+  FrontEndOptions fine = coarse;
   fine.max_expansions = 40000;
   fine.cell_size = 0.15;
   fine.primitive_length = 0.35;
