@@ -124,6 +124,8 @@ class Portfolio {
     // to the planner, and they keep their digits there.
     origin_ = problem.start.head<2>();
     local_ = Translated(problem, -origin_);
+    polish_ = options;
+    if (a.sign_preserving_polish) polish_.speed_step = SpeedStep::kSignPreserving;
   }
 
   double Remaining() const { return auto_.time_limit - Seconds(t0_, Clock::now()); }
@@ -146,15 +148,30 @@ class Portfolio {
   // iterate the polish then runs once more aiming at the exact check alone
   // (every node and half-way point keeps the margin), which is what
   // converged means either way. When it fails away from a solution, the
-  // same fit runs again with the non-saturating penalty (below).
+  // same fit runs again with the non-saturating penalty (below). The first
+  // run takes the sign-preserving step (polish_), the retries the paper's:
+  // they recover polishes that the first run's step lost (docs/planner.md).
   PlanResult Polish(const PlanProblem& p, const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda,
                     std::ostringstream* detail) {
-    PlanResult r = Run(p, stages, lambda, true, auto_.max_iterations);
+    PlanResult r = Run(p, stages, lambda, true, auto_.max_iterations, &polish_);
     if (r.status == PlanStatus::kConverged || Remaining() <= 0 || r.stages.empty()) return r;
     bool near = false;
     for (const IterationRecord& it : r.stages.back().history) {
       near = near || (it.goal_error < 0.01 && it.violation <= 0.0);
     }
+    // The iterations and time of retries that failed count toward the
+    // result returned, so that an attempt's figures are all it cost.
+    int spent_iterations = 0;
+    double spent_ms = 0;
+    auto spend = [&](const PlanResult& retry) {
+      spent_iterations += retry.iterations;
+      spent_ms += retry.wall_time_ms;
+    };
+    auto failed = [&]() {
+      r.iterations += spent_iterations;
+      r.wall_time_ms += spent_ms;
+      return r;
+    };
     if (near && auto_.exact_check_aim && options_.sweep_allowance) {
       PlannerOptions exact = options_;
       exact.sweep_allowance = false;
@@ -166,6 +183,7 @@ class Portfolio {
                 << " iterations, then converged aiming at the exact check alone";
         return again;
       }
+      spend(again);
     }
     // Far from a solution with the paper's penalty, whose gradient vanishes
     // in a deep penetration (the fit of a long rough path can cut a corner
@@ -173,7 +191,7 @@ class Portfolio {
     // non-saturating one.
     if (near || !auto_.deep_penalty_retry || options_.penalty_shape != PenaltyShape::kExponential ||
         Remaining() <= 0) {
-      return r;
+      return failed();
     }
     PlannerOptions deep = options_;
     deep.penalty_shape = PenaltyShape::kQuadratic;
@@ -184,12 +202,16 @@ class Portfolio {
     bool without_sweep = false;
     if (again.status != PlanStatus::kConverged && options_.sweep_allowance && Remaining() > 0) {
       deep.sweep_allowance = false;
+      spend(again);
       again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
       without_sweep = true;
     }
-    if (again.status != PlanStatus::kConverged) return r;
-    again.iterations += r.iterations;
-    again.wall_time_ms += r.wall_time_ms;
+    if (again.status != PlanStatus::kConverged) {
+      spend(again);
+      return failed();
+    }
+    again.iterations += r.iterations + spent_iterations;
+    again.wall_time_ms += r.wall_time_ms + spent_ms;
     *detail << ", " << ToString(r.status) << " after " << r.iterations
             << " iterations, then converged with the non-saturating penalty"
             << (without_sweep ? " aiming at the exact check alone" : "");
@@ -404,6 +426,7 @@ class Portfolio {
   Clock::time_point t0_;
   Eigen::Vector2d origin_;
   PlanProblem local_;
+  PlannerOptions polish_;  // options_ with the first polish's Newton step
   std::vector<PlanAttempt> attempts_;
   FrontEndReport front_end_;
   PlanResult best_;

@@ -45,6 +45,50 @@ void PlannerOptions::Validate() const {
   if (!(min_step > 0 && min_step <= 1)) bad("min_step", min_step, "must be in (0, 1]");
   if (stall_window < 0) bad("stall_window", stall_window, "must be >= 0 (0 = never)");
   if (!(time_limit >= 0) || !std::isfinite(time_limit)) bad("time_limit", time_limit, "must be >= 0 seconds (0 = none)");
+  if (!(sign_preserving_blend > 0) || !std::isfinite(sign_preserving_blend)) {
+    bad("sign_preserving_blend", sign_preserving_blend, "must be a finite number > 0; try 0.3");
+  }
+}
+
+Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& G, const Eigen::VectorXd& target, const Eigen::VectorXd& lambda,
+                           const PlannerOptions& options) {
+  const int M = options.num_terms;
+  Require(G.cols() == 2 * M && lambda.size() == 2 * M && target.size() == G.rows(),
+          "NewtonStep: G must have 2 num_terms columns, lambda 2 num_terms entries and target one per row of G");
+  if (options.speed_step == SpeedStep::kMinimumNorm) {
+    return Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(G).solve(target);
+  }
+  // T maps the coefficients of a(s) to those of (u / max|u|) a: the
+  // projection onto the basis of the product, by the uniform-grid
+  // quadrature with 4M points (exact for the product's frequencies, below
+  // 3M/2, and the basis' discrete orthogonality).
+  const FourierBasis basis(M);
+  const int Q = 4 * M;
+  Eigen::MatrixXd Phi(M, Q);
+  for (int q = 0; q < Q; ++q) basis.Evaluate((q + 0.5) / Q, Phi.col(q));
+  Eigen::VectorXd u = Phi.transpose() * lambda.head(M);
+  u /= std::max(1e-300, u.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd norms = Phi.rowwise().squaredNorm();
+  const Eigen::MatrixXd T = norms.cwiseInverse().asDiagonal() * (Phi * u.asDiagonal() * Phi.transpose());
+  const double b = options.sign_preserving_blend;
+  // delta = S z with S = [T, b I, 0; 0, 0, I] and the least ||z||: the
+  // least delta^T (S S^T)^-1 delta (S has full row rank, b > 0), i.e.
+  // delta = L (G L)^+ target with L L^T = S S^T, whose speed block is the
+  // Cholesky factor of T T^T + b^2 I: a decomposition of G's size, as for
+  // the minimum-norm step.
+  Eigen::MatrixXd H = T * T.transpose();
+  H.diagonal().array() += b * b;
+  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  Require(llt.info() == Eigen::Success, "NewtonStep: the sign-preserving metric is not positive definite");
+  const Eigen::MatrixXd L = llt.matrixL();
+  Eigen::MatrixXd GL(G.rows(), 2 * M);
+  GL.leftCols(M) = G.leftCols(M) * L;
+  GL.rightCols(M) = G.rightCols(M);
+  const Eigen::VectorXd w = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(GL).solve(target);
+  Eigen::VectorXd delta(2 * M);
+  delta.head(M) = L * w.head(M);
+  delta.tail(M) = w.tail(M);
+  return delta;
 }
 
 Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
@@ -318,7 +362,8 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       best = *lambda;
       best_history.clear();
     }
-    // eq. (10): the minimum-norm least-squares step G^+ psi. Rows of
+    // eq. (10): the minimum-norm least-squares step G^+ psi (or the
+    // sign-preserving one, NewtonStep). Rows of
     // inactive constraint pieces are zero in both psi and G and drop out of
     // the pseudo-inverse, so it is taken on the active rows only.
     Eigen::VectorXd target = psi;
@@ -336,9 +381,8 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       G_active.row(i) = G.row(active[i]);
       target_active[i] = target[active[i]];
     }
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G_active);
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> goal_cod(G.topRows(solver.goal_rows()));
-    const Eigen::VectorXd delta = cod.solve(target_active);
+    const Eigen::VectorXd delta = NewtonStep(G_active, target_active, *lambda, options);
     if (goal_cod.rank() < solver.goal_rows() || !delta.allFinite()) {
       result.status = PlanStatus::kSingular;
       break;

@@ -70,6 +70,12 @@ struct AutoPlanOptions {
   // deep penetration, and if that fails once more without the sweep
   // allowance. false: neither runs.
   bool deep_penalty_retry = true;
+  // The first polish of each rough path takes the sign-preserving Newton
+  // step (SpeedStep::kSignPreserving): the rough path's direction changes
+  // are the search's, and the minimum-norm step adds back-and-forth wiggles
+  // while it closes the goal gap. The retries above, the given and the
+  // named starts keep the paper's step. false: every polish takes it.
+  bool sign_preserving_polish = true;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;

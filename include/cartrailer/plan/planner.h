@@ -35,6 +35,17 @@ enum class PlanStatus {
 };
 std::string ToString(PlanStatus status);
 
+// The metric of the Newton step's correction of the speed input.
+enum class SpeedStep {
+  // The paper's minimum-norm step G^+ psi (eq. 10).
+  kMinimumNorm,
+  // A step that keeps the speed's sign pattern to first order (NewtonStep):
+  // for polishing a rough path whose direction changes are already right,
+  // where the minimum-norm step closes a lateral goal gap by back-and-forth
+  // wiggles (new direction changes).
+  kSignPreserving,
+};
+
 // The shape of the exterior penalty of a violation c > 0 (eq. 8).
 enum class PenaltyShape {
   // The paper's (1 - e^{-r c})^2: bounded, so that a deep violation does not
@@ -96,9 +107,30 @@ struct PlannerOptions {
   int stall_window = 0;
   // Wall-clock bound on Plan in seconds (kTimeLimit when reached). 0 = none.
   double time_limit = 0.0;
+  // The Newton step's metric on the speed coefficients (NewtonStep below).
+  SpeedStep speed_step = SpeedStep::kMinimumNorm;
+  // kSignPreserving: the weight b of the additive part, in (0, inf).
+  double sign_preserving_blend = 0.3;
   // Checks every field; throws Error naming it.
   void Validate() const;
 };
+
+// The Newton step delta of eq. (10) for the active rows `G` and their
+// target (lambda - delta is the next iterate before the line search).
+// kMinimumNorm: delta = G^+ target, the paper's. kSignPreserving: the
+// same equations solved with the speed correction written as
+// du(s) = P[(u(s) / max|u|) a(s)] + b c(s), u the current speed input (max
+// over a grid of 4M points), a and c Fourier series of the basis, P the
+// projection onto it, and the least norm of (a, c, the steering correction)
+// taken instead of that of delta: where u is small (a cusp, a slow
+// stretch) the correction is small too, so that a step keeps the speed's
+// sign pattern (the direction changes of a rough path) to first order and
+// up to the truncation P (at M = 51 the correction at the speed's zeros is
+// under 1 % of its largest in the test, 19 % with the minimum-norm step);
+// b c moves a cusp at a cost. Both satisfy G delta = target when G has full
+// row rank. Throws Error when the sizes do not match.
+Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& G, const Eigen::VectorXd& target, const Eigen::VectorXd& lambda,
+                           const PlannerOptions& options);
 
 // One stage of a staged plan (the paper's docking plans first without the
 // dock, then with it), warm-started from the stage before.
