@@ -44,6 +44,9 @@ void FrontEndOptions::Validate() const {
   if (!(reverse_factor >= 1)) bad("reverse_factor", reverse_factor, "must be >= 1");
   if (!(cusp_cost >= 0) || !(steer_change_cost >= 0)) bad("cusp_cost", cusp_cost, "costs must be >= 0");
   if (!(heuristic_weight >= 1)) bad("heuristic_weight", heuristic_weight, "must be >= 1");
+  if (!(trailer_heading_weight >= 0) || !std::isfinite(trailer_heading_weight)) {
+    bad("trailer_heading_weight", trailer_heading_weight, "must be a finite number >= 0");
+  }
   if (!(extra_clearance >= 0)) bad("extra_clearance", extra_clearance, "must be >= 0");
   if (!(tighten_angle >= 0)) bad("tighten_angle", tighten_angle, "must be >= 0");
   if (!(goal_position_tolerance > 0)) bad("goal_position_tolerance", goal_position_tolerance, "must be > 0");
@@ -372,6 +375,7 @@ class Search {
       jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
     }
     r_min_ = wb_ / std::tan(limit);
+    for (const TrailerParams& t : p.vehicle.params().trailers) trailer_length_.push_back(t.hitch_to_axle);
     // Stabilized reverse primitives (trailers only): references for the
     // last jackknife angle up to 90 % of its limit (reversing, it sets how
     // tight the last trailer turns), caps for the ones before it (80 % of
@@ -676,7 +680,15 @@ class Search {
     }
     const double turn = std::abs(WrapAngle(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]));
     h = std::max(h, (*pose_h_)(x[StateIndex::kX], x[StateIndex::kY], x[StateIndex::Heading(0)]));
-    return std::max(h, r_min_ * turn);
+    h = std::max(h, r_min_ * turn);
+    // A trailer's heading turns by at most about its heading error per
+    // hitch-to-axle length driven (d theta_i / ds = sin(beta_i) / L_i plus
+    // the hitch offset's term): aligning a trailer takes distance.
+    for (int t = 1; t < nb_ && o_.trailer_heading_weight > 0; ++t) {
+      const double error = std::abs(WrapAngle(x[StateIndex::Heading(t)] - p_.goal[StateIndex::Heading(t)]));
+      h = std::max(h, o_.trailer_heading_weight * trailer_length_[t - 1] * error);
+    }
+    return h;
   }
 
   void GoalGap(const Eigen::VectorXd& x, double* position, double* angle) {
@@ -752,6 +764,7 @@ class Search {
   double pos_tol_ = 0, ang_tol_ = 0;
   double margin_ = 0;
   double r_min_ = 1;
+  std::vector<double> trailer_length_;  // hitch to axle, per trailer
   bool stabilized_ = false;
   std::vector<double> references_, jk_caps_;
   double max_rate_ = 1;

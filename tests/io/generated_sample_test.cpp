@@ -11,7 +11,9 @@
 #include <string>
 
 #include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/plan_io.h"
 #include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/auto_plan.h"
 
 namespace cartrailer::io::generated_sample_test {
 namespace {
@@ -35,26 +37,41 @@ TEST_P(GeneratedSample, ConvergesWithDefaultSettingsAndPassesTheExactCheck) {
 }
 
 // tests/data/generated/dock_66.yaml (instance 66 of `cartrailer generate
-// dock --count 200 --seed 2026`): none of the searches at 15000 expansions
-// finds a path; the coarse search with ten times the budget (the third
-// front-end level) does, and the polish converges from it.
+// dock --count 200 --seed 2026`): without the trailers' heading term of the
+// heuristic (FrontEndOptions::trailer_heading_weight), none of the searches
+// at 15000 expansions finds a path; the coarse search with ten times the
+// budget (the third front-end level) does, and the polish converges from
+// it. (With the term, the first search finds one.)
 TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
+  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 900;  // bounded by expansions
+  for (FrontEndOptions& level : a.front_end_levels) level.trailer_heading_weight = 0;
+  const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+  ASSERT_FALSE(plan.attempts.empty());
+  const PlanAttempt& last = plan.attempts.back();
+  EXPECT_EQ(last.detail.rfind("level 2, found", 0), 0u) << last.detail;
+  for (const PlanAttempt& at : plan.attempts) {
+    if (&at != &last && at.kind.rfind("front_end", 0) == 0) {
+      EXPECT_NE(at.detail.find("no rough path"), std::string::npos) << at.detail;
+    }
+  }
+  const PathCheck check = CheckPlan(s, plan);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+}
+
+TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
   PlanScenarioOptions o;
   o.time_limit = 900;  // bounded by expansions
   const ScenarioPlan plan = PlanScenario(s, o);
   ASSERT_TRUE(plan.converged()) << plan.result.message;
-  ASSERT_FALSE(plan.result.attempts.empty());
-  const PlanAttempt& last = plan.result.attempts.back();
-  EXPECT_EQ(last.detail.rfind("level 2, found", 0), 0u) << last.detail;
-  for (const PlanAttempt& a : plan.result.attempts) {
-    if (&a != &last && a.kind.rfind("front_end", 0) == 0) {
-      EXPECT_NE(a.detail.find("no rough path"), std::string::npos) << a.detail;
-    }
-  }
+  EXPECT_EQ(plan.result.attempts.back().detail.rfind("level 0, found", 0), 0u) << plan.result.attempts.back().detail;
   EXPECT_FALSE(plan.check.collided);
   EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
-  EXPECT_LE(plan.check.jackknife_excess, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,

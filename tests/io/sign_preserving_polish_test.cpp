@@ -21,6 +21,10 @@ namespace {
 PlanResult PlanWith(const Scenario& s, bool sign_preserving) {
   AutoPlanOptions a;
   a.front_end_levels.resize(1);  // one rough path
+  // The rough paths of the measurement (before the trailers' heading term
+  // of the heuristic, which finds dock_115 another path): the comparison is
+  // of the two steps from one rough path.
+  a.front_end_levels[0].trailer_heading_weight = 0;
   a.named_guesses = false;
   a.time_limit = 900;  // bounded by expansions and iterations
   a.sign_preserving_polish = sign_preserving;

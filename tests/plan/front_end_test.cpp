@@ -174,12 +174,17 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   o.time_limit = 600;  // bounded by max_expansions: the same on a loaded machine
   const FrontEndResult r = SearchPath(p, o);
   ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
-  // Re-drive the path finely and check it with the exact geometry.
-  Eigen::VectorXd x = p.start;
+  // Re-drive each primitive finely from the search's state at its start
+  // and check it with the exact geometry. (Chained from the start instead,
+  // the re-drive of a path that backs trailers diverges from the search's
+  // by RK4's truncation error amplified by the reversing instability.)
   std::vector<Eigen::VectorXd> samples;
-  for (const FrontEndSegment& s : r.segments) {
+  double worst_end = 0;
+  for (size_t k = 0; k < r.segments.size(); ++k) {
     Eigen::MatrixXd fine;
-    x = DriveSegment(p.vehicle, x, s, 40, &fine);
+    const Eigen::VectorXd end =
+        DriveSegment(p.vehicle, r.states.col(static_cast<int>(k)), r.segments[k], 40, &fine);
+    worst_end = std::max(worst_end, (end - r.states.col(static_cast<int>(k) + 1)).norm());
     for (int i = 0; i < fine.cols(); ++i) samples.push_back(fine.col(i));
   }
   Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
@@ -191,7 +196,7 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   EXPECT_LE(check.jackknife_excess, 0.0);
   // The search integrates with RK4 steps of 0.16 wheelbases, the re-drive
   // with 40 sub-steps a primitive: they agree to RK4's truncation error.
-  EXPECT_LT((x - r.states.rightCols(1)).norm(), 1e-4);
+  EXPECT_LT(worst_end, 1e-4);
   EXPECT_LE(r.goal_gap_position, r.goal_region_position);
   EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
 }
@@ -305,6 +310,35 @@ TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   EXPECT_NE(r.status, FrontEndStatus::kFound);
   EXPECT_TRUE(r.segments.empty());
   EXPECT_LE(r.nodes_expanded, o.max_expansions);
+}
+
+// tests/data/generated/dock_39.yaml (instance 39 of `cartrailer generate
+// dock --count 200 --seed 2026`, two trailers): the coarse search from the
+// dock, out to the start, has to arrive with both trailers aligned; without
+// the trailers' heading term its heuristic does not see them and the
+// search spends its 15000 expansions near the start (measured: 5633 with
+// it at the default weight 5, 313 at 3).
+TEST(FrontEnd, TheTrailersHeadingTermFindsTheDocksPathWithinTheBudget) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_39.yaml");
+  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+  FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
+  ASSERT_GT(o.trailer_heading_weight, 0.0);
+  const FrontEndResult with = SearchPath(p, o);
+  o.trailer_heading_weight = 0;
+  const FrontEndResult without = SearchPath(p, o);
+  ASSERT_EQ(with.status, FrontEndStatus::kFound);
+  EXPECT_LT(with.nodes_expanded, 10000);
+  EXPECT_EQ(without.status, FrontEndStatus::kExpansionLimit);
+  // The path is one of the model's: each primitive re-driven with 64 RK4
+  // sub-steps from the search's state ends where the search's did.
+  ASSERT_EQ(with.states.cols(), static_cast<int>(with.segments.size()) + 1);
+  for (size_t k = 0; k < with.segments.size(); ++k) {
+    const Eigen::VectorXd end = DriveSegment(p.vehicle, with.states.col(static_cast<int>(k)), with.segments[k], 64);
+    EXPECT_LT((end - with.states.col(static_cast<int>(k) + 1)).norm(), 1e-4) << "primitive " << k;
+  }
+  o.trailer_heading_weight = -1;
+  EXPECT_THROW(o.Validate(), Error);
 }
 
 io::Scenario WithoutPlanner(const std::string& name) {

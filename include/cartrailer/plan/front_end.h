@@ -15,8 +15,11 @@
 // and the obstacles with the clearance margin (plus a little extra room for
 // the polish). The heuristic is, per body, an obstacle-aware shortest
 // distance of its axle to its goal position (Dijkstra on a grid whose cells
-// are blocked where the axle cannot be), and the arc the car needs to turn
-// to its goal heading at the smallest turning radius.
+// are blocked where the axle cannot be), the arc the car needs to turn
+// to its goal heading at the smallest turning radius, and per trailer its
+// hitch-to-axle length times its heading error (times
+// trailer_heading_weight): a trailer's heading turns at most about once per
+// hitch-to-axle length driven.
 //
 // The search stops in a goal region around problem.goal; the polish closes
 // the remaining gap.
@@ -61,6 +64,12 @@ struct FrontEndOptions {
   double steer_change_cost = 0.05;
   // f = g + heuristic_weight * h (weighted A*: not optimal, much faster).
   double heuristic_weight = 2.0;
+  // The trailers' heading term of the heuristic: weight * L_i * |heading
+  // error of trailer i|, the largest term over the bodies counts. >= 0 (0:
+  // none). Measured on 200 generated docks (docs/planner.md): the coarse
+  // search found a path from one end or the other for 154 at 0, 161 at 2,
+  // 172 at 3, 181 at 5 (corridors 177 at 0, 178 at 5; mixed 178, 181).
+  double trailer_heading_weight = 5.0;
   // Clearance kept beyond the problem's margin where the start and goal
   // allow it, so that the polish starts strictly inside. >= 0.
   double extra_clearance = 0.03;
