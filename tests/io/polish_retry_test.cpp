@@ -44,15 +44,19 @@ void ExpectTheIndependentCheckPasses(const Scenario& s, const PlanResult& r) {
   EXPECT_LE(c.jackknife_excess, 0.0);
 }
 
-TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
-  const Scenario& s = Dock();
+// With both retries on: converged, through the retry whose words end the
+// last attempt's detail, and (converged means the exact check passed) by
+// the independent check too.
+void ExpectConvergedThrough(const Scenario& s, const std::string& words) {
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   ASSERT_FALSE(r.attempts.empty());
-  EXPECT_NE(r.attempts.back().detail.find("then converged aiming at the exact check alone"), std::string::npos)
-      << r.attempts.back().detail;
-  // Converged means the exact check passed: by the independent check too.
+  EXPECT_NE(r.attempts.back().detail.find(words), std::string::npos) << r.attempts.back().detail;
   ExpectTheIndependentCheckPasses(s, r);
+}
+
+TEST(PolishRetry, NextToASolutionItConvergesAimingAtTheExactCheckAlone) {
+  ExpectConvergedThrough(Dock(), "then converged aiming at the exact check alone");
 }
 
 TEST(PolishRetry, WithoutTheRetryTheSameRoughPathDoesNotConverge) {
@@ -68,13 +72,7 @@ const Scenario& Corridor() {
 }
 
 TEST(PolishRetry, FarFromASolutionItConvergesWithTheNonSaturatingPenalty) {
-  const Scenario& s = Corridor();
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
-  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
-  ASSERT_FALSE(r.attempts.empty());
-  EXPECT_NE(r.attempts.back().detail.find("then converged with the non-saturating penalty"), std::string::npos)
-      << r.attempts.back().detail;
-  ExpectTheIndependentCheckPasses(s, r);
+  ExpectConvergedThrough(Corridor(), "then converged with the non-saturating penalty");
 }
 
 TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) {
@@ -85,13 +83,7 @@ TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) 
 
 TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAndNoSweepAllowance) {
   static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_3.yaml");
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true));
-  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
-  ASSERT_FALSE(r.attempts.empty());
-  EXPECT_NE(r.attempts.back().detail.find("with the non-saturating penalty aiming at the exact check alone"),
-            std::string::npos)
-      << r.attempts.back().detail;
-  ExpectTheIndependentCheckPasses(s, r);
+  ExpectConvergedThrough(s, "with the non-saturating penalty aiming at the exact check alone");
   EXPECT_NE(PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false)).status,
             PlanStatus::kConverged);
 }
