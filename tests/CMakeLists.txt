@@ -23,6 +23,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cartrailer_tests PRIVATE -Wno-subobject-linkage)
 endif()
 gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Under the sanitizers the libraries, the program and the Python module are
+# instrumented by AddressSanitizer and UndefinedBehaviorSanitizer; the test
+# files themselves by AddressSanitizer alone. UBSan made the test batches
+# 35 % slower to compile (measured on one batch: 60 s -> 44 s) for checks of
+# the tests' own arithmetic, not the product's.
+function(ct_test_sanitizers target)
+  if(CARTRAILER_SANITIZE)
+    target_compile_options(${target} PRIVATE -fno-sanitize=undefined)
+  endif()
+endfunction()
+ct_test_sanitizers(cartrailer_tests)
 
 # The real-time runtime's tests alone, for the ThreadSanitizer run of
 # scripts/test (sim/runtime.h claims race freedom): one file on ct_sim, so a
@@ -53,6 +64,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(cartrailer_alloc_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
 endif()
 gtest_discover_tests(cartrailer_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+ct_test_sanitizers(cartrailer_alloc_tests)
 
 # The installed package, consumed from outside the tree (cmake/install.cmake,
 # examples/): cmake --install into a temporary prefix, then build and run the
