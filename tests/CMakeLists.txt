@@ -22,7 +22,23 @@ set_target_properties(cartrailer_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BAT
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cartrailer_tests PRIVATE -Wno-subobject-linkage)
 endif()
-gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# CARTRAILER_TEST_SHARDS = 0: one ctest test per test case (a process each).
+# N > 0: N ctest tests, each running every N-th test case in one process
+# (gtest's sharding). scripts/test uses 6: the test cases share their
+# process's cached plans and simulations, and its start-up (measured under
+# the sanitizers: 409 s of CPU in two shards against 652 s one process per
+# test case).
+set(CARTRAILER_TEST_SHARDS 0 CACHE STRING "Run cartrailer_tests as this many ctest shards (0: one test per case)")
+if(CARTRAILER_TEST_SHARDS GREATER 0)
+  math(EXPR last_shard "${CARTRAILER_TEST_SHARDS} - 1")
+  foreach(shard RANGE ${last_shard})
+    add_test(NAME cartrailer_tests_shard_${shard}_of_${CARTRAILER_TEST_SHARDS} COMMAND cartrailer_tests)
+    set_tests_properties(cartrailer_tests_shard_${shard}_of_${CARTRAILER_TEST_SHARDS} PROPERTIES
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${CARTRAILER_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}" TIMEOUT 3000)
+  endforeach()
+else()
+  gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 # Under the sanitizers the libraries, the program and the Python module are
 # instrumented by AddressSanitizer and UndefinedBehaviorSanitizer; the test
 # files themselves by AddressSanitizer alone. UBSan made the test batches
