@@ -24,6 +24,14 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // search finds a path first varies from scene to scene (measured on the
   // generated families, docs/planner.md), so diversity at a small budget
   // each beats one search with a larger one.
+  // The coarse search with one cell size everywhere: where nearly every
+  // state is near a wall (a small room for the vehicle) the finer closed set
+  // there multiplies the states. Coarse search alone, from each end, on 100
+  // generated docks and 60 corridors: a rough path for 96 and 55 (89 and 53
+  // with the finer set), and for 4 of 7 variants of the paper's dock
+  // experiment (1) (docs/planner.md).
+  FrontEndOptions uniform = coarse;
+  uniform.fine_near_obstacles = false;
   FrontEndOptions seven = coarse;
   seven.steer_levels = 7;
   FrontEndOptions seven_greedy = seven;
@@ -46,7 +54,7 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   fine.extra_clearance = 0.01;
   fine.goal_position_tolerance = 0.25;
   fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
-  return {coarse, seven, coarse_long, seven_greedy, nine_greedy, fine};
+  return {coarse, uniform, seven, coarse_long, seven_greedy, nine_greedy, fine};
 }
 
 void AutoPlanOptions::Validate() const {

@@ -713,6 +713,7 @@ class Search {
   // 0 in the open, 1 near a wall or obstacle, 2 where the car's bounding
   // circle touches one (the car may still be clear: it is not a circle).
   int Tightness(const Eigen::VectorXd& x) const {
+    if (!o_.fine_near_obstacles) return 0;
     const Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
     const Eigen::Vector2d c = x.head<2>() + offset_[0] * axis;
     const double slack = grid_.Clearance(c) - radius_[0] - margin_;

@@ -47,6 +47,10 @@ TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
   AutoPlanOptions a;
   a.time_limit = 900;  // bounded by expansions
   for (FrontEndOptions& level : a.front_end_levels) level.trailer_heading_weight = 0;
+  // Without the level of one cell size everywhere (it finds this dock at
+  // 2649 expansions), the long coarse search comes second.
+  ASSERT_FALSE(a.front_end_levels[1].fine_near_obstacles);
+  a.front_end_levels.erase(a.front_end_levels.begin() + 1);
   const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
   ASSERT_FALSE(plan.attempts.empty());

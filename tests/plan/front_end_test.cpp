@@ -341,6 +341,50 @@ TEST(FrontEnd, TheTrailersHeadingTermFindsTheDocksPathWithinTheBudget) {
   EXPECT_THROW(o.Validate(), Error);
 }
 
+// The paper's dock (scenarios/dock_trailer.yaml: a room of 8 x 6.6
+// wheelbases, a turning radius of 4.7 at 12 degrees, a trailer): nearly
+// every state is near a wall, where the finer closed set keys the steering
+// level and direction with cells 0.2x and headings 6x; the search from the
+// dock spends its 15000 expansions there. With one cell size everywhere
+// (the second default level) it finds a path well within them.
+TEST(FrontEnd, OneCellSizeEverywhereFindsThePaperDocksPathWithinTheBudget) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+  const std::vector<FrontEndOptions> levels = AutoPlanOptions::DefaultFrontEndLevels();
+  ASSERT_GE(levels.size(), 2u);
+  ASSERT_TRUE(levels[0].fine_near_obstacles);
+  ASSERT_FALSE(levels[1].fine_near_obstacles);
+  FrontEndOptions fine = levels[0];
+  const FrontEndResult with_fine = SearchPath(p, fine);
+  EXPECT_EQ(with_fine.status, FrontEndStatus::kExpansionLimit);
+  FrontEndOptions uniform = levels[0];
+  uniform.fine_near_obstacles = false;
+  const FrontEndResult r = SearchPath(p, uniform);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound);
+  EXPECT_LT(r.nodes_expanded, 10000);
+  // The path is one of the model's, ends in the goal region, and every
+  // sample along it is clear by the exact footprint test.
+  ASSERT_EQ(r.states.cols(), static_cast<int>(r.segments.size()) + 1);
+  EXPECT_LE(r.goal_gap_position, r.goal_region_position);
+  EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
+  std::vector<Eigen::VectorXd> samples;
+  for (size_t k = 0; k < r.segments.size(); ++k) {
+    Eigen::MatrixXd fine_samples;
+    const Eigen::VectorXd end =
+        DriveSegment(p.vehicle, r.states.col(static_cast<int>(k)), r.segments[k], 40, &fine_samples);
+    EXPECT_LT((end - r.states.col(static_cast<int>(k) + 1)).norm(), 1e-4) << "primitive " << k;
+    for (int i = 0; i < fine_samples.cols(); ++i) samples.push_back(fine_samples.col(i));
+  }
+  Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
+  for (size_t i = 0; i < samples.size(); ++i) all.col(static_cast<int>(i)) = samples[i];
+  const PathCheck check = CheckPath(p, all);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, p.clearance_margin - 0.01);  // as in FindsAPathWhoseEverySampleIsClear
+  EXPECT_LE(check.steer_excess, 0.0);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+}
+
 io::Scenario WithoutPlanner(const std::string& name) {
   std::ifstream in(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   std::stringstream text;

@@ -86,6 +86,14 @@ struct FrontEndOptions {
   // region at tight goals was tried: the search then failed more often
   // than the polish gained.)
   bool goal_region_by_clearance = true;
+  // Near walls and obstacles the closed set is finer (cells 0.5x and 0.2x,
+  // headings 2x and 6x, the steering level and direction in the key), so
+  // that small moves out of a slot are not merged with their parent. Where
+  // the room is small for the vehicle (the paper's dock: 8 x 6.6 wheelbases
+  // against a turning radius of 4.7), nearly every state is near a wall and
+  // the finer set multiplies the states to expand; false: one cell size
+  // everywhere, as in the open (docs/planner.md).
+  bool fine_near_obstacles = true;
   // Search budget.
   int max_expansions = 200000;
   double time_limit = 5.0;  // seconds
