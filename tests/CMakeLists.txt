@@ -40,13 +40,14 @@ else()
   gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 # Under the sanitizers the libraries, the program and the Python module are
-# instrumented by AddressSanitizer and UndefinedBehaviorSanitizer; the test
-# files themselves by AddressSanitizer alone. UBSan made the test batches
-# 35 % slower to compile (measured on one batch: 60 s -> 44 s) for checks of
-# the tests' own arithmetic, not the product's.
+# instrumented by AddressSanitizer (all of it) and UndefinedBehaviorSanitizer;
+# the test files themselves by AddressSanitizer without its use-after-scope
+# checks. UBSan and those checks made the test batches 60 % slower to
+# compile (measured on one batch: 60 s, 44 s without UBSan, 37 s without
+# both) for checks of the tests' own code, not the product's.
 function(ct_test_sanitizers target)
   if(CARTRAILER_SANITIZE)
-    target_compile_options(${target} PRIVATE -fno-sanitize=undefined)
+    target_compile_options(${target} PRIVATE -fno-sanitize=undefined -fno-sanitize-address-use-after-scope)
   endif()
 endfunction()
 ct_test_sanitizers(cartrailer_tests)
