@@ -43,6 +43,11 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // tighter end finds one within 26000-144000 expansions (docs/planner.md).
   FrontEndOptions coarse_long = coarse;
   coarse_long.max_expansions = 150000;
+  // One cell size everywhere with the long budget, before the long coarse
+  // search: of the benchmark's 7 failures where no search found a path, it
+  // finds one for 5 within 19000-84000 expansions (docs/planner.md).
+  FrontEndOptions uniform_long = uniform;
+  uniform_long.max_expansions = 150000;
   FrontEndOptions fine = coarse;
   fine.max_expansions = 40000;
   fine.cell_size = 0.15;
@@ -54,7 +59,7 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   fine.extra_clearance = 0.01;
   fine.goal_position_tolerance = 0.25;
   fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
-  return {coarse, uniform, seven, coarse_long, seven_greedy, nine_greedy, fine};
+  return {coarse, uniform, seven, uniform_long, coarse_long, seven_greedy, nine_greedy, fine};
 }
 
 void AutoPlanOptions::Validate() const {

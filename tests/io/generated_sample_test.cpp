@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "cartrailer/io/pipeline.h"
 #include "cartrailer/io/plan_io.h"
@@ -47,10 +48,12 @@ TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
   AutoPlanOptions a;
   a.time_limit = 900;  // bounded by expansions
   for (FrontEndOptions& level : a.front_end_levels) level.trailer_heading_weight = 0;
-  // Without the level of one cell size everywhere (it finds this dock at
-  // 2649 expansions), the long coarse search comes second.
+  // Without the levels of one cell size everywhere (the first finds this
+  // dock at 2649 expansions), the long coarse search is the third.
   ASSERT_FALSE(a.front_end_levels[1].fine_near_obstacles);
-  a.front_end_levels.erase(a.front_end_levels.begin() + 1);
+  std::erase_if(a.front_end_levels, [](const FrontEndOptions& l) { return !l.fine_near_obstacles; });
+  ASSERT_GE(a.front_end_levels.size(), 3u);
+  ASSERT_EQ(a.front_end_levels[2].max_expansions, 150000);
   const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
   ASSERT_FALSE(plan.attempts.empty());
