@@ -28,8 +28,8 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   // state is near a wall (a small room for the vehicle) the finer closed set
   // there multiplies the states. Coarse search alone, from each end, on 100
   // generated docks and 60 corridors: a rough path for 96 and 55 (89 and 53
-  // with the finer set), and for 4 of 7 variants of the paper's dock
-  // experiment (1) (docs/planner.md).
+  // with the finer set), and for 4 of 7 variants of the paper's dock and
+  // double-trailer experiments (none with the finer set; docs/planner.md).
   FrontEndOptions uniform = coarse;
   uniform.fine_near_obstacles = false;
   FrontEndOptions seven = coarse;

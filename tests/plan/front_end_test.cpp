@@ -168,23 +168,21 @@ PlanProblem EnclosedGoal() {
   return p;
 }
 
-TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
-  const PlanProblem p = Courtyard();
-  FrontEndOptions o;
-  o.time_limit = 600;  // bounded by max_expansions: the same on a loaded machine
-  const FrontEndResult r = SearchPath(p, o);
-  ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
-  // Re-drive each primitive finely from the search's state at its start
-  // and check it with the exact geometry. (Chained from the start instead,
-  // the re-drive of a path that backs trailers diverges from the search's
-  // by RK4's truncation error amplified by the reversing instability.)
+// Re-drives each primitive of a found path finely from the search's state at
+// its start (chained from the start instead, the re-drive of a path that
+// backs trailers diverges from the search's by RK4's truncation error
+// amplified by the reversing instability) and checks the samples with the
+// exact geometry. The search integrates with RK4 steps of 0.16 wheelbases,
+// the re-drive with 40 sub-steps a primitive: they agree to RK4's
+// truncation error.
+void ExpectEverySampleClear(const PlanProblem& p, const FrontEndResult& r) {
+  ASSERT_EQ(r.states.cols(), static_cast<int>(r.segments.size()) + 1);
   std::vector<Eigen::VectorXd> samples;
-  double worst_end = 0;
   for (size_t k = 0; k < r.segments.size(); ++k) {
     Eigen::MatrixXd fine;
     const Eigen::VectorXd end =
         DriveSegment(p.vehicle, r.states.col(static_cast<int>(k)), r.segments[k], 40, &fine);
-    worst_end = std::max(worst_end, (end - r.states.col(static_cast<int>(k) + 1)).norm());
+    EXPECT_LT((end - r.states.col(static_cast<int>(k) + 1)).norm(), 1e-4) << "primitive " << k;
     for (int i = 0; i < fine.cols(); ++i) samples.push_back(fine.col(i));
   }
   Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
@@ -194,11 +192,17 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   EXPECT_GE(check.min_clearance, p.clearance_margin - 0.01);  // samples 0.08 apart, corners move < 0.01 between
   EXPECT_LE(check.steer_excess, 0.0);
   EXPECT_LE(check.jackknife_excess, 0.0);
-  // The search integrates with RK4 steps of 0.16 wheelbases, the re-drive
-  // with 40 sub-steps a primitive: they agree to RK4's truncation error.
-  EXPECT_LT(worst_end, 1e-4);
   EXPECT_LE(r.goal_gap_position, r.goal_region_position);
   EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
+}
+
+TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
+  const PlanProblem p = Courtyard();
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by max_expansions: the same on a loaded machine
+  const FrontEndResult r = SearchPath(p, o);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+  ExpectEverySampleClear(p, r);
 }
 
 // The goal region: 2.5 times the tolerances (the heading at most 30 deg)
@@ -355,34 +359,13 @@ TEST(FrontEnd, OneCellSizeEverywhereFindsThePaperDocksPathWithinTheBudget) {
   ASSERT_GE(levels.size(), 2u);
   ASSERT_TRUE(levels[0].fine_near_obstacles);
   ASSERT_FALSE(levels[1].fine_near_obstacles);
-  FrontEndOptions fine = levels[0];
-  const FrontEndResult with_fine = SearchPath(p, fine);
-  EXPECT_EQ(with_fine.status, FrontEndStatus::kExpansionLimit);
+  EXPECT_EQ(SearchPath(p, levels[0]).status, FrontEndStatus::kExpansionLimit);
   FrontEndOptions uniform = levels[0];
   uniform.fine_near_obstacles = false;
   const FrontEndResult r = SearchPath(p, uniform);
   ASSERT_EQ(r.status, FrontEndStatus::kFound);
   EXPECT_LT(r.nodes_expanded, 10000);
-  // The path is one of the model's, ends in the goal region, and every
-  // sample along it is clear by the exact footprint test.
-  ASSERT_EQ(r.states.cols(), static_cast<int>(r.segments.size()) + 1);
-  EXPECT_LE(r.goal_gap_position, r.goal_region_position);
-  EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
-  std::vector<Eigen::VectorXd> samples;
-  for (size_t k = 0; k < r.segments.size(); ++k) {
-    Eigen::MatrixXd fine_samples;
-    const Eigen::VectorXd end =
-        DriveSegment(p.vehicle, r.states.col(static_cast<int>(k)), r.segments[k], 40, &fine_samples);
-    EXPECT_LT((end - r.states.col(static_cast<int>(k) + 1)).norm(), 1e-4) << "primitive " << k;
-    for (int i = 0; i < fine_samples.cols(); ++i) samples.push_back(fine_samples.col(i));
-  }
-  Eigen::MatrixXd all(p.vehicle.state_dim(), static_cast<int>(samples.size()));
-  for (size_t i = 0; i < samples.size(); ++i) all.col(static_cast<int>(i)) = samples[i];
-  const PathCheck check = CheckPath(p, all);
-  EXPECT_FALSE(check.collided);
-  EXPECT_GE(check.min_clearance, p.clearance_margin - 0.01);  // as in FindsAPathWhoseEverySampleIsClear
-  EXPECT_LE(check.steer_excess, 0.0);
-  EXPECT_LE(check.jackknife_excess, 0.0);
+  ExpectEverySampleClear(p, r);
 }
 
 io::Scenario WithoutPlanner(const std::string& name) {
