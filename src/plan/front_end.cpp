@@ -375,7 +375,6 @@ class Search {
       jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
     }
     r_min_ = wb_ / std::tan(limit);
-    for (const TrailerParams& t : p.vehicle.params().trailers) trailer_length_.push_back(t.hitch_to_axle);
     // Stabilized reverse primitives (trailers only): references for the
     // last jackknife angle up to 90 % of its limit (reversing, it sets how
     // tight the last trailer turns), caps for the ones before it (80 % of
@@ -686,7 +685,7 @@ class Search {
     // the hitch offset's term): aligning a trailer takes distance.
     for (int t = 1; t < nb_ && o_.trailer_heading_weight > 0; ++t) {
       const double error = std::abs(WrapAngle(x[StateIndex::Heading(t)] - p_.goal[StateIndex::Heading(t)]));
-      h = std::max(h, o_.trailer_heading_weight * trailer_length_[t - 1] * error);
+      h = std::max(h, o_.trailer_heading_weight * veh_.params().trailers[t - 1].hitch_to_axle * error);
     }
     return h;
   }
@@ -765,7 +764,6 @@ class Search {
   double pos_tol_ = 0, ang_tol_ = 0;
   double margin_ = 0;
   double r_min_ = 1;
-  std::vector<double> trailer_length_;  // hitch to axle, per trailer
   bool stabilized_ = false;
   std::vector<double> references_, jk_caps_;
   double max_rate_ = 1;
