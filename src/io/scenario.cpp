@@ -178,6 +178,11 @@ void ReadImprove(const Field& f, ImproveOptions* m) {
   m->iterations = f["improve_iterations"].Integer(m->iterations);
   if (m->iterations < 0) f["improve_iterations"].Fail("must be >= 0 (0 turns the improvement off)");
   if (f.Has("improve_time_limit")) m->time_limit = Positive(f["improve_time_limit"], 1.0);
+  // Wheelbases of travel, like the vehicle-relative tolerances.
+  m->min_run = f["improve_min_run"].Number(m->min_run);
+  if (!(std::isfinite(m->min_run) && m->min_run >= 0)) {
+    f["improve_min_run"].Fail("must be >= 0 wheelbases of travel (0 turns the clean-up of direction changes off); try 0.05");
+  }
 }
 
 void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
@@ -185,7 +190,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
                "root_penalty", "polish_threshold", "min_step", "time_limit", "objective",
-               "improve_iterations", "improve_time_limit", "fallback"});
+               "improve_iterations", "improve_time_limit", "improve_min_run", "fallback"});
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);

@@ -276,12 +276,30 @@ class Portfolio {
     const PlanProblem normalized = rooted.Scaled(1.0 / L0);
     FrontEndOptions fo = level;
     fo.time_limit = std::max(1e-3, std::min({level.time_limit, budget, Remaining()}));
+    const std::string kind = from_goal ? "front_end_reversed" : "front_end";
+    // The same search with a budget no smaller than a run that found its
+    // path (the long levels repeat the short ones with ten times the
+    // expansions) finds the same path, and its polish fails the same way:
+    // skipped, which leaves its time to the levels after it.
+    for (const FoundSearch& f : found_) {
+      FrontEndOptions a = f.options, b = fo;
+      a.max_expansions = b.max_expansions = 0;
+      a.time_limit = b.time_limit = 0;
+      if (f.from_goal == from_goal && a == b && f.nodes_expanded < fo.max_expansions) {
+        PlanAttempt skipped;
+        skipped.kind = kind;
+        skipped.status = PlanStatus::kMaxIterations;
+        skipped.detail = "level " + std::to_string(level_index) + ", skipped: the search of level " +
+                         std::to_string(f.level) + " is the same with a smaller budget and found its path";
+        attempts_.push_back(skipped);
+        return false;
+      }
+    }
     const FrontEndResult fe = SearchPath(normalized, fo);
     front_end_.runs += 1;
     front_end_.nodes_expanded += fe.nodes_expanded;
     front_end_.wall_time_ms += fe.wall_time_ms;
     front_end_.last_status = ToString(fe.status);
-    const std::string kind = from_goal ? "front_end_reversed" : "front_end";
     std::ostringstream detail;
     detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
            << " nodes in " << fe.wall_time_ms << " ms";
@@ -295,6 +313,7 @@ class Portfolio {
       return false;
     }
     front_end_.found += 1;
+    found_.push_back({fo, from_goal, level_index, fe.nodes_expanded});
     if (widened) {
       // (normalized: lengths in wheelbases)
       *widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
@@ -442,6 +461,14 @@ class Portfolio {
   PlannerOptions polish_;  // options_ with the first polish's Newton step
   std::vector<PlanAttempt> attempts_;
   FrontEndReport front_end_;
+  // Every search that found a path, whose polish did not converge.
+  struct FoundSearch {
+    FrontEndOptions options;
+    bool from_goal;
+    int level;
+    int nodes_expanded;
+  };
+  std::vector<FoundSearch> found_;
   PlanResult best_;
   double best_badness_ = std::numeric_limits<double>::infinity();
   bool have_best_ = false;

@@ -89,6 +89,10 @@ void ImproveOptions::Validate() const {
               " must be > 0 (the trajectory's limits)");
   Require(std::isfinite(cusp_weight) && cusp_weight >= 0,
           "improve.cusp_weight = " + Num(cusp_weight) + " must be >= 0 (wheelbases per cusp)");
+  Require(std::isfinite(min_run) && min_run >= 0,
+          "improve.min_run = " + Num(min_run) + " must be >= 0 wheelbases (0 turns the clean-up off)");
+  Require(cleanup_iterations >= 1,
+          "improve.cleanup_iterations = " + std::to_string(cleanup_iterations) + " must be >= 1");
 }
 
 double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double wheelbase, double cusp_scale,
@@ -147,6 +151,63 @@ double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double
   return cost;
 }
 
+std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min_travel, int window,
+                                        bool* rest_at_ends, int* changes) {
+  Require(speed.size() >= 2 && speed.allFinite(), "MergeShortRuns: give at least 2 finite speeds");
+  Require(min_travel >= 0 && window >= 0, "MergeShortRuns: min_travel and window must be >= 0");
+  const int N = static_cast<int>(speed.size()) - 1;
+  const double h = 1.0 / N;
+  const double zero = 1e-9 * speed.cwiseAbs().maxCoeff();
+  struct Run {
+    int sign, first, last;
+    double travel;
+  };
+  std::vector<Run> runs;
+  for (int k = 0; k <= N; ++k) {
+    const double v = speed[k];
+    const int sg = std::abs(v) <= zero ? 0 : (v > 0 ? 1 : -1);
+    if (runs.empty() || (sg != 0 && runs.back().sign != 0 && sg != runs.back().sign)) {
+      runs.push_back({sg, k, k, 0.0});
+    } else if (runs.back().sign == 0) {
+      runs.back().sign = sg;  // leading zeros join the first signed run
+    }
+    runs.back().last = k;
+    runs.back().travel += std::abs(v) * h;
+  }
+  if (runs.front().sign == 0) runs.front().sign = 1;  // an all-zero profile
+  while (runs.size() > 1) {
+    size_t shortest = 0;
+    for (size_t i = 1; i < runs.size(); ++i) {
+      if (runs[i].travel < runs[shortest].travel) shortest = i;
+    }
+    if (!(runs[shortest].travel < min_travel)) break;
+    // Into its neighbours: [lo, hi] become one run of the neighbours' sign.
+    size_t lo = shortest, hi = shortest;
+    if (shortest > 0) lo = shortest - 1;
+    if (shortest + 1 < runs.size()) hi = shortest + 1;
+    const int sign = runs[shortest == 0 ? 1 : shortest - 1].sign;
+    Run merged{sign, runs[lo].first, runs[hi].last, 0.0};
+    for (size_t i = lo; i <= hi; ++i) merged.travel += runs[i].travel;
+    runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(lo), runs.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
+    runs.insert(runs.begin() + static_cast<std::ptrdiff_t>(lo), merged);
+  }
+  std::vector<signed char> direction(N + 1);
+  for (const Run& r : runs) {
+    for (int k = r.first; k <= r.last; ++k) direction[k] = static_cast<signed char>(r.sign);
+  }
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const int b = runs[i].first;
+    for (int k = std::max(0, b - window); k <= std::min(N, b + window - 1); ++k) direction[k] = 0;
+  }
+  const bool rest = runs.front().sign != runs.back().sign;
+  if (rest_at_ends) {
+    *rest_at_ends = rest;
+    if (rest) direction.front() = direction.back() = 0;
+  }
+  if (changes) *changes = static_cast<int>(runs.size()) - 1;
+  return direction;
+}
+
 ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                           const PlannerOptions& options, const PlanResult& plan, const ImproveOptions& improve) {
   const auto t0 = Clock::now();
@@ -174,7 +235,54 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   out.status = ImproveStatus::kNoImprovement;
   // A smooth cost cannot see a shallow new sign change of u1, but the
   // retiming stops the car at each: a trial may not add direction changes.
-  const int max_cusps = CountCusps(plan);
+  int max_cusps = CountCusps(plan);
+  out.cusps_before = out.cusps_after = max_cusps;
+  // Clean-up of direction changes: the polish leaves runs of a few
+  // hundredths of a wheelbase (a truncated Fourier series wiggles where the
+  // speed is small, and a periodic one whose first and last directions
+  // differ changes sign next to an end), and the retiming stops the car at
+  // each. The planner corrects the plan to the pattern with those runs
+  // merged; accepted when it converges (its exact check) with fewer
+  // direction changes, at a cost of at most cusp_weight per change removed
+  // (the default objective `length` with a penalty on direction changes).
+  if (improve.min_run > 0 && max_cusps > 0) {
+    PlanStage clean = stages.back();
+    const int window = std::max(2, options.num_steps / 100);
+    int kept = 0;
+    clean.direction = MergeShortRuns(plan.inputs.row(InputIndex::kSpeed).transpose() / L0, improve.min_run,
+                                     window, &clean.rest_at_ends, &kept);
+    if (kept < max_cusps) {
+      clean.max_iterations = improve.cleanup_iterations;
+      PlannerOptions o = options;
+      o.time_limit = std::max(1e-3, improve.time_limit - Seconds(t0));
+      o.stall_window = 3;  // a clean-up that does not close gives up early
+      const PlanResult cleaned = Plan(problem, {clean}, lambda, o);
+      const int cusps = CountCusps(cleaned);
+      if (cleaned.status == PlanStatus::kConverged && cusps < max_cusps) {
+        Eigen::VectorXd cleaned_gradient;
+        const double cleaned_cost =
+            PlanCost(improve, basis, L0, cusp_scale, cleaned.coefficients, &cleaned_gradient);
+        // Each direction change removed may cost up to cusp_weight
+        // wheelbases of length (kTime: the time to drive them at full speed).
+        const double per_cusp = improve.cusp_weight * (improve.objective == PlanObjective::kTime
+                                                           ? L0 / improve.max_speed
+                                                           : 1.0);
+        if (cleaned_cost <= cost + per_cusp * (max_cusps - cusps)) {
+          cost = cleaned_cost;
+          lambda = cleaned.coefficients;
+          gradient = cleaned_gradient;
+          out.objective.push_back(cost);
+          out.status = ImproveStatus::kImproved;
+          out.cleaned = true;
+          out.cusps_after = max_cusps = cusps;
+          PlanResult kept_plan = cleaned;
+          kept_plan.stages = plan.stages;
+          kept_plan.iterations = plan.iterations;
+          out.plan = std::move(kept_plan);
+        }
+      }
+    }
+  }
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
   const int n = problem.vehicle.state_dim();

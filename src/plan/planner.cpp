@@ -118,18 +118,45 @@ double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+void ValidateDirection(const PlanStage& stage, int num_steps) {
+  const int N = num_steps;
+  Require(stage.direction.empty() || static_cast<int>(stage.direction.size()) == N + 1,
+          "stage " + stage.name + ": direction has " + std::to_string(stage.direction.size()) +
+              " entries; give one per node (num_steps + 1 = " + std::to_string(N + 1) + ") or none");
+  for (signed char d : stage.direction) {
+    Require(d == -1 || d == 0 || d == 1, "stage " + stage.name + ": direction entries must be -1, 0 or +1");
+  }
+  Require(stage.direction_floor >= 0 && stage.direction_floor < 1,
+          "stage " + stage.name + ": direction_floor must be in [0, 1); try 0.002");
+}
+
 // One stage's residual psi (eq. 9) and its Jacobian G (eq. 11) on the
 // normalized problem (whose obstacles are those of the stage).
 class StageSolver {
  public:
-  StageSolver(const PlanProblem& problem, const PlannerOptions& options)
-      : problem_(problem),
+  // Throws Error when the stage's direction pattern does not fit.
+  StageSolver(const PlanProblem& problem, const PlannerOptions& options, const PlanStage& stage,
+              const Eigen::VectorXd& lambda0)
+      : problem_((ValidateDirection(stage, options.num_steps), problem)),
         options_(options),
         basis_(options.num_terms),
         tight_(problem, options.tighten_angle, options.tighten_length),
-        integrator_(problem.vehicle, basis_, options.num_steps) {
+        integrator_(problem.vehicle, basis_, options.num_steps),
+        direction_(stage.direction) {
     n_ = problem.vehicle.state_dim();
     p_ = tight_.size();
+    d_ = direction_.empty() ? 0 : 1;
+    direction_piece_ = std::max(1, (options.num_steps + options.num_terms - 1) / options.num_terms);
+    direction_pieces_ = options.num_steps / direction_piece_ + 1;
+    rest_ = d_ > 0 && stage.rest_at_ends;
+    if (d_ > 0) {
+      double top = 0;
+      for (int k = 0; k <= options.num_steps; ++k) {
+        top = std::max(top, std::abs(integrator_.InputAtNode(lambda0, k)[InputIndex::kSpeed]));
+      }
+      speed_scale_ = top;
+      floor_ = stage.direction_floor * top;
+    }
     // Rows <= 0 add nothing to psi or G: far obstacles are screened out.
     tight_.set_screening(true);
     segments_ = 1;
@@ -149,8 +176,11 @@ class StageSolver {
     sweep_.setZero(problem.vehicle.num_bodies());
   }
 
-  int rows() const { return n_ + p_ * segments_; }
+  int rows() const { return n_ + p_ * segments_ + d_ * direction_pieces_ + (rest_ ? 1 : 0); }
   int goal_rows() const { return n_; }
+  // The linear row u_speed(0) = 0 (PlanStage::rest_at_ends), -1 if none: an
+  // equality, always in the Newton step like the goal rows.
+  int rest_row() const { return rest_ ? rows() - 1 : -1; }
 
   // psi, and G when not null. Also the largest true violation at the nodes.
   void Evaluate(const Eigen::VectorXd& lambda, Eigen::VectorXd* psi, Eigen::MatrixXd* G,
@@ -209,6 +239,34 @@ class StageSolver {
           }
         }
       }
+      // Direction pattern (PlanStage::direction): -sign * speed as travel
+      // per step, a violation where it is > 0, aimed at <= -floor. Linear
+      // in lambda, so a hinge row (no penalty function): the node that
+      // misses the aim most in each piece of ~N / M nodes, one row per
+      // piece, so that Newton puts it on the aim in one step. (A row per
+      // node asks a series of M terms for exact values at points 8 times
+      // closer than it resolves, and its least-norm step blows up.)
+      if (d_ > 0 && direction_[k] != 0) {
+        const int N = integrator_.num_steps();
+        const double h = 1.0 / N;
+        const double sg = direction_[k];
+        double aim = floor_;
+        if (rest_) aim *= std::min(1.0, std::min(k, N - k) / std::max(1.0, 0.02 * N));
+        worst = std::max(worst, -sg * u_speed * h);
+        const double c = (aim - sg * u_speed) * h;
+        const int row = n_ + p_ * segments_ + k / direction_piece_;
+        if (c > (*psi)[row]) {
+          (*psi)[row] = c;
+          if (S) G->row(row).head(M) = (-sg * h) * integrator_.NodeBasis(k).transpose();
+        }
+      }
+      if (rest_ && k == 0) {
+        // Held to round-off: a true violation above 1e-9 of the top speed.
+        const double h = 1.0 / integrator_.num_steps();
+        worst = std::max(worst, (std::abs(u_speed) - 1e-9 * speed_scale_) * h);
+        (*psi)[rest_row()] = u_speed * h;
+        if (S) G->row(rest_row()).head(M) = h * integrator_.NodeBasis(0).transpose();
+      }
       if (k == integrator_.num_steps()) {
         psi->head(n_) = x - problem_.goal;
         if (S) G->topRows(n_) = *S;
@@ -222,9 +280,9 @@ class StageSolver {
       integrator_.Integrate(problem_.start, lambda, &nodes_);
       for (int k = 0; k <= integrator_.num_steps(); ++k) node(k, nodes_.col(k), nullptr);
     }
-    *violation = p_ > 0 ? std::max(0.0, worst) : 0.0;
+    *violation = p_ + d_ > 0 ? std::max(0.0, worst) : 0.0;
     if (root_) {
-      for (int i = n_; i < rows(); ++i) {
+      for (int i = n_; i < n_ + p_ * segments_; ++i) {
         if ((*psi)[i] <= 0) continue;
         const double root = std::sqrt((*psi)[i]);
         if (G) G->row(i) /= 2 * root;
@@ -253,7 +311,7 @@ class StageSolver {
   // node and half-way between nodes.
   bool ConstraintsSatisfied(const Eigen::VectorXd& lambda, double node_violation) {
     if (node_violation > 0) return false;
-    if (p_ == 0) return true;
+    if (p_ == 0) return true;  // (a direction pattern is checked at the nodes)
     integrator_.Integrate(problem_.start, lambda, &nodes_);
     Eigen::MatrixXd all(n_, 2 * integrator_.num_steps() + 1);
     all.leftCols(integrator_.num_steps() + 1) = nodes_;
@@ -293,7 +351,13 @@ class StageSolver {
   FourierBasis basis_;
   ConstraintSet tight_;
   PathIntegrator integrator_;
+  std::vector<signed char> direction_;
   int n_ = 0, p_ = 0, segments_ = 1;
+  int d_ = 0;            // 1 with a direction pattern: its row block
+  int direction_piece_ = 1, direction_pieces_ = 0;  // nodes per row, rows
+  bool rest_ = false;    // the row u_speed(0) = 0
+  double floor_ = 0;     // the pattern's aim (normalized speed)
+  double speed_scale_ = 0;  // largest |speed| of the stage's first iterate
   int steer_row_ = -1;
   bool geometry_ = false;
   bool sweep_on_ = false;
@@ -314,7 +378,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
   StageResult result;
   result.name = stage.name;
   const int max_iterations = stage.max_iterations > 0 ? stage.max_iterations : options.max_iterations;
-  StageSolver solver(problem, options);
+  StageSolver solver(problem, options, stage, *lambda);
   Eigen::VectorXd psi, trial_psi;
   Eigen::MatrixXd G;
   double violation = 0, trial_violation = 0;
@@ -373,7 +437,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     }
     active.clear();
     for (int i = 0; i < G.rows(); ++i) {
-      if (i < solver.goal_rows() || psi[i] != 0.0) active.push_back(i);
+      if (i < solver.goal_rows() || i == solver.rest_row() || psi[i] != 0.0) active.push_back(i);
     }
     G_active.resize(static_cast<int>(active.size()), G.cols());
     target_active.resize(static_cast<int>(active.size()));
@@ -426,9 +490,10 @@ void CheckConfiguration(const PlanProblem& problem, const Eigen::VectorXd& x, co
 
 void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
                   const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
-                  Eigen::MatrixXd* G) {
+                  Eigen::MatrixXd* G, const PlanStage* stage) {
   options.Validate();
-  StageSolver solver(normalized, options);
+  const PlanStage plain;
+  StageSolver solver(normalized, options, stage ? *stage : plain, lambda);
   solver.set_root(root_penalty);
   double violation = 0;
   solver.Evaluate(lambda, psi, G, &violation);

@@ -15,6 +15,7 @@
 #include "cartrailer/io/plan_io.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/auto_plan.h"
+#include "cartrailer/plan/front_end.h"
 
 namespace cartrailer::io::generated_sample_test {
 namespace {
@@ -79,6 +80,55 @@ TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
   EXPECT_EQ(plan.result.attempts.back().detail.rfind("level 0, found", 0), 0u) << plan.result.attempts.back().detail;
   EXPECT_FALSE(plan.check.collided);
   EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
+}
+
+// A search that found its path, repeated with a larger budget, finds the
+// same path to the last bit (the skip in auto_plan.cpp rests on this), and
+// the automatic planner does not run it again when the polish failed.
+TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipped) {
+  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
+  const FrontEndOptions coarse = AutoPlanOptions::DefaultFrontEndLevels().front();
+  FrontEndOptions longer = coarse;
+  longer.max_expansions = 2 * coarse.max_expansions;
+  // As the automatic planner runs it: centred on the start, from the goal
+  // (the tighter end here).
+  const PlanProblem centred = Translated(s.problem, -s.problem.start.head<2>());
+  const PlanProblem normalized = centred.Reversed().Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  const FrontEndResult a = SearchPath(normalized, coarse), b = SearchPath(normalized, longer);
+  ASSERT_EQ(a.status, FrontEndStatus::kFound);
+  ASSERT_EQ(b.status, FrontEndStatus::kFound);
+  EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (size_t i = 0; i < a.segments.size(); ++i) {
+    EXPECT_EQ(a.segments[i].direction, b.segments[i].direction);
+    EXPECT_EQ(a.segments[i].length, b.segments[i].length);
+    EXPECT_EQ(a.segments[i].steer_start, b.segments[i].steer_start);
+    EXPECT_EQ(a.segments[i].steer_end, b.segments[i].steer_end);
+  }
+  // One Newton iteration per polish: the polish of the found path fails, and
+  // the level that repeats the search with the larger budget is skipped from
+  // that end, not from the other (where the first search found nothing).
+  AutoPlanOptions o;
+  o.time_limit = 900;
+  o.max_iterations = 1;
+  o.named_guesses = false;
+  o.front_end_levels = {coarse, longer};
+  const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
+  ASSERT_NE(plan.status, PlanStatus::kConverged) << "the polish converged in one iteration";
+  int skipped = 0, ran = 0;
+  for (const PlanAttempt& at : plan.attempts) {
+    if (at.detail.rfind("level 1,", 0) != 0) continue;
+    if (at.detail.find("skipped") != std::string::npos) {
+      ++skipped;
+      EXPECT_EQ(at.kind, "front_end_reversed");
+      EXPECT_EQ(at.detail.rfind("level 1, skipped: the search of level 0", 0), 0u) << at.detail;
+    } else {
+      ++ran;
+      EXPECT_EQ(at.kind, "front_end") << at.detail;
+    }
+  }
+  EXPECT_EQ(skipped, 1);
+  EXPECT_EQ(ran, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,

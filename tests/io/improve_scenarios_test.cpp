@@ -4,6 +4,7 @@
 // (lower where a trial was accepted).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "cartrailer/io/pipeline.h"
@@ -37,15 +38,60 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
   EXPECT_FALSE(check.collided);
   EXPECT_LE((r.plan.nodes.col(r.plan.nodes.cols() - 1) - s.problem.goal).head(2).norm(),
             s.planner.goal_tolerance * s.problem.vehicle.params().wheelbase * 2);
-  // Monotone history, and lower on the paper's scenarios.
+  // Never more direction changes; the clean-up's entry (when accepted) may
+  // cost up to cusp_weight wheelbases per change it removed, and every
+  // later entry is lower than the one before.
   ASSERT_FALSE(r.objective.empty());
-  for (size_t i = 1; i < r.objective.size(); ++i) EXPECT_LT(r.objective[i], r.objective[i - 1]);
+  EXPECT_EQ(r.cusps_before, CountCusps(plan));
+  EXPECT_EQ(r.cusps_after, CountCusps(r.plan));
+  EXPECT_LE(r.cusps_after, r.cusps_before);
+  const size_t first = r.cleaned ? 2 : 1;
+  if (r.cleaned) {
+    EXPECT_LT(r.cusps_after, r.cusps_before);
+    EXPECT_LE(r.objective[1], r.objective[0] + s.improve.cusp_weight * (r.cusps_before - r.cusps_after));
+  }
+  for (size_t i = first; i < r.objective.size(); ++i) EXPECT_LT(r.objective[i], r.objective[i - 1]);
   EXPECT_EQ(r.status, ImproveStatus::kImproved);
-  EXPECT_LT(r.objective.back(), r.objective.front());
+  // Lower in the cost with the direction changes counted.
+  const double w = s.improve.cusp_weight;
+  EXPECT_LT(r.objective.back() + w * r.cusps_after, r.objective.front() + w * r.cusps_before);
   // The length cost is the path length in wheelbases (smoothing aside).
   const double L0 = s.problem.vehicle.params().wheelbase;
   EXPECT_NEAR(r.objective.back() * L0, PathLength(r.plan), 0.01 * PathLength(r.plan));
-  EXPECT_LT(PathLength(r.plan), PathLength(plan));
+  if (!r.cleaned) {
+    EXPECT_LT(PathLength(r.plan), PathLength(plan));
+  }
+}
+
+TEST(ImproveScenarioCleanUp, ThePlannerHoldsTheMergedDirectionPattern) {
+  // The paper's dock plan has a short run; corrected to the pattern with it
+  // merged, the plan converges with every node of the pattern's sign, the
+  // speed at rest at both ends, and exactly the pattern's direction changes.
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged);
+  const double L0 = s.problem.vehicle.params().wheelbase;
+  PlanStage clean = s.stages.back();
+  int changes = 0;
+  clean.direction = MergeShortRuns(plan.inputs.row(InputIndex::kSpeed).transpose() / L0, 0.05, 4,
+                                   &clean.rest_at_ends, &changes);
+  ASSERT_LT(changes, CountCusps(plan)) << "no short run to merge";
+  ASSERT_TRUE(clean.rest_at_ends);
+  clean.max_iterations = 25;
+  const PlanResult r = Plan(s.problem, {clean}, plan.coefficients, s.planner);
+  ASSERT_EQ(r.status, PlanStatus::kConverged);
+  const auto speed = r.inputs.row(InputIndex::kSpeed);
+  const double top = speed.cwiseAbs().maxCoeff();
+  for (int k = 0; k < speed.size(); ++k) {
+    if (clean.direction[k] != 0) {
+      EXPECT_GE(clean.direction[k] * speed[k], 0.0) << "node " << k;
+    }
+  }
+  EXPECT_LE(std::abs(speed[0]), 1e-9 * top);
+  EXPECT_EQ(CountCusps(r), changes);
+  const PathCheck check = CheckPlan(s, r);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, ImproveScenario,

@@ -126,6 +126,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner.objective: 'shortest' is not an objective"},
         BadCase{"negative improve budget", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_time_limit: -1}",
                 "planner.improve_time_limit: must be > 0"},
+        BadCase{"negative clean-up run", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_min_run: -0.1}",
+                "planner.improve_min_run: must be >= 0 wheelbases"},
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
 
 }  // namespace

@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
+#include "cartrailer/model/error.h"
 #include "cartrailer/plan/fourier_basis.h"
 
 namespace cartrailer::improve_test {
@@ -78,6 +81,71 @@ TEST(ImproveTest, LengthCostIsThePathLengthInWheelbases) {
   o.objective = PlanObjective::kCuspsAndLength;
   EXPECT_NEAR(PlanCost(o, basis, 1.0, 0.1, lambda, nullptr), 6.0 / M_PI + 2 * o.cusp_weight,
               0.02 * o.cusp_weight);
+}
+
+
+// A speed profile of runs, each `nodes` nodes of constant speed `value`.
+Eigen::VectorXd Runs(const std::vector<std::pair<int, double>>& runs) {
+  std::vector<double> v;
+  for (const auto& [nodes, value] : runs) v.insert(v.end(), nodes, value);
+  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+TEST(ImproveTest, MergeShortRunsJoinsAnInnerShortRunWithBothNeighbours) {
+  // 101 nodes (N = 100, h = 0.01): +1 for 40 nodes (travel 0.4), -0.5 for
+  // 4 (0.02), +1 for 57 (0.57).
+  const Eigen::VectorXd u = Runs({{40, 1.0}, {4, -0.5}, {57, 1.0}});
+  bool rest = true;
+  int changes = -1;
+  const std::vector<signed char> d = MergeShortRuns(u, 0.05, 2, &rest, &changes);
+  EXPECT_EQ(changes, 0);
+  EXPECT_FALSE(rest);
+  ASSERT_EQ(d.size(), 101u);
+  for (signed char x : d) EXPECT_EQ(x, 1);
+  // Below the short run's travel nothing merges: two changes kept, each
+  // with its window of 2 nodes either side free.
+  const std::vector<signed char> kept = MergeShortRuns(u, 0.01, 2, &rest, &changes);
+  EXPECT_EQ(changes, 2);
+  for (int k = 0; k < 101; ++k) {
+    const bool free = (k >= 38 && k <= 41) || (k >= 42 && k <= 45);
+    const int expected = free ? 0 : (k < 40 || k >= 44 ? 1 : -1);
+    EXPECT_EQ(kept[k], expected) << "node " << k;
+  }
+}
+
+TEST(ImproveTest, MergeShortRunsMergesAnEndRunAndRestsTheEndsWhenTheDirectionsDiffer) {
+  // Forward 0.48, reverse 0.45, then a forward wiggle of 0.004 at the end
+  // (the periodic series' sign change next to s = 1) and zeros at the
+  // start, which join the first run.
+  const Eigen::VectorXd u = Runs({{2, 0.0}, {48, 1.0}, {45, -1.0}, {6, 0.07}});
+  bool rest = false;
+  int changes = -1;
+  const std::vector<signed char> d = MergeShortRuns(u, 0.05, 3, &rest, &changes);
+  EXPECT_EQ(changes, 1);
+  EXPECT_TRUE(rest);
+  EXPECT_EQ(d.front(), 0);
+  EXPECT_EQ(d.back(), 0);
+  for (int k = 1; k < 100; ++k) {
+    const int expected = (k >= 47 && k <= 52) ? 0 : (k < 50 ? 1 : -1);
+    EXPECT_EQ(d[k], expected) << "node " << k;
+  }
+  // Shortest first: of two short inner runs, merging the shorter one
+  // leaves the other inside a long run, so one merge removes both.
+  const Eigen::VectorXd two = Runs({{30, 1.0}, {3, -1.0}, {2, 1.0}, {3, -0.9}, {63, -1.0}});
+  MergeShortRuns(two, 0.05, 2, nullptr, &changes);
+  EXPECT_EQ(changes, 1);
+}
+
+TEST(ImproveTest, MergeShortRunsRefusesBadInput) {
+  EXPECT_THROW(MergeShortRuns(Eigen::VectorXd::Ones(1), 0.05, 2, nullptr, nullptr), Error);
+  EXPECT_THROW(MergeShortRuns(Eigen::VectorXd::Ones(5), -1.0, 2, nullptr, nullptr), Error);
+  EXPECT_THROW(MergeShortRuns(Eigen::VectorXd::Ones(5), 0.05, -1, nullptr, nullptr), Error);
+  ImproveOptions o;
+  o.min_run = -0.1;
+  EXPECT_THROW(o.Validate(), Error);
+  o.min_run = 0.05;
+  o.cleanup_iterations = 0;
+  EXPECT_THROW(o.Validate(), Error);
 }
 
 }  // namespace cartrailer::improve_test

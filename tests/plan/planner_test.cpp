@@ -10,6 +10,8 @@
 
 #include "../common/catmobile.h"
 #include "cartrailer/io/plan_io.h"
+#include "cartrailer/model/error.h"
+#include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/path_check.h"
 
@@ -69,6 +71,51 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
           << "coefficient " << j << (root ? " (root rows)" : "") << " shape " << variant / 2;
     }
   }
+}
+
+TEST(Planner, DirectionPatternRowsJacobianIsExact) {
+  // A pattern of +1 everywhere against a sinusoidal speed: the hinge rows
+  // are active where the speed is negative; with the rest row u(0) = 0.
+  // direction_floor 0: the aim does not move with lambda, so central
+  // differences see the rows alone.
+  InfeasibleDock d;
+  PlanStage stage;
+  stage.direction.assign(d.options.num_steps + 1, 1);
+  stage.direction.front() = stage.direction.back() = 0;
+  stage.rest_at_ends = true;
+  stage.direction_floor = 0;
+  for (const bool root : {false, true}) {
+    Eigen::VectorXd psi, plain;
+    Eigen::MatrixXd G;
+    PlanResidual(d.normalized, d.options, d.lambda, root, &psi, &G, &stage);
+    PlanResidual(d.normalized, d.options, d.lambda, root, &plain, nullptr);
+    ASSERT_GT(psi.size(), plain.size());
+    // The rows before the pattern's are the plain residual's.
+    EXPECT_EQ(psi.head(plain.size()), plain);
+    const Eigen::VectorXd pattern = psi.tail(psi.size() - plain.size());
+    ASSERT_GT((pattern.head(pattern.size() - 1).array() > 0).count(), 3) << "no active direction rows";
+    // The rest row: u(0) h.
+    const FourierBasis basis(d.options.num_terms);
+    Eigen::VectorXd phi(d.options.num_terms);
+    basis.Evaluate(0.0, phi);
+    EXPECT_NEAR(pattern[pattern.size() - 1], phi.dot(d.lambda.head(d.options.num_terms)) / d.options.num_steps,
+                1e-12);
+    const double h = 1e-7;
+    for (int j = 0; j < d.lambda.size(); ++j) {
+      Eigen::VectorXd lp = d.lambda, lm = d.lambda, pp, pm;
+      lp[j] += h;
+      lm[j] -= h;
+      PlanResidual(d.normalized, d.options, lp, root, &pp, nullptr, &stage);
+      PlanResidual(d.normalized, d.options, lm, root, &pm, nullptr, &stage);
+      const Eigen::VectorXd fd = (pp - pm) / (2 * h);
+      EXPECT_LT((G.col(j) - fd).cwiseAbs().maxCoeff(), 2e-5 * (1 + fd.cwiseAbs().maxCoeff()))
+          << "coefficient " << j << (root ? " (root rows)" : "");
+    }
+  }
+  // A pattern of the wrong length is refused, naming the stage.
+  stage.direction.pop_back();
+  Eigen::VectorXd psi;
+  EXPECT_THROW(PlanResidual(d.normalized, d.options, d.lambda, false, &psi, nullptr, &stage), Error);
 }
 
 TEST(Planner, QuadraticPenaltyAgreesWithThePapersAtTheBoundaryAndKeepsGrowingInside) {

@@ -99,6 +99,7 @@ struct FrontEndOptions {
   double time_limit = 5.0;  // seconds
   // Checks every field; throws Error naming it.
   void Validate() const;
+  bool operator==(const FrontEndOptions&) const = default;
 };
 
 // A piece of a front-end path.

@@ -7,9 +7,14 @@
 // back onto psi = 0 by the planner itself (Plan() from the trial point on the
 // last stage), accepting a trial only when the planner converges there (its
 // exact check at every node and half-way point), J went down and the path
-// has no more direction changes than the input plan. The best
-// accepted iterate is kept; the input plan is returned unchanged when no
-// trial is accepted. Derivation: ../docs/planner.md, "Improvement".
+// has no more direction changes than the input plan. Before the trials, a
+// clean-up of direction changes (ImproveOptions::min_run): the plan
+// corrected by the planner to its direction pattern with the short runs
+// merged (MergeShortRuns, PlanStage::direction), accepted when it converges
+// with fewer direction changes and J at most cusp_weight per change removed
+// above the input's. The best accepted iterate is kept; the input plan is
+// returned unchanged when nothing is accepted. Derivation:
+// ../docs/planner.md, "Improvement" and "Clean-up of direction changes".
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -46,6 +51,13 @@ struct ImproveOptions {
   // kCuspsAndLength: cost of one direction change, in wheelbases of path
   // length. >= 0. Default 2.
   double cusp_weight = 2.0;
+  // Clean-up of direction changes, before the gradient trials: the runs of
+  // one direction shorter than this (wheelbases of travel) are merged into
+  // their neighbours (MergeShortRuns) and the planner corrects the plan to
+  // that pattern (PlanStage::direction). >= 0; 0 turns it off.
+  double min_run = 0.05;
+  // Newton iterations of that correction. >= 1.
+  int cleanup_iterations = 8;
   void Validate() const;
 };
 
@@ -67,12 +79,34 @@ struct ImproveResult {
   ImproveStatus status = ImproveStatus::kSkipped;
   // The best converged plan (the input plan when nothing was accepted).
   PlanResult plan;
-  // Cost of the input plan, then of each accepted iterate.
+  // Cost of the input plan, then of each accepted iterate (the clean-up's,
+  // when accepted, may be higher than the input's; every later one is lower
+  // than the one before).
   std::vector<double> objective;
   int trials = 0;    // trial steps taken
   int accepted = 0;  // of which accepted
+  // The clean-up of direction changes: the plan's count before and after
+  // (equal when it was not tried or not accepted), and whether it was.
+  int cusps_before = 0;
+  int cusps_after = 0;
+  bool cleaned = false;
   double wall_time_ms = 0;
 };
+
+// The direction pattern of a speed profile `speed` (one value per node,
+// s = k / N, N = speed.size() - 1) with its short runs merged: the runs of
+// one sign (|speed| <= 1e-9 of the largest counts as the run it is in) whose
+// travel (the integral of |speed| over s, by the nodes' rectangle rule) is
+// below `min_travel` are merged, the shortest first, into their
+// neighbours: an inner one joins the two around it (two direction changes
+// fewer), an end one the next (one fewer). Returns +1/-1 per node, with 0
+// within `window` nodes of each direction change kept (where it may move)
+// and, when `rest_at_ends` is not null and the first and last directions
+// differ, at nodes 0 and N with *rest_at_ends = true (PlanStage). Also
+// sets *changes (when not null) to the direction changes kept. Throws Error
+// when speed has fewer than 2 values, min_travel < 0 or window < 0.
+std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min_travel, int window,
+                                        bool* rest_at_ends, int* changes);
 
 // `plan` is Plan(problem, stages, ..., options)'s result. Throws Error for
 // bad options.

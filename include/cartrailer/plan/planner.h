@@ -146,6 +146,23 @@ struct PlanStage {
   // Overrides PlanProblem::steer_limit when > 0 (continuation over the
   // steering limit: a wide limit first, tightened stage by stage). rad.
   double steer_limit = -1.0;
+  // A direction pattern (the improvement's clean-up of direction changes,
+  // plan/improve.h). Empty = none. Otherwise one entry per node
+  // (PlannerOptions::num_steps + 1): +1 or -1, the sign the car's speed
+  // input must have at that node, 0 where it is free. The stage adds one
+  // exterior-penalty row per path piece for -sign * speed (travel per step,
+  // wheelbases), aiming at sign * speed >= direction_floor times the
+  // largest |speed| of the stage's first iterate, and a node of the wrong
+  // sign is a violation: the stage converges only with the pattern held.
+  std::vector<signed char> direction;
+  // The aim above, a fraction of the largest |speed|. [0, 1).
+  double direction_floor = 2e-3;
+  // With a direction pattern: the speed input is also held at zero at
+  // s = 0 (= s = 1, the series is periodic), one linear row, so that a path
+  // whose first and last directions differ needs no sign change next to an
+  // end (a periodic speed with u(0) = u(1) != 0 has one there). The aim
+  // then ramps up from zero over the first and last 2 % of the nodes.
+  bool rest_at_ends = false;
 };
 
 struct IterationRecord {
@@ -251,10 +268,13 @@ PlanResult ReversedPlan(const PlanResult& r);
 
 // The residual psi (eq. 9) and its Jacobian G (eq. 11) of one stage at
 // `lambda`, on a problem already normalized by the wheelbase: for tests and
-// derivative checks. `root_penalty` selects the sqrt(z_i) rows.
+// derivative checks. `root_penalty` selects the sqrt(z_i) rows. `stage`,
+// when not null, adds its direction pattern's rows (its obstacle mask and
+// overrides are not applied here: `normalized` is the stage's problem);
+// the pattern's aim is taken relative to `lambda`.
 void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
                   const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
-                  Eigen::MatrixXd* G);
+                  Eigen::MatrixXd* G, const PlanStage* stage = nullptr);
 
 // Named initial guesses (normalized coefficients). shape is
 // "forward_backward_forward" (u_speed = a cos 2 pi s), "sinusoidal"
