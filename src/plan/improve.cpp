@@ -245,9 +245,10 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   // merged; accepted when it converges (its exact check) with fewer
   // direction changes, at a cost of at most cusp_weight per change removed
   // (the default objective `length` with a penalty on direction changes).
+  // Free nodes either side of each direction change kept, where it may move.
+  const int window = std::max(2, options.num_steps / 100);
   if (improve.min_run > 0 && max_cusps > 0) {
     PlanStage clean = stages.back();
-    const int window = std::max(2, options.num_steps / 100);
     int kept = 0;
     clean.direction = MergeShortRuns(plan.inputs.row(InputIndex::kSpeed).transpose() / L0, improve.min_run,
                                      window, &clean.rest_at_ends, &kept);
@@ -283,8 +284,18 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
       }
     }
   }
+  // The corrections hold the current plan's direction pattern (every run
+  // kept, the ends at rest when their directions differ), and the step is
+  // projected with its rows: otherwise a step moves u(0) off zero, the
+  // periodic speed changes sign next to an end again, and the trial is
+  // refused for the direction change it added.
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
+  auto hold_pattern = [&](const PlanResult& current) {
+    correction.direction = MergeShortRuns(current.inputs.row(InputIndex::kSpeed).transpose() / L0, 0.0, window,
+                                          &correction.rest_at_ends, nullptr);
+  };
+  hold_pattern(out.plan);
   const int n = problem.vehicle.state_dim();
   // Trust radius in coefficient space (normalized units), grown on success
   // and shrunk on failure.
@@ -292,10 +303,12 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   while (out.trials < improve.iterations && Seconds(t0) < improve.time_limit) {
     // Null space of the active rows of G: the goal rows and every
     // constraint piece with psi_i != 0 (inactive pieces are zero rows).
-    PlanResidual(staged, options, lambda, /*root_penalty=*/true, &psi, &G);
+    PlanResidual(staged, options, lambda, /*root_penalty=*/true, &psi, &G, &correction);
     std::vector<int> active;
     for (int i = 0; i < G.rows(); ++i) {
-      if (i < n || psi[i] != 0.0) active.push_back(i);
+      // (the last row is the rest row u(0) = 0 when the pattern has one: an
+      // equality, always active)
+      if (i < n || psi[i] != 0.0 || (correction.rest_at_ends && i == G.rows() - 1)) active.push_back(i);
     }
     Eigen::MatrixXd G_active(static_cast<int>(active.size()), G.cols());
     for (int i = 0; i < static_cast<int>(active.size()); ++i) G_active.row(i) = G.row(active[i]);
@@ -324,6 +337,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
         kept.stages = plan.stages;
         kept.iterations = plan.iterations;
         out.plan = std::move(kept);
+        hold_pattern(out.plan);
         radius *= 2.0;
         continue;
       }
