@@ -359,6 +359,12 @@ TEST(ReliabilityCli, ThePlanMemoryEstimateFollowsTheMeasuredPeakMemory) {
   // runs this check.
   GTEST_SKIP() << "peak RSS is not the program's memory under AddressSanitizer";
 #endif
+  // A forked child's peak RSS starts at this process's RSS at the fork
+  // (the kernel carries the old address space's high-water mark over the
+  // exec): `cartrailer --help` measures that floor. Inside a test process
+  // that has grown past the small run's own memory the growth cannot be
+  // measured this way; run alone, it can.
+  const double floor = PeakRss({"--help"});
   const fs::path dir = TempDir("rss");
   double estimate[2], rss[2];
   const int steps[2] = {40, 16000};
@@ -369,6 +375,11 @@ TEST(ReliabilityCli, ThePlanMemoryEstimateFollowsTheMeasuredPeakMemory) {
     std::ofstream(s) << text;
     estimate[i] = cartrailer::io::PlanMemoryEstimate(cartrailer::io::ParseScenario(text, s.string()));
     rss[i] = PeakRss({"plan", s.string(), "-o", (dir / "out").string()});
+  }
+  if (rss[0] <= 1.05 * floor) {
+    fs::remove_all(dir);
+    GTEST_SKIP() << "this test process's " << floor / 1e6 << " MB at the fork mask the small run's memory ("
+                 << rss[0] / 1e6 << " MB measured); run the test alone";
   }
   const double grown = rss[1] - rss[0], predicted = estimate[1] - estimate[0];
   EXPECT_GT(grown, predicted / 4) << "measured " << grown << " bytes, estimated " << predicted;
