@@ -300,22 +300,29 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   // Trust radius in coefficient space (normalized units), grown on success
   // and shrunk on failure.
   double radius = 0.02 * std::max(1.0, lambda.norm());
+  // The projected gradient at lambda; computed again only after lambda
+  // moved (a refused trial only shrinks the radius).
+  Eigen::VectorXd projected;
+  bool projected_fresh = false;
   while (out.trials < improve.iterations && Seconds(t0) < improve.time_limit) {
-    // Null space of the active rows of G: the goal rows and every
-    // constraint piece with psi_i != 0 (inactive pieces are zero rows).
-    PlanResidual(staged, options, lambda, /*root_penalty=*/true, &psi, &G, &correction);
-    std::vector<int> active;
-    for (int i = 0; i < G.rows(); ++i) {
-      // (the last row is the rest row u(0) = 0 when the pattern has one: an
-      // equality, always active)
-      if (i < n || psi[i] != 0.0 || (correction.rest_at_ends && i == G.rows() - 1)) active.push_back(i);
+    if (!projected_fresh) {
+      // Null space of the active rows of G: the goal rows and every
+      // constraint piece with psi_i != 0 (inactive pieces are zero rows).
+      PlanResidual(staged, options, lambda, /*root_penalty=*/true, &psi, &G, &correction);
+      std::vector<int> active;
+      for (int i = 0; i < G.rows(); ++i) {
+        // (the last row is the rest row u(0) = 0 when the pattern has one:
+        // an equality, always active)
+        if (i < n || psi[i] != 0.0 || (correction.rest_at_ends && i == G.rows() - 1)) active.push_back(i);
+      }
+      Eigen::MatrixXd G_active(static_cast<int>(active.size()), G.cols());
+      for (int i = 0; i < static_cast<int>(active.size()); ++i) G_active.row(i) = G.row(active[i]);
+      const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G_active);
+      // P g = g - G_a^+ G_a g: the gradient's part that leaves psi
+      // unchanged to first order.
+      projected = gradient - cod.solve(G_active * gradient);
+      projected_fresh = true;
     }
-    Eigen::MatrixXd G_active(static_cast<int>(active.size()), G.cols());
-    for (int i = 0; i < static_cast<int>(active.size()); ++i) G_active.row(i) = G.row(active[i]);
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G_active);
-    // P g = g - G_a^+ G_a g: the gradient's part that leaves psi unchanged
-    // to first order.
-    const Eigen::VectorXd projected = gradient - cod.solve(G_active * gradient);
     const double norm = projected.norm();
     if (!(norm > 1e-12 * std::max(1.0, gradient.norm()))) break;  // stationary on psi = 0
     const Eigen::VectorXd trial = lambda - (radius / norm) * projected;
@@ -338,6 +345,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
         kept.iterations = plan.iterations;
         out.plan = std::move(kept);
         hold_pattern(out.plan);
+        projected_fresh = false;
         radius *= 2.0;
         continue;
       }

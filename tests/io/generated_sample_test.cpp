@@ -87,7 +87,11 @@ TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
 // the automatic planner does not run it again when the polish failed.
 TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipped) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
-  const FrontEndOptions coarse = AutoPlanOptions::DefaultFrontEndLevels().front();
+  // The first level with 10000 expansions (it finds this dock's path from
+  // the goal at 8550), so that the other end's searches, which find
+  // nothing, cost less.
+  FrontEndOptions coarse = AutoPlanOptions::DefaultFrontEndLevels().front();
+  coarse.max_expansions = 10000;
   FrontEndOptions longer = coarse;
   longer.max_expansions = 2 * coarse.max_expansions;
   // As the automatic planner runs it: centred on the start, from the goal
