@@ -292,6 +292,10 @@ class Portfolio {
         skipped.detail = "level " + std::to_string(level_index) + ", skipped: the search of level " +
                          std::to_string(f.level) + " is the same with a smaller budget and found its path";
         attempts_.push_back(skipped);
+        // As the search itself would say: FrontEnd then runs the plain goal
+        // region's search with this level's budget (skipped in turn only if
+        // that one, too, already found its path).
+        if (widened) *widened = f.into_widened;
         return false;
       }
     }
@@ -313,12 +317,11 @@ class Portfolio {
       return false;
     }
     front_end_.found += 1;
-    found_.push_back({fo, from_goal, level_index, fe.nodes_expanded});
-    if (widened) {
-      // (normalized: lengths in wheelbases)
-      *widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
-                 fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
-    }
+    // (normalized: lengths in wheelbases)
+    const bool into_widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
+                              fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
+    found_.push_back({fo, from_goal, level_index, fe.nodes_expanded, into_widened});
+    if (widened) *widened = into_widened;
     detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
     if (!level.goal_region_by_clearance) detail << ", plain goal region";
     // A towed trailer is unstable in reverse: inputs that follow the rough
@@ -467,6 +470,7 @@ class Portfolio {
     bool from_goal;
     int level;
     int nodes_expanded;
+    bool into_widened;  // it ended in a goal region widened by the free space
   };
   std::vector<FoundSearch> found_;
   PlanResult best_;

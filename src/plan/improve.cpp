@@ -215,6 +215,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   Require(!stages.empty(), "improve: give the plan's stages");
   ImproveResult out;
   out.plan = plan;
+  if (plan.inputs.cols() > 0) out.cusps_before = out.cusps_after = CountCusps(plan);
   if (improve.objective == PlanObjective::kNone || plan.status != PlanStatus::kConverged ||
       improve.iterations == 0) {
     out.status = ImproveStatus::kSkipped;

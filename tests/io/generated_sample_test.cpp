@@ -119,20 +119,33 @@ TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipp
   o.front_end_levels = {coarse, longer};
   const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
   ASSERT_NE(plan.status, PlanStatus::kConverged) << "the polish converged in one iteration";
-  int skipped = 0, ran = 0;
+  // From the goal, level 1 runs only the plain goal region's search, and
+  // only after a path into a widened region at level 0 (then level 0 ran
+  // the plain region's search too, a second attempt) that found nothing.
+  std::vector<const PlanAttempt*> from_goal_at_0;
+  for (const PlanAttempt& at : plan.attempts) {
+    if (at.kind == "front_end_reversed" && at.detail.rfind("level 0,", 0) == 0) from_goal_at_0.push_back(&at);
+  }
+  ASSERT_GE(from_goal_at_0.size(), 1u);
+  const bool widened_at_0 = from_goal_at_0.size() == 2;
+  const bool plain_found_at_0 = widened_at_0 && from_goal_at_0[1]->detail.rfind("level 0, found", 0) == 0;
+  int skipped = 0, ran_from_start = 0, plain_from_goal = 0;
   for (const PlanAttempt& at : plan.attempts) {
     if (at.detail.rfind("level 1,", 0) != 0) continue;
     if (at.detail.find("skipped") != std::string::npos) {
       ++skipped;
       EXPECT_EQ(at.kind, "front_end_reversed");
       EXPECT_EQ(at.detail.rfind("level 1, skipped: the search of level 0", 0), 0u) << at.detail;
+    } else if (at.kind == "front_end") {
+      ++ran_from_start;
     } else {
-      ++ran;
-      EXPECT_EQ(at.kind, "front_end") << at.detail;
+      ++plain_from_goal;
+      EXPECT_NE(at.detail.find("plain goal region"), std::string::npos) << at.detail;
     }
   }
-  EXPECT_EQ(skipped, 1);
-  EXPECT_EQ(ran, 1);
+  EXPECT_GE(skipped, 1);
+  EXPECT_EQ(ran_from_start, 1);
+  EXPECT_EQ(plain_from_goal, widened_at_0 && !plain_found_at_0 ? 1 : 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,

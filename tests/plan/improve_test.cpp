@@ -129,8 +129,8 @@ TEST(ImproveTest, MergeShortRunsMergesAnEndRunAndRestsTheEndsWhenTheDirectionsDi
     const int expected = (k >= 47 && k <= 52) ? 0 : (k < 50 ? 1 : -1);
     EXPECT_EQ(d[k], expected) << "node " << k;
   }
-  // Shortest first: of two short inner runs, merging the shorter one
-  // leaves the other inside a long run, so one merge removes both.
+  // Two short inner runs side by side (+0.02 between -0.03 and the long
+  // reverse run): one merge leaves the other inside a long run, so both go.
   const Eigen::VectorXd two = Runs({{30, 1.0}, {3, -1.0}, {2, 1.0}, {3, -0.9}, {63, -1.0}});
   MergeShortRuns(two, 0.05, 2, nullptr, &changes);
   EXPECT_EQ(changes, 1);

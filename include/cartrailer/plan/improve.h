@@ -7,9 +7,9 @@
 // back onto psi = 0 by the planner itself (Plan() from the trial point on the
 // last stage), accepting a trial only when the planner converges there (its
 // exact check at every node and half-way point), J went down and the path
-// has no more direction changes than the plan it starts from; each
-// correction holds that plan's direction pattern (every run kept, the step
-// projected with the pattern's rows). Before the trials, a
+// has no more direction changes than the plan the trials start from; each
+// correction holds the current plan's direction pattern (every run kept,
+// the step projected with the pattern's rows). Before the trials, a
 // clean-up of direction changes (ImproveOptions::min_run): the plan
 // corrected by the planner to its direction pattern with the short runs
 // merged (MergeShortRuns, PlanStage::direction), accepted when it converges

@@ -150,8 +150,9 @@ struct PlanStage {
   // plan/improve.h). Empty = none. Otherwise one entry per node
   // (PlannerOptions::num_steps + 1): +1 or -1, the sign the car's speed
   // input must have at that node, 0 where it is free. The stage adds one
-  // exterior-penalty row per path piece for -sign * speed (travel per step,
-  // wheelbases), aiming at sign * speed >= direction_floor times the
+  // hinge row per piece of ~num_steps / num_terms nodes, its worst
+  // (aim - sign * speed) as travel per step (wheelbases), aiming at
+  // sign * speed >= direction_floor times the
   // largest |speed| of the stage's first iterate, and a node of the wrong
   // sign is a violation: the stage converges only with the pattern held.
   std::vector<signed char> direction;
