@@ -49,6 +49,11 @@ PlanProblem StageProblem(const PlanProblem& problem, const PlanStage& stage) {
 }
 
 
+// A plan's speed input at the nodes, in wheelbases per unit s.
+Eigen::VectorXd SpeedInWheelbases(const PlanResult& plan, double wheelbase) {
+  return plan.inputs.row(InputIndex::kSpeed).transpose() / wheelbase;
+}
+
 }  // namespace
 
 std::string ToString(PlanObjective objective) {
@@ -251,7 +256,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   if (improve.min_run > 0 && max_cusps > 0) {
     PlanStage clean = stages.back();
     int kept = 0;
-    clean.direction = MergeShortRuns(plan.inputs.row(InputIndex::kSpeed).transpose() / L0, improve.min_run,
+    clean.direction = MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run,
                                      window, &clean.rest_at_ends, &kept);
     if (kept < max_cusps) {
       clean.max_iterations = improve.cleanup_iterations;
@@ -293,7 +298,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
   auto hold_pattern = [&](const PlanResult& current) {
-    correction.direction = MergeShortRuns(current.inputs.row(InputIndex::kSpeed).transpose() / L0, 0.0, window,
+    correction.direction = MergeShortRuns(SpeedInWheelbases(current, L0), 0.0, window,
                                           &correction.rest_at_ends, nullptr);
   };
   hold_pattern(out.plan);

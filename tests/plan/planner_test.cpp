@@ -94,6 +94,11 @@ TEST(Planner, DirectionPatternRowsJacobianIsExact) {
     EXPECT_EQ(psi.head(plain.size()), plain);
     const Eigen::VectorXd pattern = psi.tail(psi.size() - plain.size());
     ASSERT_GT((pattern.head(pattern.size() - 1).array() > 0).count(), 3) << "no active direction rows";
+    // The root transform leaves the pattern's rows alone (hinge and linear
+    // rows): the same values with root rows on and off.
+    Eigen::VectorXd unrooted;
+    PlanResidual(d.normalized, d.options, d.lambda, false, &unrooted, nullptr, &stage);
+    EXPECT_EQ(pattern, unrooted.tail(pattern.size()));
     // The rest row: u(0) h.
     const FourierBasis basis(d.options.num_terms);
     Eigen::VectorXd phi(d.options.num_terms);
