@@ -45,6 +45,7 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   AutoPlanOptions a;
   a.time_limit = options.time_limit > 0 ? options.time_limit : s.time_limit;
   a.fallback = s.fallback;
+  if (!s.fit_states) a.track_fit.max_iterations = 0;
   PlanResult planned;
   if (HasGivenGuess(s)) {
     const Eigen::VectorXd given = InitialCoefficients(s);

@@ -190,7 +190,8 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
                "root_penalty", "polish_threshold", "min_step", "time_limit", "objective",
-               "improve_iterations", "improve_time_limit", "improve_min_run", "fallback"});
+               "improve_iterations", "improve_time_limit", "improve_min_run", "fallback",
+               "rough_path_fit"});
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
@@ -236,6 +237,14 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
     }
   }
   s->fallback = f["fallback"].Bool(true);
+  if (f.Has("rough_path_fit")) {
+    const std::string fit = f["rough_path_fit"].String();
+    if (fit != "states" && fit != "inputs") {
+      f["rough_path_fit"].Fail("'" + fit + "' is not a fit; use states (the default: the path follows the rough "
+                               "path's states) or inputs (the projection of its inputs alone)");
+    }
+    s->fit_states = fit == "states";
+  }
   const Field g = f["initial_guess"];
   if (g.defined() && g.IsScalar()) {
     if (g.String() != "auto") g.Fail("expected 'auto' or {shape: ..., speed_amplitude: ..., ...}");

@@ -68,6 +68,7 @@ void AutoPlanOptions::Validate() const {
   Require(stall_window >= 0, "auto planner: stall_window must be >= 0");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
   for (const FrontEndOptions& o : front_end_levels) o.Validate();
+  track_fit.Validate();
 }
 
 PlanProblem Translated(const PlanProblem& p, const Eigen::Vector2d& offset) {
@@ -345,7 +346,15 @@ class Portfolio {
     }
     const PlanProblem polish = polish_from_goal ? p.Reversed() : p;
     segments.front().steer_start = polish.start[StateIndex::kSteer];
-    const Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
+    Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
+    if (auto_.track_fit.max_iterations > 0) {
+      const PlanProblem normalized_polish = polish.Scaled(1.0 / polish.vehicle.params().wheelbase);
+      const TrackFitResult fit = TrackSegments(normalized_polish.vehicle, normalized_polish.start, segments,
+                                               lambda, options_.num_steps, auto_.track_fit);
+      lambda = fit.coefficients;
+      detail << ", fit tracked in " << fit.iterations << " iterations (axles off the rough path by "
+             << fit.initial_deviation << " -> " << fit.deviation << ")";
+    }
     const std::vector<PlanStage> main(1);
     PlanResult r = Polish(polish, main, lambda, &detail);
     if (!polish_from_goal || r.status != PlanStatus::kConverged) {

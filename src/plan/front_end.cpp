@@ -846,6 +846,17 @@ Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s
   return Eigen::Vector2d(run.direction * speed, steer_per_dist * speed);
 }
 
+double SegmentTravel(const std::vector<FrontEndSegment>& segs, double s) {
+  const std::vector<Run> runs = Runs(segs);
+  if (runs.empty()) return 0.0;
+  double before = 0;
+  int r = 0;
+  while (r + 1 < static_cast<int>(runs.size()) && s >= runs[r + 1].s0) before += runs[r++].length;
+  const Run& run = runs[r];
+  const double sigma = std::clamp((s - run.s0) / run.ds, 0.0, 1.0);
+  return before + run.length * (sigma - std::sin(2 * M_PI * sigma) / (2 * M_PI));
+}
+
 Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int num_terms) {
   FourierBasis basis(num_terms);
   Require(!segs.empty(), "FitCoefficients: the path has no segments");

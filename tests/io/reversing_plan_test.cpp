@@ -18,8 +18,15 @@
 namespace cartrailer::io::reversing_plan_test {
 namespace {
 
+// Its rough path fitted by the projection of its inputs alone (planner:
+// rough_path_fit: inputs), as when this failure was found: the fit by its
+// states (plan/track_fit.h) plans this corridor from the start.
 const Scenario& Corridor() {
-  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml");
+  static const Scenario s = [] {
+    Scenario c = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml");
+    c.fit_states = false;
+    return c;
+  }();
   return s;
 }
 

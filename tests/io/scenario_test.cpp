@@ -50,6 +50,15 @@ TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {
   EXPECT_EQ(s.planner.num_terms, 51);
 }
 
+TEST(Scenario, TheRoughPathFitIsByStatesUnlessTheScenarioAsksForInputs) {
+  EXPECT_TRUE(ParseScenario(kValid, "t.yaml").fit_states);
+  for (const char* fit : {"states", "inputs"}) {
+    const std::string text =
+        Replace(kValid, "clearance_margin: 1.0}", std::string("clearance_margin: 1.0, rough_path_fit: ") + fit + "}");
+    EXPECT_EQ(ParseScenario(text, "t.yaml").fit_states, std::string(fit) == "states") << fit;
+  }
+}
+
 TEST(Scenario, TheProjectFilesCarryThePaperNumbers) {
   const Scenario p = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
   const double in = 0.0254;
@@ -128,6 +137,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner.improve_time_limit: must be > 0"},
         BadCase{"negative clean-up run", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_min_run: -0.1}",
                 "planner.improve_min_run: must be >= 0 wheelbases"},
+        BadCase{"unknown rough path fit", "clearance_margin: 1.0}", "clearance_margin: 1.0, rough_path_fit: spline}",
+                "planner.rough_path_fit: 'spline' is not a fit; use states"},
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
 
 }  // namespace

@@ -56,6 +56,10 @@ struct Scenario {
   // planner.fallback: when the scenario's own start fails, try the automatic
   // starts (default true).
   bool fallback = true;
+  // planner.rough_path_fit: states (true, the default) fits each rough path
+  // of the front end by its states (plan/track_fit.h); inputs (false) by the
+  // projection of its inputs alone.
+  bool fit_states = true;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
   // 1-based lines of fields that are checked after loading (the resource

@@ -34,6 +34,7 @@
 #include "cartrailer/plan/front_end.h"
 #include "cartrailer/plan/planner.h"
 #include "cartrailer/plan/problem.h"
+#include "cartrailer/plan/track_fit.h"
 
 namespace cartrailer {
 
@@ -76,6 +77,11 @@ struct AutoPlanOptions {
   // while it closes the goal gap. The retries above, the given and the
   // named starts keep the paper's step. false: every polish takes it.
   bool sign_preserving_polish = true;
+
+  // The fit of each rough path (plan/track_fit.h): the series whose
+  // integrated states follow the rough path's, from the projection of its
+  // inputs. max_iterations 0: the projection alone.
+  TrackFitOptions track_fit;
 
   static std::vector<FrontEndOptions> DefaultFrontEndLevels();
   void Validate() const;

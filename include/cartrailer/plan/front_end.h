@@ -176,4 +176,9 @@ Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segments, in
 // The inputs of FitCoefficients before the fit, at s: (dx/ds, dsteer/ds).
 Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segments, double s);
 
+// The distance the car's rear axle has travelled along `segments` (forward
+// and reverse both count) at s in [0, 1] of that parametrization: the
+// integral of |SegmentInputs(s)[0]|, in closed form.
+double SegmentTravel(const std::vector<FrontEndSegment>& segments, double s);
+
 }  // namespace cartrailer
