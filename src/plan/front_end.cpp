@@ -560,6 +560,7 @@ class Search {
       for (int id : chain) {
         for (const FrontEndSegment& sg : nodes_[id].segments) out.segments.push_back(sg);
       }
+      if (o_.steer_to_goal && !out.segments.empty()) AppendSteerToGoal(nodes_[goal_node].x, &out.segments);
       // The state after every segment, driven as the search drove it (the
       // same RK4 steps: the same numbers).
       out.states.resize(veh_.state_dim(), static_cast<int>(out.segments.size()) + 1);
@@ -580,6 +581,28 @@ class Search {
   }
 
  private:
+  // The goal region holds the axles' positions and headings, not the
+  // steering: the last primitive may end steered hard (a level of the
+  // grid) where the goal's steering is another. The polish would then turn
+  // the wheel back at the very end of the path, where the speed is small
+  // and a truncated series moves little without wiggling. So a short last
+  // segment in the last direction steers to the goal's angle linearly,
+  // when it is clear and still ends in the goal region (the longest of
+  // 0.3, 0.15 and 0.075 wheelbases that does).
+  void AppendSteerToGoal(const Eigen::VectorXd& end, std::vector<FrontEndSegment>* segs) {
+    const double goal_steer = p_.goal[StateIndex::kSteer];
+    const double steer = end[StateIndex::kSteer];
+    if (std::abs(goal_steer - steer) <= o_.tighten_angle) return;
+    Eigen::VectorXd next;
+    for (double length : {0.3, 0.15, 0.075}) {
+      const FrontEndSegment seg{segs->back().direction, length * wb_, steer, goal_steer};
+      if (Drive(end, seg, &next) && InGoal(next)) {
+        segs->push_back(seg);
+        return;
+      }
+    }
+  }
+
   // Drives a primitive, checking every sample; false when it violates.
   // RK4 steps of twice the sample spacing; the state half-way (x + h/2 k1,
   // second order) is checked too, so samples are sample_spacing apart.

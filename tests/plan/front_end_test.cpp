@@ -205,6 +205,38 @@ TEST(FrontEnd, FindsAPathWhoseEverySampleIsClear) {
   ExpectEverySampleClear(p, r);
 }
 
+// The goal region holds positions and headings only: the search's last
+// primitive ends at a level of its steering grid. The path then ends with a
+// short segment in the same direction that steers to the goal's angle,
+// clear and in the goal region; the rest of the path is the search's.
+TEST(FrontEnd, APathEndsSteeredAtTheGoalsAngle) {
+  PlanProblem p = Courtyard();
+  p.goal[StateIndex::kSteer] = Deg(5);  // on no level of the grid
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by max_expansions
+  o.steer_to_goal = false;
+  const FrontEndResult plain = SearchPath(p, o);
+  ASSERT_EQ(plain.status, FrontEndStatus::kFound);
+  const double gap = std::abs(plain.states.rightCols(1)(StateIndex::kSteer) - p.goal[StateIndex::kSteer]);
+  ASSERT_GT(gap, o.tighten_angle) << "the search ended at the goal's steering: nothing to test";
+  o.steer_to_goal = true;
+  const FrontEndResult r = SearchPath(p, o);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound);
+  ASSERT_EQ(r.segments.size(), plain.segments.size() + 1);
+  for (size_t i = 0; i < plain.segments.size(); ++i) {
+    EXPECT_EQ(r.segments[i].length, plain.segments[i].length) << i;
+    EXPECT_EQ(r.segments[i].steer_end, plain.segments[i].steer_end) << i;
+  }
+  const FrontEndSegment& last = r.segments.back();
+  EXPECT_EQ(last.direction, plain.segments.back().direction);
+  EXPECT_EQ(last.steer_start, plain.states.rightCols(1)(StateIndex::kSteer));
+  EXPECT_EQ(last.steer_end, p.goal[StateIndex::kSteer]);
+  EXPECT_EQ(r.states.rightCols(1)(StateIndex::kSteer), p.goal[StateIndex::kSteer]);
+  const double wb = p.vehicle.params().wheelbase;
+  EXPECT_TRUE(last.length == 0.3 * wb || last.length == 0.15 * wb || last.length == 0.075 * wb) << last.length;
+  ExpectEverySampleClear(p, r);  // and in the goal region
+}
+
 // The goal region: 2.5 times the tolerances (the heading at most 30 deg)
 // where the goal has room, the tolerances themselves where its clearance
 // beyond the margin is under a quarter wheelbase, and the tolerances

@@ -94,6 +94,11 @@ struct FrontEndOptions {
   // the finer set multiplies the states to expand; false: one cell size
   // everywhere, as in the open (docs/planner.md).
   bool fine_near_obstacles = true;
+  // The path found ends with a short segment (0.3, 0.15 or 0.075
+  // wheelbases, the longest that is clear and ends in the goal region) that
+  // steers linearly to the goal's steering angle, when the last primitive
+  // ends more than tighten_angle from it. false: it ends as the search did.
+  bool steer_to_goal = true;
   // Search budget.
   int max_expansions = 200000;
   double time_limit = 5.0;  // seconds
