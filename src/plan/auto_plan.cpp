@@ -335,7 +335,8 @@ class Portfolio {
     bool polish_from_goal = from_goal;
     double forward = 0, reverse = 0;
     for (const FrontEndSegment& s : segments) (s.direction > 0 ? forward : reverse) += s.length;
-    if (p.vehicle.num_trailers() > 0 && reverse > forward) {
+    const bool replayed = p.vehicle.num_trailers() > 0 && reverse > forward;
+    if (replayed) {
       std::reverse(segments.begin(), segments.end());
       for (FrontEndSegment& s : segments) {
         s.direction = -s.direction;
@@ -347,16 +348,26 @@ class Portfolio {
     const PlanProblem polish = polish_from_goal ? p.Reversed() : p;
     segments.front().steer_start = polish.start[StateIndex::kSteer];
     Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
+    double fit_ms = 0;
     if (auto_.track_fit.max_iterations > 0) {
-      const PlanProblem normalized_polish = polish.Scaled(1.0 / polish.vehicle.params().wheelbase);
-      const TrackFitResult fit = TrackSegments(normalized_polish.vehicle, normalized_polish.start, segments,
-                                               lambda, options_.num_steps, auto_.track_fit);
+      // The rough path's own states, seen backwards when replayed (node k of
+      // the replay is node N - k of the rough path: the parametrization of
+      // s is symmetric under the reversal): it is clear of every wall, the
+      // replay driven from the other end need not be (it ends where the
+      // rough path started only up to the goal region's gap).
+      const PlanProblem normalized_polish = polish.Scaled(1.0 / L0);
+      Eigen::MatrixXd reference = SegmentStates(normalized.vehicle, normalized.start, fe.segments, options_.num_steps);
+      if (replayed) reference = reference.rowwise().reverse().eval();
+      const TrackFitResult fit =
+          TrackStates(normalized_polish.vehicle, normalized_polish.start, reference, lambda, auto_.track_fit);
       lambda = fit.coefficients;
+      fit_ms = fit.wall_time_ms;
       detail << ", fit tracked in " << fit.iterations << " iterations (axles off the rough path by "
              << fit.initial_deviation << " -> " << fit.deviation << ")";
     }
     const std::vector<PlanStage> main(1);
     PlanResult r = Polish(polish, main, lambda, &detail);
+    r.wall_time_ms += fit_ms;
     if (!polish_from_goal || r.status != PlanStatus::kConverged) {
       r.wall_time_ms += fe.wall_time_ms;
       return Record(std::move(r), kind, detail.str(), !polish_from_goal);

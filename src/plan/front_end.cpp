@@ -588,13 +588,17 @@ class Search {
   // and a truncated series moves little without wiggling. So a short last
   // segment in the last direction steers to the goal's angle linearly,
   // when it is clear and still ends in the goal region (the longest of
-  // 0.3, 0.15 and 0.075 wheelbases that does).
+  // 0.3, 0.15 and 0.075 wheelbases that does), no steeper than the
+  // search's steepest primitive (max_level_change levels over a quarter
+  // primitive) and within the tightened steering limit like every
+  // primitive. A gap of at most tighten_angle is left to the polish.
   void AppendSteerToGoal(const Eigen::VectorXd& end, std::vector<FrontEndSegment>* segs) {
     const double goal_steer = p_.goal[StateIndex::kSteer];
     const double steer = end[StateIndex::kSteer];
-    if (std::abs(goal_steer - steer) <= o_.tighten_angle) return;
+    if (std::abs(goal_steer - steer) <= o_.tighten_angle || std::abs(goal_steer) > levels_.back()) return;
     Eigen::VectorXd next;
     for (double length : {0.3, 0.15, 0.075}) {
+      if (std::abs(goal_steer - steer) > 4 * max_rate_ * length * wb_ * (1 + 1e-12)) break;
       const FrontEndSegment seg{segs->back().direction, length * wb_, steer, goal_steer};
       if (Drive(end, seg, &next) && InGoal(next)) {
         segs->push_back(seg);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "cartrailer/model/error.h"
@@ -33,16 +34,22 @@ Eigen::VectorXd DrivePart(const Vehicle& vehicle, const Eigen::VectorXd& x, cons
   return DriveSegment(vehicle, x, part, substeps);
 }
 
+std::string Num(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 }  // namespace
 
 void TrackFitOptions::Validate() const {
   Require(max_iterations >= 0, "track_fit.max_iterations = " + std::to_string(max_iterations) +
                                    " must be >= 0 (0 keeps the input fit)");
   Require(std::isfinite(tolerance) && tolerance > 0,
-          "track_fit.tolerance = " + std::to_string(tolerance) + " must be a finite number > 0");
+          "track_fit.tolerance = " + Num(tolerance) + " must be a finite number > 0 (wheelbases); try 0.01");
   Require(stride >= 1, "track_fit.stride = " + std::to_string(stride) + " must be >= 1");
   Require(std::isfinite(regularization) && regularization >= 0,
-          "track_fit.regularization = " + std::to_string(regularization) + " must be >= 0");
+          "track_fit.regularization = " + Num(regularization) + " must be a finite number >= 0; try 1e-6");
 }
 
 Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& start,
@@ -51,9 +58,10 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
           "SegmentStates: start must be a finite state of size " + std::to_string(vehicle.state_dim()));
   Require(num_steps >= 1, "SegmentStates: num_steps = " + std::to_string(num_steps) + " must be >= 1");
   Require(!segments.empty(), "SegmentStates: the path has no segments");
-  for (const FrontEndSegment& sg : segments) {
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const FrontEndSegment& sg = segments[i];
     Require(sg.length > 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
-            "SegmentStates: every segment needs a positive length and a direction of +1 or -1");
+            "SegmentStates: segment " + std::to_string(i) + " needs a positive length and a direction of +1 or -1");
   }
   Eigen::MatrixXd states(vehicle.state_dim(), num_steps + 1);
   // The nodes' travel is nondecreasing in s: one pass through the
@@ -83,15 +91,29 @@ TrackFitResult TrackSegments(const Vehicle& vehicle, const Eigen::VectorXd& star
                              const std::vector<FrontEndSegment>& segments, const Eigen::VectorXd& lambda_0,
                              int num_steps, const TrackFitOptions& options) {
   const auto t0 = Clock::now();
+  TrackFitResult out = TrackStates(vehicle, start, SegmentStates(vehicle, start, segments, num_steps), lambda_0,
+                                   options);
+  out.wall_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start, const Eigen::MatrixXd& reference,
+                           const Eigen::VectorXd& lambda_0, const TrackFitOptions& options) {
+  const auto t0 = Clock::now();
   options.Validate();
   Require(lambda_0.size() >= 2 && lambda_0.size() % 2 == 0 && (lambda_0.size() / 2) % 2 == 1 &&
               lambda_0.allFinite(),
-          "TrackSegments: lambda_0 must be finite coefficients of 2 * num_terms entries, num_terms odd");
-  const Eigen::MatrixXd reference = SegmentStates(vehicle, start, segments, num_steps);
+          "TrackStates: lambda_0 must be finite coefficients of 2 * num_terms entries, num_terms odd");
+  Require(start.size() == vehicle.state_dim() && start.allFinite(),
+          "TrackStates: start must be a finite state of size " + std::to_string(vehicle.state_dim()));
+  Require(reference.rows() == vehicle.state_dim() && reference.cols() >= 2 && reference.allFinite(),
+          "TrackStates: the reference must hold finite states (state_dim rows) at num_steps + 1 >= 2 nodes");
+  const int num_steps = static_cast<int>(reference.cols()) - 1;
   const int c = static_cast<int>(lambda_0.size());
   const FourierBasis basis(c / 2);
   PathIntegrator integrator(vehicle, basis, num_steps);
-  auto sampled = [&](int k) { return k % options.stride == 0 || k == num_steps; };
+  // (node 0 is the start, whatever lambda)
+  auto sampled = [&](int k) { return k > 0 && (k % options.stride == 0 || k == num_steps); };
   // The deviation: the largest distance of an axle from its place on the
   // rough path (the steering itself cannot follow a quick correction of
   // the rough path closely, and need not).

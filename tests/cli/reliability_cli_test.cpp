@@ -570,11 +570,12 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   // This vehicle's steering limit is 21.93 deg: the simulated car steers
   // past the CATmobile's +-15 deg hard stops (its own are 2 deg beyond the
   // limit), and backs the three trailers down the corridor without touching
-  // it. The plan steers up to 21.68 deg, and the tracker's corrections
-  // reach past the limit (1.3 deg on this run), never past the stops.
+  // it. The plan keeps the limit; the tracker's corrections reach past it
+  // (1.3 deg on this run), never onto the stops.
   EXPECT_EQ(a["collided"], false);
+  EXPECT_LE(nlohmann::json::parse(Slurp(dir / "fresh" / "plan.json"))["max_steer"].get<double>(), 21.93);
   EXPECT_GT(21.93 + a["max_steer_excess_deg"].get<double>(), 16.0);
-  EXPECT_LE(a["max_steer_excess_deg"].get<double>(), 2.0);
+  EXPECT_LT(a["max_steer_excess_deg"].get<double>(), 2.0 - 1e-6);
   fs::remove_all(dir);
 }
 

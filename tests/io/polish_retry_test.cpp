@@ -25,14 +25,16 @@ const Scenario& Dock() {
   return s;
 }
 
-// The first front-end level alone, no named guesses: one rough path, fitted
-// by the projection of its inputs alone, as when these failures were found
-// (the fit by its states, plan/track_fit.h, starts corridor_3's polish clear
-// of the walls, and it converges without the retries).
+// The first front-end level alone, no named guesses: one rough path, as the
+// front end found it when these failures were found: fitted by the
+// projection of its inputs alone and ending at the search's steering (the
+// fit by its states, plan/track_fit.h, starts corridor_3's polish clear of
+// the walls, and it converges without the retries).
 AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = true) {
   AutoPlanOptions a;
   a.track_fit.max_iterations = 0;
   a.front_end_levels.resize(1);
+  a.front_end_levels[0].steer_to_goal = false;
   a.named_guesses = false;
   a.time_limit = 900;  // bounded by expansions and iterations
   a.exact_check_aim = exact_check_aim;

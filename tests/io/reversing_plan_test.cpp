@@ -19,8 +19,8 @@ namespace cartrailer::io::reversing_plan_test {
 namespace {
 
 // Its rough path fitted by the projection of its inputs alone (planner:
-// rough_path_fit: inputs), as when this failure was found: the fit by its
-// states (plan/track_fit.h) plans this corridor from the start.
+// rough_path_fit: inputs): the fit by its states (plan/track_fit.h) plans
+// this corridor from the start.
 const Scenario& Corridor() {
   static const Scenario s = [] {
     Scenario c = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml");

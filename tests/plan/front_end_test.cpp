@@ -232,9 +232,15 @@ TEST(FrontEnd, APathEndsSteeredAtTheGoalsAngle) {
   EXPECT_EQ(last.steer_start, plain.states.rightCols(1)(StateIndex::kSteer));
   EXPECT_EQ(last.steer_end, p.goal[StateIndex::kSteer]);
   EXPECT_EQ(r.states.rightCols(1)(StateIndex::kSteer), p.goal[StateIndex::kSteer]);
-  const double wb = p.vehicle.params().wheelbase;
-  EXPECT_TRUE(last.length == 0.3 * wb || last.length == 0.15 * wb || last.length == 0.075 * wb) << last.length;
+  // In the open the longest is clear and in the region.
+  EXPECT_EQ(last.length, 0.3 * p.vehicle.params().wheelbase);
   ExpectEverySampleClear(p, r);  // and in the goal region
+  // Where the search already ends within tighten_angle of the goal's
+  // steering, the path is the search's.
+  p.goal[StateIndex::kSteer] = plain.states.rightCols(1)(StateIndex::kSteer) + 0.5 * o.tighten_angle;
+  const FrontEndResult near = SearchPath(p, o);
+  ASSERT_EQ(near.status, FrontEndStatus::kFound);
+  EXPECT_EQ(near.segments.size(), plain.segments.size());
 }
 
 // The goal region: 2.5 times the tolerances (the heading at most 30 deg)

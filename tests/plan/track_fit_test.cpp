@@ -64,6 +64,22 @@ double LargestAxleGap(const Vehicle& v, const Eigen::VectorXd& start, const Eige
   return gap;
 }
 
+// The fit's cost, by an integration of the test's own: the squared state
+// error at every stride-th node but the start, and the last.
+double FitCost(const Vehicle& v, const Eigen::VectorXd& start, const Eigen::VectorXd& lambda,
+               const Eigen::VectorXd& lambda_0, const Eigen::MatrixXd& reference, const TrackFitOptions& o) {
+  const int N = static_cast<int>(reference.cols()) - 1;
+  FourierBasis basis(static_cast<int>(lambda.size()) / 2);
+  PathIntegrator integrator(v, basis, N);
+  Eigen::MatrixXd nodes;
+  integrator.Integrate(start, lambda, &nodes);
+  double cost = o.regularization * (lambda - lambda_0).squaredNorm();
+  for (int k = 1; k <= N; ++k) {
+    if (k % o.stride == 0 || k == N) cost += (nodes.col(k) - reference.col(k)).squaredNorm();
+  }
+  return cost;
+}
+
 TEST(SegmentTravel, IsTheIntegralOfTheSpeedOfSegmentInputs) {
   const std::vector<FrontEndSegment> segs = CorridorPath();
   const int K = 200000;  // midpoint rule on a smooth speed per run
@@ -147,6 +163,34 @@ TEST(TrackSegments, FollowsTheRoughPathWhereTheProjectionOfItsInputsDrifts) {
   EXPECT_NEAR(fit.initial_deviation, before, 0.1 * before);  // sampled nodes only
   EXPECT_LE(fit.deviation, after + 1e-12);
   EXPECT_GT(fit.wall_time_ms, 0);
+  // Lower in the fit's own cost than the projection, and TrackStates on the
+  // same reference is the same fit.
+  const TrackFitOptions o;
+  EXPECT_LT(FitCost(v, start, fit.coefficients, projected, reference, o),
+            0.01 * FitCost(v, start, projected, projected, reference, o));
+  const TrackFitResult same = TrackStates(v, start, reference, projected);
+  EXPECT_EQ(same.coefficients, fit.coefficients);
+  EXPECT_EQ(same.iterations, fit.iterations);
+}
+
+// A reference that starts away from `start` (the replay of a rough path
+// from the other end of the goal region's gap): the fit cannot move node 0
+// and does not count it, and still lowers the cost.
+TEST(TrackStates, AReferenceOffsetAtTheStartIsFollowedWhereItCanBe) {
+  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  const std::vector<FrontEndSegment> segs = CorridorPath();
+  const Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
+  const int M = 51, N = 400;
+  Eigen::VectorXd offset_start = start;
+  offset_start[StateIndex::kY] = 0.2;  // the reference runs 0.2 wheelbases to the side
+  const Eigen::MatrixXd reference = SegmentStates(v, offset_start, segs, N);
+  const Eigen::VectorXd projected = FitCoefficients(segs, M);
+  const TrackFitResult fit = TrackStates(v, start, reference, projected);
+  const TrackFitOptions o;
+  EXPECT_GE(fit.iterations, 1);
+  EXPECT_LT(FitCost(v, start, fit.coefficients, projected, reference, o),
+            0.5 * FitCost(v, start, projected, projected, reference, o));
+  EXPECT_LT(fit.deviation, fit.initial_deviation);
 }
 
 TEST(TrackSegments, ZeroIterationsKeepsTheProjection) {
@@ -175,6 +219,9 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   o.tolerance = 0;
   EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, o), Error);
   EXPECT_THROW(TrackSegments(v, start, segs, projected.head(40), 200), Error);  // 20 terms: even
+  EXPECT_THROW(TrackSegments(v, start, segs, projected.head(41), 200), Error);  // odd size
+  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim() + 1, 201), projected), Error);
+  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim(), 1), projected), Error);
   Eigen::VectorXd nan = projected;
   nan[3] = NAN;
   EXPECT_THROW(TrackSegments(v, start, segs, nan, 200), Error);
@@ -184,14 +231,27 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   std::vector<FrontEndSegment> bad = segs;
   bad[2].length = -1;
   EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
-  try {
-    o = {};
-    o.stride = 0;
-    TrackSegments(v, start, segs, projected, 200, o);
-    ADD_FAILURE() << "stride 0 was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("track_fit.stride"), std::string::npos) << e.what();
-  }
+  // Each bad option is named in the message.
+  auto message = [&](const TrackFitOptions& bad) {
+    try {
+      TrackSegments(v, start, segs, projected, 200, bad);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  o = {};
+  o.stride = 0;
+  EXPECT_NE(message(o).find("track_fit.stride"), std::string::npos) << message(o);
+  o = {};
+  o.max_iterations = -1;
+  EXPECT_NE(message(o).find("track_fit.max_iterations"), std::string::npos) << message(o);
+  o = {};
+  o.tolerance = NAN;
+  EXPECT_NE(message(o).find("track_fit.tolerance"), std::string::npos) << message(o);
+  o = {};
+  o.regularization = -1e-7;
+  EXPECT_NE(message(o).find("track_fit.regularization = -1e-07"), std::string::npos) << message(o);
 }
 
 }  // namespace

@@ -94,10 +94,12 @@ struct FrontEndOptions {
   // the finer set multiplies the states to expand; false: one cell size
   // everywhere, as in the open (docs/planner.md).
   bool fine_near_obstacles = true;
-  // The path found ends with a short segment (0.3, 0.15 or 0.075
-  // wheelbases, the longest that is clear and ends in the goal region) that
-  // steers linearly to the goal's steering angle, when the last primitive
-  // ends more than tighten_angle from it. false: it ends as the search did.
+  // The path found ends with a short segment in its last direction (0.3,
+  // 0.15 or 0.075 wheelbases, the longest that is clear, ends in the goal
+  // region and steers no faster than max_level_change levels per quarter
+  // primitive) that steers linearly to the goal's steering angle, when the
+  // last primitive ends more than tighten_angle from it and the goal's
+  // angle is within the tightened limit. false: it ends as the search did.
   bool steer_to_goal = true;
   // Search budget.
   int max_expansions = 200000;

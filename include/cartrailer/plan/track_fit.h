@@ -1,19 +1,20 @@
 #pragma once
 // The Newton planner's start from a rough path (plan/front_end.h): Fourier
 // coefficients whose integrated path follows the rough path's *states*, not
-// only its inputs (../../docs/planner.md, "The fit of the rough path").
+// only its inputs (../../docs/planner.md, "The fit of the rough path's
+// states").
 //
 // FitCoefficients projects the rough path's speed and steering rate on the
 // series. Where the rough path steers faster than the series resolves (a
 // quick correction of a tenth of a wheelbase in a corridor), the projection
 // smooths the steering, and integrated over a long path that small error in
 // heading grows into a drift of tenths of a wheelbase, into the walls the
-// rough path kept clear of (a generated corridor: 0.31 wheelbases after 13,
-// against a margin of 0.07). TrackSegments starts from that projection and
-// minimizes the states' distance from the rough path at the planner's own
-// nodes by Levenberg-Marquardt, with the planner's sensitivities: the series
-// path nearest the rough one in state space (the same corridor: 0.003
-// wheelbases after two iterations).
+// rough path kept clear of (generated corridor_31: 0.31 wheelbases after
+// 13, where the rough path cleared the walls by 0.04). TrackStates starts
+// from that projection and minimizes the states' distance from the rough
+// path at the planner's own nodes by Levenberg-Marquardt, with the
+// planner's sensitivities: a series path near the rough one in state space
+// (corridor_31: 0.008 wheelbases after one iteration).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -25,7 +26,7 @@ namespace cartrailer {
 struct TrackFitOptions {
   // Levenberg-Marquardt iterations at most. >= 0 (0: the input fit as it is).
   int max_iterations = 6;
-  // Stops once every axle of every sampled node is within this distance of
+  // Stops once every axle at every sampled node is within this distance of
   // its place on the rough path (wheelbases), or after an iteration that
   // lowered the cost by less than 1 %. > 0.
   double tolerance = 0.01;
@@ -60,12 +61,21 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
                               const std::vector<FrontEndSegment>& segments, int num_steps);
 
 // Minimizes sum_k ||x_k(lambda) - X_k||^2 + regularization ||lambda -
-// lambda_0||^2 over the sampled nodes k, X = SegmentStates, x_k the planner's
-// RK4 nodes (PathIntegrator with num_terms = lambda_0.size() / 2 and
-// num_steps) from `start`. Never returns coefficients worse in that cost
-// than lambda_0. `vehicle`, `start` and the segments are normalized by the
-// wheelbase as the planner's are. Throws Error for bad input as
-// SegmentStates does, or when lambda_0 is not finite or of odd size.
+// lambda_0||^2 over the sampled nodes k (every stride-th but the start, and the last), X =
+// `reference` (state_dim x N + 1), x_k the planner's RK4 nodes
+// (PathIntegrator with num_terms = lambda_0.size() / 2 and N steps) from
+// `start`. Each trial step costs one sensitivity pass; a rejected one (the
+// damping then grows tenfold, at most 6 times an iteration) costs another.
+// Never returns coefficients of a higher cost than lambda_0's. `vehicle`,
+// `start` and `reference` are normalized by the wheelbase as the planner's
+// are. Throws Error when lambda_0 is not finite or not 2 * num_terms
+// entries with num_terms odd, when start or the reference do not fit the
+// vehicle, or for bad options.
+TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start, const Eigen::MatrixXd& reference,
+                           const Eigen::VectorXd& lambda_0, const TrackFitOptions& options = {});
+
+// TrackStates with the reference SegmentStates(vehicle, start, segments,
+// num_steps); throws Error as both do.
 TrackFitResult TrackSegments(const Vehicle& vehicle, const Eigen::VectorXd& start,
                              const std::vector<FrontEndSegment>& segments, const Eigen::VectorXd& lambda_0,
                              int num_steps, const TrackFitOptions& options = {});
