@@ -30,7 +30,7 @@ struct TrackFitOptions {
   // its place on the rough path (wheelbases), or after an iteration that
   // lowered the cost by less than 1 %. > 0.
   double tolerance = 0.01;
-  // Every stride-th node is sampled (and the last one). >= 1.
+  // Every stride-th node is sampled (and the last one; not the start). >= 1.
   int stride = 4;
   // Weight of ||lambda - lambda_0||^2 against the sum of the nodes' squared
   // errors: keeps the normal equations regular. >= 0.
@@ -61,10 +61,10 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
                               const std::vector<FrontEndSegment>& segments, int num_steps);
 
 // Minimizes sum_k ||x_k(lambda) - X_k||^2 + regularization ||lambda -
-// lambda_0||^2 over the sampled nodes k (every stride-th but the start, and the last), X =
-// `reference` (state_dim x N + 1), x_k the planner's RK4 nodes
-// (PathIntegrator with num_terms = lambda_0.size() / 2 and N steps) from
-// `start`. Each trial step costs one sensitivity pass; a rejected one (the
+// lambda_0||^2 over the sampled nodes k (every stride-th but the start, and
+// the last), X = `reference` (state_dim x N + 1), x_k the planner's RK4
+// nodes (PathIntegrator with num_terms = lambda_0.size() / 2 and N steps)
+// from `start`. Each trial step costs one sensitivity pass; a rejected one (the
 // damping then grows tenfold, at most 6 times an iteration) costs another.
 // Never returns coefficients of a higher cost than lambda_0's. `vehicle`,
 // `start` and `reference` are normalized by the wheelbase as the planner's
