@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,22 @@ TEST_P(GeneratedSample, ConvergesWithDefaultSettingsAndPassesTheExactCheck) {
   const double wheelbase = s.problem.vehicle.params().wheelbase;
   EXPECT_LE(plan.result.goal_error_position, std::sqrt(2.0) * s.planner.goal_tolerance * wheelbase);
   EXPECT_LE(plan.result.goal_error_angle, s.planner.goal_tolerance);
+  // Every rough path polished was fitted by its states first
+  // (plan/track_fit.h), never further from it than its projection.
+  const std::regex fit(R"(fit tracked in (\d+) iterations \(axles off the rough path by ([^ ]+) -> ([^ )]+)\))");
+  int fitted = 0;
+  for (const PlanAttempt& at : plan.result.attempts) {
+    if (at.kind.rfind("front_end", 0) != 0 || at.detail.find(" found, ") == std::string::npos) {
+      continue;
+    }
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(at.detail, m, fit)) << at.detail;
+    EXPECT_LE(std::stod(m[3].str()), std::stod(m[2].str())) << at.detail;
+    ++fitted;
+  }
+  if (plan.result.attempts.back().kind.rfind("front_end", 0) == 0) {
+    EXPECT_GE(fitted, 1);
+  }
 }
 
 // tests/data/generated/dock_66.yaml (instance 66 of `cartrailer generate
