@@ -117,13 +117,17 @@ TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start,
   // The deviation: the largest distance of an axle from its place on the
   // rough path (the steering itself cannot follow a quick correction of
   // the rough path closely, and need not).
-  std::vector<Pose> poses, reference_poses;
+  // The reference's axles, once: every evaluation compares with them.
+  std::vector<std::vector<Pose>> reference_poses(num_steps + 1);
+  for (int k = 0; k <= num_steps; ++k) {
+    if (sampled(k)) vehicle.BodyPoses(reference.col(k), &reference_poses[k], nullptr);
+  }
+  std::vector<Pose> poses;
   auto axle_gap = [&](const Eigen::VectorXd& x, int k) {
     vehicle.BodyPoses(x, &poses, nullptr);
-    vehicle.BodyPoses(reference.col(k), &reference_poses, nullptr);
     double gap = 0;
     for (size_t b = 0; b < poses.size(); ++b) {
-      gap = std::max(gap, (poses[b].position - reference_poses[b].position).norm());
+      gap = std::max(gap, (poses[b].position - reference_poses[k][b].position).norm());
     }
     return gap;
   };

@@ -193,11 +193,17 @@ TEST(TrackStates, AReferenceOffsetAtTheStartIsFollowedWhereItCanBe) {
   EXPECT_LT(fit.deviation, fit.initial_deviation);
 }
 
+// One trailer, CorridorPath from rest at the origin, its projection on 21
+// terms: the small case of the tests of options and bad input.
+struct SmallCase {
+  Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  std::vector<FrontEndSegment> segs = CorridorPath();
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
+  Eigen::VectorXd projected = FitCoefficients(segs, 21);
+};
+
 TEST(TrackSegments, ZeroIterationsKeepsTheProjection) {
-  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
-  const std::vector<FrontEndSegment> segs = CorridorPath();
-  const Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
-  const Eigen::VectorXd projected = FitCoefficients(segs, 21);
+  const auto [v, segs, start, projected] = SmallCase{};
   TrackFitOptions o;
   o.max_iterations = 0;
   const TrackFitResult fit = TrackSegments(v, start, segs, projected, 200, o);
@@ -208,10 +214,7 @@ TEST(TrackSegments, ZeroIterationsKeepsTheProjection) {
 }
 
 TEST(TrackSegments, RefusesBadInputNamingTheField) {
-  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
-  const std::vector<FrontEndSegment> segs = CorridorPath();
-  const Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
-  const Eigen::VectorXd projected = FitCoefficients(segs, 21);
+  const auto [v, segs, start, projected] = SmallCase{};
   TrackFitOptions o;
   o.stride = 0;
   EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, o), Error);
