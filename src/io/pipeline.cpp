@@ -35,7 +35,8 @@ ImproveResult ImproveScenarioPlan(const Scenario& s, const PlanResult& plan) {
 nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options) {
   // Costs are in wheelbases (length, cusps_and_length) or seconds (time).
   return {{"name", ToString(options.objective)}, {"status", ToString(r.status)}, {"history", r.objective},
-          {"trials", r.trials}, {"accepted", r.accepted}, {"wall_time_ms", r.wall_time_ms},
+          {"trials", r.trials}, {"accepted", r.accepted}, {"shortened", r.shortened},
+          {"wall_time_ms", r.wall_time_ms},
           {"cleanup",
            {{"accepted", r.cleaned}, {"cusps_before", r.cusps_before}, {"cusps_after", r.cusps_after}}}};
 }

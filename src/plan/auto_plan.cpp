@@ -140,6 +140,7 @@ class Portfolio {
     local_ = Translated(problem, -origin_);
     polish_ = options;
     if (a.sign_preserving_polish) polish_.speed_step = SpeedStep::kSignPreserving;
+    if (a.quadratic_polish) polish_.penalty_shape = PenaltyShape::kQuadratic;
   }
 
   double Remaining() const { return auto_.time_limit - Seconds(t0_, Clock::now()); }

@@ -89,6 +89,8 @@ void ImproveOptions::Validate() const {
           "planner.improve_time_limit = " + Num(time_limit) + " must be a finite number of seconds > 0");
   Require(correction_iterations >= 1, "improve.correction_iterations = " +
                                           std::to_string(correction_iterations) + " must be >= 1");
+  Require(trial_residual > 0, "improve.trial_residual = " + Num(trial_residual) +
+                                  " must be > 0 (infinity: no test of the trial point)");
   Require(std::isfinite(max_speed) && max_speed > 0 && std::isfinite(max_steer_rate) && max_steer_rate > 0,
           "improve: max_speed = " + Num(max_speed) + " and max_steer_rate = " + Num(max_steer_rate) +
               " must be > 0 (the trajectory's limits)");
@@ -331,7 +333,19 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     }
     const double norm = projected.norm();
     if (!(norm > 1e-12 * std::max(1.0, gradient.norm()))) break;  // stationary on psi = 0
-    const Eigen::VectorXd trial = lambda - (radius / norm) * projected;
+    Eigen::VectorXd trial = lambda - (radius / norm) * projected;
+    // psi at the trial point first (an evaluation, about a fifth of a
+    // Newton iteration): a trial step whose curvature left more than
+    // trial_residual is shortened to the quadratic model's radius before a
+    // correction is spent on it.
+    for (int cut = 0; cut < 3 && std::isfinite(improve.trial_residual); ++cut) {
+      PlanResidual(staged, options, trial, /*root_penalty=*/true, &psi, nullptr, &correction);
+      const double r = psi.norm();
+      if (r <= improve.trial_residual) break;
+      radius *= std::max(0.1, 0.9 * std::sqrt(improve.trial_residual / r));
+      trial = lambda - (radius / norm) * projected;
+      ++out.shortened;
+    }
     ++out.trials;
     // The Newton correction back onto psi = 0 is the planner's own, and
     // converged means its exact check passed at the corrected point.

@@ -3,18 +3,22 @@
 #include <cmath>
 #include <sstream>
 
+#include "cartrailer/model/error.h"
+
 namespace cartrailer {
 namespace {
 std::string BodyName(int b) { return b == 0 ? "car" : "trailer " + std::to_string(b); }
 }  // namespace
 
-PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations) {
+PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations, double screen_above) {
+  Require(screen_above >= 0, "CheckPath: screen_above must be >= 0");
   PathCheck out;
   const Vehicle& v = problem.vehicle;
   std::vector<Pose> poses;
   // Circles around every obstacle piece and body: a piece whose circle is
   // farther from the body's than the smallest obstacle clearance found so far
-  // (and than 0) cannot change any figure, and is not measured exactly.
+  // (and than 0) cannot change any figure, and is not measured exactly; nor
+  // one farther than screen_above (a decision against a margin).
   struct Circle {
     Eigen::Vector2d centre;
     double radius;
@@ -62,7 +66,7 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
           const double scale = body_centre.cwiseAbs().maxCoeff() + pc.centre.cwiseAbs().maxCoeff() +
                                body_radius + pc.radius;
           const double bound = (body_centre - pc.centre).norm() - body_radius - pc.radius - 1e-10 * scale;
-          if (bound >= std::max(0.0, out.min_obstacle_clearance)) continue;
+          if (bound >= std::min(screen_above, std::max(0.0, out.min_obstacle_clearance))) continue;
           const double d = SignedDistance(body, piece);
           out.min_obstacle_clearance = std::min(out.min_obstacle_clearance, d);
           if (d < out.min_clearance) { out.min_clearance = d; out.worst_index = k; }

@@ -318,7 +318,8 @@ class StageSolver {
     for (int k = 0; k < integrator_.num_steps(); ++k) {
       all.col(integrator_.num_steps() + 1 + k) = integrator_.HalfStep(nodes_.col(k), lambda, k);
     }
-    const PathCheck check = CheckPath(problem_, all);
+    // Only whether the margin holds: pieces proved farther are not measured.
+    const PathCheck check = CheckPath(problem_, all, std::max(0.0, problem_.clearance_margin));
     return check.steer_excess <= 0 && check.jackknife_excess <= 0 &&
            (!geometry_ || check.min_clearance >= problem_.clearance_margin);
   }

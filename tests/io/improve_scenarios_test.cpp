@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "cartrailer/io/pipeline.h"
@@ -60,6 +61,30 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
   EXPECT_NEAR(r.objective.back() * L0, PathLength(r.plan), 0.01 * PathLength(r.plan));
   if (!r.cleaned) {
     EXPECT_LT(PathLength(r.plan), PathLength(plan));
+  }
+}
+
+// ImproveOptions::trial_residual: with no bound no trial step is shortened;
+// with a bound no trial point meets, every trial step is shortened the
+// most times (3) before its correction. Either way the plan stays converged,
+// exactly checked, and no worse.
+TEST(ImproveScenarioTrialResidual, TrialStepsAboveTheBoundAreShortenedBeforeTheirCorrection) {
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
+  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged);
+  s.improve.time_limit = 1e3;
+  s.improve.iterations = 3;
+  for (double bound : {std::numeric_limits<double>::infinity(), 1e-14}) {
+    s.improve.trial_residual = bound;
+    const ImproveResult r = ImproveScenarioPlan(s, plan);
+    ASSERT_EQ(r.plan.status, PlanStatus::kConverged) << bound;
+    ASSERT_GT(r.trials, 0) << bound;
+    EXPECT_EQ(r.shortened, std::isfinite(bound) ? 3 * r.trials : 0) << bound;
+    const PathCheck check = CheckPlan(s, r.plan);
+    EXPECT_GE(check.min_clearance, s.problem.clearance_margin) << bound;
+    EXPECT_FALSE(check.collided) << bound;
+    EXPECT_LE(r.objective.back(), r.objective.front() + s.improve.cusp_weight * (r.cusps_before - r.cusps_after))
+        << bound;
   }
 }
 

@@ -7,7 +7,9 @@
 // tests/data/generated/corridor_147.yaml (instance 147 of the corridor
 // family, same seed; two trailers) whose first rough path's fit cuts into
 // a wall deeper than the paper's penalty sees; and without the sweep
-// allowance as well: tests/data/generated/corridor_3.yaml (instance 3).
+// allowance as well: tests/data/generated/corridor_3.yaml (instance 3). And
+// the first polish with the non-saturating penalty
+// (AutoPlanOptions::quadratic_polish): tests/data/generated/dock_0.yaml.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -27,11 +29,14 @@ const Scenario& Dock() {
 
 // The first front-end level alone, no named guesses: one rough path, as the
 // front end found it when these failures were found: fitted by the
-// projection of its inputs alone and ending at the search's steering (the
+// projection of its inputs alone, ending at the search's steering (the
 // fit by its states, plan/track_fit.h, starts corridor_3's polish clear of
-// the walls, and it converges without the retries).
+// the walls, and it converges without the retries) and polished first with
+// the paper's penalty (with the non-saturating one from the start, the
+// retry that switches to it has nothing left to do).
 AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = true) {
   AutoPlanOptions a;
+  a.quadratic_polish = false;
   a.track_fit.max_iterations = 0;
   a.front_end_levels.resize(1);
   a.front_end_levels[0].steer_to_goal = false;
@@ -92,6 +97,38 @@ TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAn
   ExpectConvergedThrough(s, "with the non-saturating penalty aiming at the exact check alone");
   EXPECT_NE(PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false)).status,
             PlanStatus::kConverged);
+}
+
+// tests/data/generated/dock_0.yaml (instance 0 of the dock family, seed
+// 2026): its first rough path, fitted by its states, cuts into the dock
+// deeper than the paper's penalty sees. Polished with that penalty it stalls
+// and the retry with the non-saturating one converges; polished with the
+// non-saturating one from the start (AutoPlanOptions::quadratic_polish, the
+// default) the first polish converges, in fewer iterations than the stalled
+// run alone took.
+TEST(PolishRetry, TheFirstPolishWithTheNonSaturatingPenaltyConvergesWhereThePapersStalls) {
+  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_0.yaml");
+  AutoPlanOptions a;
+  a.front_end_levels.resize(1);
+  a.named_guesses = false;
+  a.time_limit = 900;  // bounded by expansions and iterations
+  a.quadratic_polish = false;
+  const PlanResult paper = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(paper.status, PlanStatus::kConverged) << paper.message;
+  ASSERT_EQ(paper.attempts.size(), 1u);
+  const std::string& d = paper.attempts[0].detail;
+  const std::string stalled = "stalled after ";
+  ASSERT_NE(d.find(stalled), std::string::npos) << d;
+  EXPECT_NE(d.find("then converged with the non-saturating penalty"), std::string::npos) << d;
+  const int stalled_after = std::stoi(d.substr(d.find(stalled) + stalled.size()));
+
+  a.quadratic_polish = true;
+  const PlanResult quadratic = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(quadratic.status, PlanStatus::kConverged) << quadratic.message;
+  ASSERT_EQ(quadratic.attempts.size(), 1u);
+  EXPECT_EQ(quadratic.attempts[0].detail.find("non-saturating"), std::string::npos) << quadratic.attempts[0].detail;
+  EXPECT_LT(quadratic.attempts[0].iterations, stalled_after);
+  ExpectTheIndependentCheckPasses(s, quadratic);
 }
 
 TEST(PolishRetry, TheDefaultPlanConverges) {

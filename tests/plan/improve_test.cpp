@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 #include <random>
 #include <utility>
 #include <vector>
@@ -146,6 +149,13 @@ TEST(ImproveTest, MergeShortRunsRefusesBadInput) {
   o.min_run = 0.05;
   o.cleanup_iterations = 0;
   EXPECT_THROW(o.Validate(), Error);
+  o.cleanup_iterations = 8;
+  for (double bad : {0.0, -1e-3, std::nan("")}) {
+    o.trial_residual = bad;
+    EXPECT_THROW(o.Validate(), Error) << bad;
+  }
+  o.trial_residual = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(o.Validate());
 }
 
 }  // namespace cartrailer::improve_test

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "../common/catmobile.h"
+#include "cartrailer/model/error.h"
 
 namespace cartrailer::path_check_test {
 namespace {
@@ -59,10 +61,12 @@ void ExpectSame(const PathCheck& a, const PathCheck& b) {
 }
 
 // A car with two trailers among many small pieces, on random walks that
-// sometimes overlap them; and the same far from the origin.
+// sometimes overlap them; and the same far from the origin. Also screened
+// at a margin (CheckPath's screen_above).
 TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int screened[2] = {0, 0};  // screened decisions: obstacles' margin held, missed
   for (double far : {0.0, 1e7}) {
     for (int trial = 0; trial < 12; ++trial) {
       PlanProblem p;
@@ -71,7 +75,8 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
       p.jackknife_limits = {Deg(70), Deg(60)};
       const Eigen::Vector2d o(far, -far);
       p.room = ConvexPolygon::Box(o.x() - 4, o.x() + 4, o.y() - 4, o.y() + 4, "room");
-      for (int k = 0; k < 25; ++k) {
+      // Many pieces, or a few (where the margin often holds).
+      for (int k = 0; k < (trial % 2 == 0 ? 25 : 3); ++k) {
         const double cx = o.x() + 3.5 * u(rng), cy = o.y() + 3.5 * u(rng), r = 0.05 + 0.2 * (1 + u(rng));
         p.obstacles.push_back({"obstacle",
                                {ConvexPolygon({{cx - r, cy - r}, {cx + r, cy - 0.5 * r}, {cx, cy + r}}, "tri")}});
@@ -89,9 +94,41 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
         s[5] += 0.05 * u(rng);
         x.col(k) = s;
       }
-      ExpectSame(CheckPath(p, x), Reference(p, x));
+      const PathCheck reference = Reference(p, x);
+      ExpectSame(CheckPath(p, x), reference);
+      // Screened at a margin (a decision): the same below it, and only
+      // known to be at or above it otherwise; everything else the same.
+      for (double screen : {0.0, 0.02, 0.1, 0.5}) {
+        const PathCheck c = CheckPath(p, x, screen);
+        EXPECT_EQ(c.steer_excess, reference.steer_excess);
+        EXPECT_EQ(c.jackknife_excess, reference.jackknife_excess);
+        EXPECT_EQ(c.min_wall_clearance, reference.min_wall_clearance);
+        EXPECT_EQ(c.collided, reference.collided);
+        EXPECT_EQ(c.min_clearance < screen, reference.min_clearance < screen) << screen;
+        if (reference.min_clearance < screen) {
+          EXPECT_EQ(c.min_clearance, reference.min_clearance);
+          EXPECT_EQ(c.worst_index, reference.worst_index);
+        }
+        if (reference.min_obstacle_clearance < screen) {
+          EXPECT_EQ(c.min_obstacle_clearance, reference.min_obstacle_clearance);
+        } else {
+          EXPECT_GE(c.min_obstacle_clearance, screen);
+        }
+        ++screened[reference.min_obstacle_clearance < screen];
+      }
     }
   }
+  // Both sides of every decision were exercised.
+  EXPECT_GT(screened[0], 0);
+  EXPECT_GT(screened[1], 0);
+}
+
+TEST(CheckPath, ANegativeOrNaNScreenIsRefused) {
+  PlanProblem p;
+  p.vehicle = Catmobile(0);
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 2);
+  EXPECT_THROW(CheckPath(p, x, -0.1), Error);
+  EXPECT_THROW(CheckPath(p, x, std::nan("")), Error);
 }
 
 }  // namespace

@@ -77,6 +77,12 @@ struct AutoPlanOptions {
   // while it closes the goal gap. The retries above, the given and the
   // named starts keep the paper's step. false: every polish takes it.
   bool sign_preserving_polish = true;
+  // The first polish of each rough path takes the non-saturating penalty
+  // (PenaltyShape::kQuadratic) too: where the fit of a rough path cuts into
+  // an obstacle deeper than the paper's penalty sees, the paper's penalty
+  // stalls for tens of iterations before the retry above converges in one
+  // or two. false: the first polish takes PlannerOptions::penalty_shape.
+  bool quadratic_polish = true;
 
   // The fit of each rough path (plan/track_fit.h): the series whose
   // integrated states follow the rough path's, from the projection of its

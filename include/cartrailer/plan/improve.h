@@ -46,6 +46,14 @@ struct ImproveOptions {
   double time_limit = 2.0;
   // Newton iterations of each correction back onto psi = 0. >= 1.
   int correction_iterations = 6;
+  // Largest ||psi|| (normalized, the root rows) at a trial point for its
+  // correction to run: the projected step keeps psi = 0 to first order, so
+  // psi there is the step's curvature, ~ radius^2; above this the radius
+  // is cut to the quadratic model's estimate (at most 3 times, one
+  // evaluation of psi each) before the correction runs. On 60 generated
+  // plans, 62 % of the corrections from above 1e-2 failed (after 6
+  // iterations each) against 7 % below. > 0; infinity: no test.
+  double trial_residual = 1e-2;
   // kTime: the speed and steering-rate limits the time is measured against
   // (m/s, rad/s), > 0. Defaults: the CATmobile's 6 in/s and 30 deg/s.
   double max_speed = 6.0 * 0.0254;
@@ -87,6 +95,9 @@ struct ImproveResult {
   std::vector<double> objective;
   int trials = 0;    // trial steps taken
   int accepted = 0;  // of which accepted
+  // Times a trial step was shortened before its correction
+  // (ImproveOptions::trial_residual), at most 3 per trial.
+  int shortened = 0;
   // The clean-up of direction changes: the plan's count before and after
   // (equal when it was not tried or not accepted), and whether it was.
   int cusps_before = 0;

@@ -24,8 +24,15 @@ struct PathCheck {
   bool collided = false;
 };
 
-// `configurations` holds states as columns.
-PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations);
+// `configurations` holds states as columns. With `screen_above` (>= 0) an
+// obstacle piece that a bound proves at least that far from a body is not
+// measured either: a decision, for the planner's convergence test against
+// its margin. The obstacle and overall clearances (and worst_index) are
+// then exact wherever they are below screen_above and otherwise only known
+// to be >= it; every other figure, and `collided`, is exact either way.
+// Throws Error when screen_above < 0 or is NaN.
+PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations,
+                    double screen_above = 1e300);
 
 // The first violated limit of one configuration as a message ("" when it
 // satisfies every limit and keeps `margin` from walls and obstacles).

@@ -272,7 +272,8 @@ PlanResult ReversedPlan(const PlanResult& r);
 // derivative checks. `root_penalty` selects the sqrt(z_i) rows. `stage`,
 // when not null, adds its direction pattern's rows (its obstacle mask and
 // overrides are not applied here: `normalized` is the stage's problem);
-// the pattern's aim is taken relative to `lambda`.
+// the pattern's aim is taken relative to `lambda`. `G` may be null: psi
+// alone, by one integration without the sensitivities.
 void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
                   const Eigen::VectorXd& lambda, bool root_penalty, Eigen::VectorXd* psi,
                   Eigen::MatrixXd* G, const PlanStage* stage = nullptr);
