@@ -190,6 +190,17 @@ class StageSolver {
     double worst = -1e300;
     const int M = basis_.num_terms();
     const double half_step = 0.5 / integrator_.num_steps();
+    // A row's gradient through the state at node k, w = d row / d x_k:
+    // G's row gains w S_k, by the forward sensitivities (S) or, recorded as
+    // a seed, by the adjoint pass after the integration.
+    const bool grad = G != nullptr;
+    auto through_state = [&](int row, const auto& w, int k, const SensitivityMatrix* S) {
+      if (S) {
+        G->row(row).noalias() += w * *S;
+      } else {
+        seeds_.Add(k, row, w);
+      }
+    };
     auto node = [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix* S) {
       // Sweep allowance: how far any footprint corner moves in half a step,
       // |u_speed(s_k)| h/2 rho(x_k) (rho: largest corner speed per unit car
@@ -199,9 +210,9 @@ class StageSolver {
       if (sweep_on_) {
         CornerSpeeds(x, &rho_);  // also fills poses_ and J_pose_
         sweep_ = kSweepSafety * half_step * std::abs(u_speed) * rho_;
-        tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_, &poses_, &J_pose_);
+        tight_.Evaluate(x, &c_, grad ? &Jc_ : nullptr, &sweep_, &poses_, &J_pose_);
       } else {
-        tight_.Evaluate(x, &c_, S ? &Jc_ : nullptr, &sweep_);
+        tight_.Evaluate(x, &c_, grad ? &Jc_ : nullptr, &sweep_);
       }
       const int seg = std::min(segments_ - 1, k * segments_ / integrator_.num_steps());
       for (int i = 0; i < p_; ++i) {
@@ -211,9 +222,10 @@ class StageSolver {
         const int row = n_ + i * segments_ + seg;
         double dz;
         (*psi)[row] += weight_ * Penalty(c_[i], &dz);  // eq. (8)
-        if (S) {
+        if (grad) {
           const double dg = weight_ * dz;
-          G->row(row).noalias() += dg * (Jc_.row(i) * *S);
+          w_ = dg * Jc_.row(i);
+          through_state(row, w_, k, S);
           if (sweep_on_ && geometric_[i] && u_speed != 0) {
             const double d_sweep = kSweepSafety * half_step * rho_[body] * (u_speed > 0 ? 1.0 : -1.0);
             G->row(row).head(M) += (dg * d_sweep) * integrator_.NodeBasis(k).transpose();
@@ -224,17 +236,19 @@ class StageSolver {
       // bulge between nodes, and steering is cheap to sample exactly there.
       if (steer_row_ >= 0 && k < integrator_.num_steps()) {
         const double steer = integrator_.SteerHalfStep(x[StateIndex::kSteer], lambda, k,
-                                                       S ? &J_steer_mid_ : nullptr);
+                                                       grad ? &J_steer_mid_ : nullptr);
         const double cm = std::abs(steer) - (problem_.steer_limit - options_.tighten_angle);
         worst = std::max(worst, cm - options_.tighten_angle);
         if (cm > 0) {
           const int row = n_ + steer_row_ * segments_ + seg;
           double dz;
           (*psi)[row] += weight_ * Penalty(cm, &dz);
-          if (S) {
+          if (grad) {
             const double sg = steer >= 0 ? 1.0 : -1.0;
             const double dg = weight_ * dz * sg;
-            G->row(row).noalias() += dg * S->row(StateIndex::kSteer);
+            w_.setZero(n_);
+            w_[StateIndex::kSteer] = dg;
+            through_state(row, w_, k, S);
             G->row(row).segment(M, M) += dg * J_steer_mid_.transpose();
           }
         }
@@ -257,7 +271,7 @@ class StageSolver {
         const int row = n_ + p_ * segments_ + k / direction_piece_;
         if (c > (*psi)[row]) {
           (*psi)[row] = c;
-          if (S) G->row(row).head(M) = (-sg * h) * integrator_.NodeBasis(k).transpose();
+          if (grad) G->row(row).head(M) = (-sg * h) * integrator_.NodeBasis(k).transpose();
         }
       }
       if (rest_ && k == 0) {
@@ -265,14 +279,31 @@ class StageSolver {
         const double h = 1.0 / integrator_.num_steps();
         worst = std::max(worst, (std::abs(u_speed) - 1e-9 * speed_scale_) * h);
         (*psi)[rest_row()] = u_speed * h;
-        if (S) G->row(rest_row()).head(M) = h * integrator_.NodeBasis(0).transpose();
+        if (grad) G->row(rest_row()).head(M) = h * integrator_.NodeBasis(0).transpose();
       }
       if (k == integrator_.num_steps()) {
         psi->head(n_) = x - problem_.goal;
-        if (S) G->topRows(n_) = *S;
+        if (S) {
+          G->topRows(n_) = *S;
+        } else if (grad) {
+          for (int i = 0; i < n_; ++i) {
+            w_.setZero(n_);
+            w_[i] = 1.0;
+            seeds_.Add(k, i, w_);
+          }
+        }
       }
     };
-    if (G) {
+    if (G && options_.reverse_jacobian) {
+      // The rows' gradients by the adjoint pass: its cost grows with the
+      // rows that have a seed (the goal rows and the active penalty
+      // pieces), not with the 2M coefficients.
+      seeds_.Clear(n_);
+      integrator_.IntegrateForAdjoint(problem_.start, lambda,
+                                      [&](int k, const Eigen::VectorXd& x) { node(k, x, nullptr); });
+      integrator_.Adjoint(seeds_, &J_rows_, &seed_rows_);
+      for (int r = 0; r < static_cast<int>(seed_rows_.size()); ++r) G->row(seed_rows_[r]) += J_rows_.row(r);
+    } else if (G) {
       integrator_.IntegrateWithSensitivity(
           problem_.start, lambda,
           [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) { node(k, x, &S); });
@@ -367,7 +398,10 @@ class StageSolver {
   std::vector<double> tightening_;  // c_true = c_tight - tightening, row by row
   std::vector<bool> geometric_;
   Eigen::VectorXd c_, J_steer_mid_, sweep_, rho_, f1_;
-  Eigen::MatrixXd Jc_, nodes_;
+  Eigen::RowVectorXd w_;
+  Eigen::MatrixXd Jc_, nodes_, J_rows_;
+  StateSeeds seeds_;
+  std::vector<int> seed_rows_;
   std::vector<Pose> poses_;
   std::vector<Eigen::MatrixXd> J_pose_;
 };

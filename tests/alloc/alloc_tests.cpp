@@ -197,6 +197,38 @@ TEST(PlannerAllocation, OneIterationsSensitivityAndConstraintLoopAllocatesNothin
   EXPECT_TRUE(std::isfinite(sum));
 }
 
+// The adjoint pass's forward integration (PathIntegrator::IntegrateForAdjoint)
+// with the constraint rows and their Jacobians at every node: nothing after
+// its first call, which sizes the stages' storage. Adjoint itself sizes
+// its outputs and is not claimed.
+TEST(PlannerAllocation, TheAdjointPassesForwardIntegrationAllocatesNothingAfterItsFirstCall) {
+  const Planned& d = Dock();
+  ASSERT_TRUE(d.plan.converged());
+  const PlanProblem& problem = d.scenario.problem;
+  const PlannerOptions& po = d.scenario.planner;
+  const FourierBasis basis(po.num_terms);
+  PathIntegrator integrator(problem.vehicle, basis, po.num_steps);
+  const ConstraintSet constraints(problem, po.tighten_angle, po.tighten_length);
+  const Eigen::VectorXd& lambda = d.plan.result.coefficients;
+  const int n = problem.vehicle.state_dim();
+  Eigen::VectorXd c(constraints.size());
+  Eigen::MatrixXd Jc(constraints.size(), n);
+  double sum = 0.0;
+  int visited = 0;
+  auto pass = [&] {
+    integrator.IntegrateForAdjoint(problem.start, lambda, [&](int, const Eigen::VectorXd& x) {
+      constraints.Evaluate(x, &c, &Jc);
+      sum += c.sum() + Jc.sum();
+      ++visited;
+    });
+  };
+  pass();
+  visited = 0;
+  EXPECT_EQ(AllocationsOf(pass), 0);
+  EXPECT_EQ(visited, po.num_steps + 1);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
 TEST(TrackingAllocation, TrackingLawAndTrackingLawAtAllocateNothing) {
   const Planned& d = Dock();
   ASSERT_TRUE(d.tg.ok());

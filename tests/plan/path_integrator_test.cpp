@@ -1,9 +1,11 @@
 // RK4 path integration: the sensitivities are the exact derivatives of the
-// discretized map (central differences), and the integration is 4th order.
+// discretized map (central differences), the adjoint pass gives the same
+// gradients, and the integration is 4th order.
 #include "cartrailer/plan/path_integrator.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "../common/catmobile.h"
@@ -52,6 +54,74 @@ TEST(PathIntegrator, NodeSensitivitiesMatchCentralDifferencesOfTheDiscreteMap) {
     Eigen::MatrixXd nodes;
     integ.Integrate(x0, lambda, &nodes);
     EXPECT_LT((nodes.col(50) - X[50]).norm(), 1e-14);
+  }
+}
+
+// The adjoint pass: for random seeds at random nodes (several on one row,
+// several rows at one node), J = sum of w^T S_k with S_k the forward
+// sensitivities, independently computed; the visitor sees Integrate's
+// nodes; bad seeds are refused.
+TEST(PathIntegrator, AdjointEqualsTheSeedsTimesTheForwardSensitivities) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> node(0, 50), row(0, 9);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trailers = 0; trailers <= 3; ++trailers) {
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const int n = v.state_dim();
+    const FourierBasis basis(7);
+    PathIntegrator integ(v, basis, 50);
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd lambda = RandomCoefficients(7, &rng, 0.8);
+    std::vector<SensitivityMatrix> S(51);
+    integ.IntegrateWithSensitivity(x0, lambda, [&](int k, const Eigen::VectorXd&, const SensitivityMatrix& Sk) {
+      S[k] = Sk;
+    });
+    std::vector<int> nodes(30);
+    for (int& k : nodes) k = node(rng);
+    nodes.push_back(50);
+    nodes.push_back(0);
+    std::sort(nodes.begin(), nodes.end());
+    StateSeeds seeds;
+    seeds.Clear(n);
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(10, integ.num_coefficients());
+    for (int k : nodes) {
+      Eigen::RowVectorXd w(n);
+      for (int i = 0; i < n; ++i) w[i] = g(rng);
+      const int r = row(rng);
+      seeds.Add(k, r, w);
+      expected.row(r) += w * S[k];
+    }
+    Eigen::MatrixXd visited(n, 51);
+    integ.IntegrateForAdjoint(x0, lambda, [&](int k, const Eigen::VectorXd& x) { visited.col(k) = x; });
+    Eigen::MatrixXd J;
+    std::vector<int> rows;
+    integ.Adjoint(seeds, &J, &rows);
+    ASSERT_EQ(J.rows(), static_cast<int>(rows.size()));
+    std::vector<bool> seen(10, false);
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+      seen[rows[i]] = true;
+      EXPECT_LT((J.row(i) - expected.row(rows[i])).cwiseAbs().maxCoeff(),
+                1e-12 * (1 + expected.cwiseAbs().maxCoeff()))
+          << trailers << " trailers, row " << rows[i];
+    }
+    for (int r = 0; r < 10; ++r) {
+      if (!seen[r]) {
+        EXPECT_EQ(expected.row(r).cwiseAbs().maxCoeff(), 0.0) << "row " << r << " missing";
+      }
+    }
+    Eigen::MatrixXd plain;
+    integ.Integrate(x0, lambda, &plain);
+    EXPECT_LT((plain - visited).cwiseAbs().maxCoeff(), 1e-14);
+    // Seeds out of node order, of a node past N, or of the wrong size.
+    StateSeeds bad = seeds;
+    std::swap(bad.node.front(), bad.node.back());
+    EXPECT_THROW(integ.Adjoint(bad, &J, &rows), Error);
+    bad = seeds;
+    bad.node.back() = 51;
+    EXPECT_THROW(integ.Adjoint(bad, &J, &rows), Error);
+    bad = seeds;
+    bad.w.pop_back();
+    EXPECT_THROW(integ.Adjoint(bad, &J, &rows), Error);
   }
 }
 

@@ -73,6 +73,51 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
   }
 }
 
+// G by the adjoint pass (the default) and by the forward sensitivities:
+// two computations of the same exact Jacobian, which agree to round-off on
+// every row kind (goal, penalty pieces of every constraint, the steering
+// half-way rows, the sweep allowance, the direction pattern and the rest
+// row), with root rows and without, for both penalty shapes; psi is the
+// same to the bit. The finite-difference tests above and below check the
+// default (adjoint) one against the residual itself.
+TEST(Planner, AdjointAndForwardJacobiansAgree) {
+  InfeasibleDock d;
+  PlanStage pattern;
+  pattern.direction.assign(d.options.num_steps + 1, 1);
+  pattern.direction.front() = pattern.direction.back() = 0;
+  pattern.rest_at_ends = true;
+  int compared = 0;
+  for (const bool sweep : {false, true}) {
+    for (const PenaltyShape shape : {PenaltyShape::kExponential, PenaltyShape::kQuadratic}) {
+      for (const bool root : {false, true}) {
+        for (const PlanStage* stage : std::vector<const PlanStage*>{nullptr, &pattern}) {
+          PlannerOptions o = d.options;
+          o.sweep_allowance = sweep;
+          o.penalty_shape = shape;
+          Eigen::VectorXd psi_adjoint, psi_forward;
+          Eigen::MatrixXd G_adjoint, G_forward;
+          o.reverse_jacobian = true;
+          PlanResidual(d.normalized, o, d.lambda, root, &psi_adjoint, &G_adjoint, stage);
+          o.reverse_jacobian = false;
+          PlanResidual(d.normalized, o, d.lambda, root, &psi_forward, &G_forward, stage);
+          EXPECT_EQ(psi_adjoint, psi_forward);
+          ASSERT_EQ(G_adjoint.rows(), G_forward.rows());
+          const double scale = 1 + G_forward.cwiseAbs().maxCoeff();
+          EXPECT_LT((G_adjoint - G_forward).cwiseAbs().maxCoeff(), 1e-12 * scale)
+              << "sweep " << sweep << " root " << root << " pattern " << (stage != nullptr);
+          // Penalty rows are active (the iterate is infeasible): more than
+          // the goal rows have gradients.
+          int nonzero_rows = 0;
+          for (int i = 0; i < G_forward.rows(); ++i) nonzero_rows += G_forward.row(i).cwiseAbs().maxCoeff() > 0;
+          EXPECT_GT(nonzero_rows, d.normalized.vehicle.state_dim() + 2);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16);
+}
+
 TEST(Planner, DirectionPatternRowsJacobianIsExact) {
   // A pattern of +1 everywhere against a sinusoidal speed: the hinge rows
   // are active where the speed is negative; with the rest row u(0) = 0.

@@ -14,6 +14,28 @@ namespace cartrailer {
 // d x / d lambda, state_dim x 2M, row-major: the hot loop works row by row.
 using SensitivityMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// The seeds of a reverse (adjoint) pass: entries (node k, output row, w)
+// meaning that the row's gradient gains w^T S_k, w = d row / d x_k (size
+// state_dim). Entries are added in any order of rows, nodes nondecreasing.
+struct StateSeeds {
+  int state_dim = 0;
+  std::vector<int> node, row;
+  std::vector<double> w;  // state_dim per entry
+  void Clear(int n) {
+    state_dim = n;
+    node.clear();
+    row.clear();
+    w.clear();
+  }
+  template <class Row>
+  void Add(int k, int output_row, const Row& gradient) {
+    node.push_back(k);
+    row.push_back(output_row);
+    for (int i = 0; i < state_dim; ++i) w.push_back(gradient[i]);
+  }
+  int size() const { return static_cast<int>(node.size()); }
+};
+
 class PathIntegrator {
  public:
   // num_steps: N >= 1. The basis is sampled once at every node and midpoint.
@@ -34,6 +56,23 @@ class PathIntegrator {
   template <class Visitor>
   void IntegrateWithSensitivity(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda,
                                 Visitor&& visit);
+
+  // Reverse mode, for a few outputs of many nodes (the planner's goal and
+  // active penalty rows): IntegrateForAdjoint integrates from x0 as
+  // Integrate does, calls visit(k, x_k) at every node k = 0..N, and keeps
+  // each RK4 stage's state Jacobian u_speed J_f1(x) and f1(x). Adjoint then
+  // returns, for the distinct rows of `seeds` (in `rows`, in order of first
+  // appearance), J (rows x 2M) = sum over the entries of w^T S_k: the exact
+  // gradient of the discretized map, the same as IntegrateWithSensitivity's
+  // to round-off, by one backward pass over the stages (its cost grows with
+  // the rows, not with the 2M coefficients) and a product with the sampled
+  // basis. IntegrateForAdjoint allocates nothing after its first call;
+  // Adjoint allocates its outputs and workspace when their sizes change.
+  // Throws Error when a seed's node is outside 0..N or its size is not
+  // state_dim.
+  template <class Visitor>
+  void IntegrateForAdjoint(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda, Visitor&& visit);
+  void Adjoint(const StateSeeds& seeds, Eigen::MatrixXd* J, std::vector<int>* rows);
 
   // The state half a step after node k (k < N), by one RK4 step of length
   // 1/(2N) from x_k: used to check the path between nodes.
@@ -68,6 +107,13 @@ class PathIntegrator {
   Eigen::VectorXd f1_, k1_, k2_, k3_, k4_, xs_, x_;
   Eigen::MatrixXd Jf_;
   SensitivityMatrix S_, Ss_, K1_, K2_, K3_, K4_;
+  // Reverse mode: per step and stage, u_speed J_f1 (n x n, column-major,
+  // one block of n * n) and f1 (n); the sampled basis as matrices (rows:
+  // nodes, midpoints); the backward pass's accumulators.
+  void PrepareAdjoint();
+  std::vector<double> stage_A_, stage_f1_;
+  Eigen::MatrixXd phi_node_matrix_, phi_mid_matrix_;
+  Eigen::MatrixXd lam_, bar_, acc_, xb2_, xb3_, w_node_speed_, w_node_steer_, w_mid_speed_, w_mid_steer_;
 };
 
 template <class Visitor>
@@ -97,6 +143,45 @@ void PathIntegrator::IntegrateWithSensitivity(const Eigen::VectorXd& x0,
     x += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
     S_ += (h / 6.0) * (K1_ + 2.0 * K2_ + 2.0 * K3_ + K4_);
     visit(k + 1, x, S_);
+  }
+}
+
+template <class Visitor>
+void PathIntegrator::IntegrateForAdjoint(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda,
+                                         Visitor&& visit) {
+  PrepareAdjoint();
+  const int n = vehicle_.state_dim();
+  const double h = 1.0 / num_steps_;
+  Eigen::VectorXd& x = x_;
+  x = x0;
+  visit(0, x);
+  // One stage: k = u_speed f1(xs) + u_steer e_steer, keeping u_speed J_f1
+  // and f1 for the backward pass.
+  auto stage = [&](const Eigen::VectorXd& xs, const Eigen::Vector2d& u, int step, int i, Eigen::VectorXd* k) {
+    vehicle_.DriveColumn(xs, &f1_, &Jf_);
+    double* A = stage_A_.data() + (static_cast<size_t>(step) * 4 + i) * n * n;
+    double* f = stage_f1_.data() + (static_cast<size_t>(step) * 4 + i) * n;
+    const double v = u[InputIndex::kSpeed];
+    for (int c = 0; c < n; ++c) {
+      for (int r = 0; r < n; ++r) A[c * n + r] = v * Jf_(r, c);
+    }
+    for (int r = 0; r < n; ++r) f[r] = f1_[r];
+    *k = v * f1_;
+    (*k)[StateIndex::kSteer] += u[InputIndex::kSteerRate];
+  };
+  for (int k = 0; k < num_steps_; ++k) {
+    const Eigen::Vector2d u0 = InputFrom(lambda, phi_node_[k]);
+    const Eigen::Vector2d um = InputFrom(lambda, phi_mid_[k]);
+    const Eigen::Vector2d u1 = InputFrom(lambda, phi_node_[k + 1]);
+    stage(x, u0, k, 0, &k1_);
+    xs_ = x + 0.5 * h * k1_;
+    stage(xs_, um, k, 1, &k2_);
+    xs_ = x + 0.5 * h * k2_;
+    stage(xs_, um, k, 2, &k3_);
+    xs_ = x + h * k3_;
+    stage(xs_, u1, k, 3, &k4_);
+    x += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+    visit(k + 1, x);
   }
 }
 

@@ -107,6 +107,13 @@ struct PlannerOptions {
   int stall_window = 0;
   // Wall-clock bound on Plan in seconds (kTimeLimit when reached). 0 = none.
   double time_limit = 0.0;
+  // G by the adjoint (reverse) pass over the RK4 stages
+  // (PathIntegrator::Adjoint), whose cost grows with the rows that depend
+  // on the states (the goal rows and the active penalty pieces, 5-25 on
+  // generated scenarios) instead of with the 2M coefficients; false: by the
+  // forward sensitivities (IntegrateWithSensitivity). Both are the exact
+  // Jacobian of the discretized map and agree to round-off.
+  bool reverse_jacobian = true;
   // The Newton step's metric on the speed coefficients (NewtonStep below).
   SpeedStep speed_step = SpeedStep::kMinimumNorm;
   // kSignPreserving: the weight b of the additive part, in (0, inf).
