@@ -75,7 +75,8 @@ double PlanMemoryEstimate(const Scenario& s) {
   const double N = s.planner.num_steps, M = s.planner.num_terms;
   const double n = s.problem.vehicle.state_dim();
   // The basis values at every node, midpoint and quarter point, 3 (N+1) M,
-  // dominate (measured: 21 MB of peak RSS more for 16000 steps than for 40,
+  // and the adjoint pass's storage below dominate (measured before the
+  // adjoint pass: 21 MB of peak RSS more for 16000 steps than for 40,
   // against 24 MB estimated; tests/cli/reliability_cli_test.cpp). The
   // sensitivities (n x 2M) are integrated along the path, not kept per
   // node; the states at nodes and midpoints are kept a few times, and the
@@ -83,8 +84,18 @@ double PlanMemoryEstimate(const Scenario& s) {
   const double basis = 3.0 * (N + 1) * M;
   const double states = 4.0 * (2 * N + 1) * n;
   const double sensitivities = 8.0 * n * 2 * M;
-  const double jacobians = 3.0 * (n + 64.0 * s.problem.vehicle.num_bodies()) * 2 * M;
-  return kDouble * (basis + states + sensitivities + jacobians);
+  const double bodies = s.problem.vehicle.num_bodies();
+  const double jacobians = 3.0 * (n + 64.0 * bodies) * 2 * M;
+  // The adjoint pass (the planner's default Jacobian, plan/path_integrator.h)
+  // keeps, per step, each RK4 stage's u J_f1 and f1, 4 N (n^2 + n); the node
+  // and midpoint basis once more as matrices, (2 N + 1) M; its accumulators,
+  // 4 (N + 1) R for R rows with a seed (taken as n + 16 per body; 5-25 on
+  // generated scenarios); and n + 2 numbers per seed, one per active row and
+  // node (taken as n + 4 per body and node).
+  const double rows = n + 16.0 * bodies;
+  const double adjoint = 4.0 * N * (n * n + n) + (2 * N + 1) * M + 4.0 * (N + 1) * rows +
+                         (N + 1) * (n + 4.0 * bodies) * (n + 2);
+  return kDouble * (basis + states + sensitivities + jacobians + adjoint);
 }
 
 void CheckPlanMemory(const Scenario& s, std::size_t max_bytes) {

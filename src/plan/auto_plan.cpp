@@ -210,26 +210,33 @@ class Portfolio {
     }
     PlannerOptions deep = options_;
     deep.penalty_shape = PenaltyShape::kQuadratic;
-    PlanResult again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
+    // With the first polish already on the non-saturating penalty and the
+    // paper's step (quadratic_polish without sign_preserving_polish) this
+    // run would repeat it: straight to the one without the sweep allowance.
+    const bool repeat = polish_.penalty_shape == deep.penalty_shape && polish_.speed_step == deep.speed_step;
+    PlanResult again = repeat ? r : Run(p, stages, lambda, true, auto_.max_iterations, &deep);
     // And without the sweep allowance, whose gradient freezes the corners'
     // speeds: in a corridor a margin wide the first Newton step can find no
     // descent with it.
     bool without_sweep = false;
     if (again.status != PlanStatus::kConverged && options_.sweep_allowance && Remaining() > 0) {
       deep.sweep_allowance = false;
-      spend(again);
+      if (!repeat) spend(again);
       again = Run(p, stages, lambda, true, auto_.max_iterations, &deep);
       without_sweep = true;
     }
     if (again.status != PlanStatus::kConverged) {
-      spend(again);
+      if (!(repeat && !without_sweep)) spend(again);
       return failed();
     }
     again.iterations += r.iterations + spent_iterations;
     again.wall_time_ms += r.wall_time_ms + spent_ms;
-    *detail << ", " << ToString(r.status) << " after " << r.iterations
-            << " iterations, then converged with the non-saturating penalty"
-            << (without_sweep ? " aiming at the exact check alone" : "");
+    // (With quadratic_polish the first polish had the non-saturating
+    // penalty already: the retry differs by the paper's step.)
+    *detail << ", " << ToString(r.status) << " after " << r.iterations << " iterations, then converged "
+            << (polish_.penalty_shape == PenaltyShape::kQuadratic ? "with the paper's step and"
+                                                                  : "with")
+            << " the non-saturating penalty" << (without_sweep ? " aiming at the exact check alone" : "");
     return again;
   }
 

@@ -11,7 +11,10 @@ std::string BodyName(int b) { return b == 0 ? "car" : "trailer " + std::to_strin
 }  // namespace
 
 PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations, double screen_above) {
-  Require(screen_above >= 0, "CheckPath: screen_above must be >= 0");
+  Require(screen_above >= 0, [&] {
+    return "CheckPath: screen_above = " + std::to_string(screen_above) +
+           " must be >= 0 (a clearance margin; the default measures every piece)";
+  });
   PathCheck out;
   const Vehicle& v = problem.vehicle;
   std::vector<Pose> poses;
@@ -68,6 +71,7 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
           const double bound = (body_centre - pc.centre).norm() - body_radius - pc.radius - 1e-10 * scale;
           if (bound >= std::min(screen_above, std::max(0.0, out.min_obstacle_clearance))) continue;
           const double d = SignedDistance(body, piece);
+          ++out.measured;
           out.min_obstacle_clearance = std::min(out.min_obstacle_clearance, d);
           if (d < out.min_clearance) { out.min_clearance = d; out.worst_index = k; }
           if (d < 0) out.collided = true;

@@ -154,8 +154,14 @@ void PathIntegrator::Adjoint(const StateSeeds& seeds, Eigen::MatrixXd* J, std::v
   const int n = vehicle_.state_dim();
   const int N = num_steps_;
   const int M = basis_.num_terms();
-  Require(seeds.state_dim == n && static_cast<int>(seeds.w.size()) == seeds.size() * n,
-          "PathIntegrator::Adjoint: seeds of the wrong size");
+  Require(seeds.state_dim == n && static_cast<int>(seeds.w.size()) == seeds.size() * n &&
+              seeds.row.size() == seeds.node.size(),
+          [&] {
+            return "PathIntegrator::Adjoint: seeds of state_dim " + std::to_string(seeds.state_dim) + " with " +
+                   std::to_string(seeds.node.size()) + " nodes, " + std::to_string(seeds.row.size()) + " rows and " +
+                   std::to_string(seeds.w.size()) + " gradient entries; expected state_dim " + std::to_string(n) +
+                   " and one row and state_dim entries per node";
+          });
   Require(stage_A_.size() == static_cast<size_t>(N) * 4 * n * n,
           "PathIntegrator::Adjoint: call IntegrateForAdjoint first");
   // Distinct rows, in order of first appearance.

@@ -156,9 +156,11 @@ TEST(VehicleAllocation, DriveColumnWithAndWithoutJacobianAllocatesNothing) {
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, &J); }), 0);
 }
 
-// One planner iteration's inner loop: IntegrateWithSensitivity over all N
-// steps with the constraint rows and their Jacobians at every node and the
-// steering half-step, on a workspace sized before (as planner.cpp does).
+// One planner iteration's inner loop by the forward sensitivities
+// (PlannerOptions::reverse_jacobian false): IntegrateWithSensitivity over
+// all N steps with the constraint rows and their Jacobians at every node
+// and the steering half-step, on a workspace sized before (as planner.cpp
+// does). The default adjoint pass's forward integration: the next test.
 TEST(PlannerAllocation, OneIterationsSensitivityAndConstraintLoopAllocatesNothing) {
   const Planned& d = Dock();
   ASSERT_TRUE(d.plan.converged());

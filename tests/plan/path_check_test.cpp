@@ -67,6 +67,7 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int screened[2] = {0, 0};  // screened decisions: obstacles' margin held, missed
+  long saved = 0;             // exact distances the screen skipped
   for (double far : {0.0, 1e7}) {
     for (int trial = 0; trial < 12; ++trial) {
       PlanProblem p;
@@ -95,7 +96,8 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
         x.col(k) = s;
       }
       const PathCheck reference = Reference(p, x);
-      ExpectSame(CheckPath(p, x), reference);
+      const PathCheck unscreened = CheckPath(p, x);
+      ExpectSame(unscreened, reference);
       // Screened at a margin (a decision): the same below it, and only
       // known to be at or above it otherwise; everything else the same.
       for (double screen : {0.0, 0.02, 0.1, 0.5}) {
@@ -115,12 +117,17 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
           EXPECT_GE(c.min_obstacle_clearance, screen);
         }
         ++screened[reference.min_obstacle_clearance < screen];
+        // Never more exact distances than unscreened; fewer in all.
+        EXPECT_LE(c.measured, unscreened.measured);
+        saved += unscreened.measured - c.measured;
       }
     }
   }
-  // Both sides of every decision were exercised.
+  // Both sides of every decision were exercised, and the screen skipped
+  // pieces the unscreened check measured.
   EXPECT_GT(screened[0], 0);
   EXPECT_GT(screened[1], 0);
+  EXPECT_GT(saved, 0);
 }
 
 TEST(CheckPath, ANegativeOrNaNScreenIsRefused) {

@@ -11,6 +11,7 @@
 #include "../common/catmobile.h"
 #include "cartrailer/io/plan_io.h"
 #include "cartrailer/model/error.h"
+#include "cartrailer/plan/constraints.h"
 #include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/path_check.h"
@@ -86,6 +87,14 @@ TEST(Planner, AdjointAndForwardJacobiansAgree) {
   pattern.direction.assign(d.options.num_steps + 1, 1);
   pattern.direction.front() = pattern.direction.back() = 0;
   pattern.rest_at_ends = true;
+  // The penalty rows: after the goal rows, up to where the pattern's begin;
+  // the steering limit's pieces come first (ConstraintSet's order).
+  Eigen::VectorXd plain;
+  PlanResidual(d.normalized, d.options, d.lambda, false, &plain, nullptr);
+  const int penalty_end = static_cast<int>(plain.size());
+  const ConstraintSet rows(d.normalized, d.options.tighten_angle, d.options.tighten_length);
+  ASSERT_EQ(rows.rows().front().kind, ConstraintKind::kSteer);
+  const int steer_pieces = (penalty_end - d.normalized.vehicle.state_dim()) / rows.size();
   int compared = 0;
   for (const bool sweep : {false, true}) {
     for (const PenaltyShape shape : {PenaltyShape::kExponential, PenaltyShape::kQuadratic}) {
@@ -105,11 +114,15 @@ TEST(Planner, AdjointAndForwardJacobiansAgree) {
           const double scale = 1 + G_forward.cwiseAbs().maxCoeff();
           EXPECT_LT((G_adjoint - G_forward).cwiseAbs().maxCoeff(), 1e-12 * scale)
               << "sweep " << sweep << " root " << root << " pattern " << (stage != nullptr);
-          // Penalty rows are active (the iterate is infeasible): more than
-          // the goal rows have gradients.
-          int nonzero_rows = 0;
-          for (int i = 0; i < G_forward.rows(); ++i) nonzero_rows += G_forward.row(i).cwiseAbs().maxCoeff() > 0;
-          EXPECT_GT(nonzero_rows, d.normalized.vehicle.state_dim() + 2);
+          // Penalty pieces of several constraints are active (the iterate
+          // is infeasible), the steering's among them: their rows, after the
+          // goal rows and before the pattern's, have gradients.
+          const int n = d.normalized.vehicle.state_dim();
+          int active_pieces = 0;
+          for (int i = n; i < penalty_end; ++i) active_pieces += G_forward.row(i).cwiseAbs().maxCoeff() > 0;
+          EXPECT_GT(active_pieces, 3);
+          EXPECT_GT(G_forward.block(n, 0, steer_pieces, G_forward.cols()).cwiseAbs().maxCoeff(), 0.0)
+              << "no active steering piece";
           ++compared;
         }
       }

@@ -46,13 +46,14 @@ struct ImproveOptions {
   double time_limit = 2.0;
   // Newton iterations of each correction back onto psi = 0. >= 1.
   int correction_iterations = 6;
-  // Largest ||psi|| (normalized, the root rows) at a trial point for its
-  // correction to run: the projected step keeps psi = 0 to first order, so
+  // The ||psi|| (normalized, the root rows) a trial point should keep for
+  // its correction: the projected step keeps psi = 0 to first order, so
   // psi there is the step's curvature, ~ radius^2; above this the radius
-  // is cut to the quadratic model's estimate (at most 3 times, one
-  // evaluation of psi each) before the correction runs. On 60 generated
-  // plans, 62 % of the corrections from above 1e-2 failed (after 6
-  // iterations each) against 7 % below. > 0; infinity: no test.
+  // is cut to the quadratic model's estimate (by at most 10x a cut, at most
+  // 3 cuts, one evaluation of psi each) and the correction then runs from
+  // the last cut's point. On 60 generated plans, 52 % of the corrections
+  // from above 1e-2 failed (after 6 iterations each) against 7 % below.
+  // > 0; infinity: no test.
   double trial_residual = 1e-2;
   // kTime: the speed and steering-rate limits the time is measured against
   // (m/s, rad/s), > 0. Defaults: the CATmobile's 6 in/s and 30 deg/s.

@@ -22,6 +22,8 @@ struct PathCheck {
   int worst_index = -1;
   // True when a body overlaps an obstacle or leaves the room.
   bool collided = false;
+  // Exact body-to-piece distances computed (the others were screened out).
+  int measured = 0;
 };
 
 // `configurations` holds states as columns. With `screen_above` (>= 0) an

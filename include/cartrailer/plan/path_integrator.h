@@ -4,8 +4,10 @@
 // *discretized* map, so that a Newton step built on them is exact for the
 // discrete problem (../docs/planner.md).
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
+#include "cartrailer/model/error.h"
 #include "cartrailer/model/vehicle.h"
 #include "cartrailer/plan/fourier_basis.h"
 
@@ -27,8 +29,13 @@ struct StateSeeds {
     row.clear();
     w.clear();
   }
+  // Throws Error when `gradient` does not have state_dim entries.
   template <class Row>
   void Add(int k, int output_row, const Row& gradient) {
+    Require(gradient.size() == state_dim, [&] {
+      return "StateSeeds::Add: a gradient of " + std::to_string(gradient.size()) + " entries; give state_dim = " +
+             std::to_string(state_dim);
+    });
     node.push_back(k);
     row.push_back(output_row);
     for (int i = 0; i < state_dim; ++i) w.push_back(gradient[i]);
@@ -67,9 +74,10 @@ class PathIntegrator {
   // to round-off, by one backward pass over the stages (its cost grows with
   // the rows, not with the 2M coefficients) and a product with the sampled
   // basis. IntegrateForAdjoint allocates nothing after its first call;
-  // Adjoint allocates its outputs and workspace when their sizes change.
-  // Throws Error when a seed's node is outside 0..N or its size is not
-  // state_dim.
+  // Adjoint sizes its outputs and workspace at every call (they depend on
+  // the rows). It uses the stages of the last IntegrateForAdjoint: call the
+  // two in turn. Throws Error when a seed's node is outside 0..N, the seeds
+  // are not in nondecreasing node order, or their sizes do not match.
   template <class Visitor>
   void IntegrateForAdjoint(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda, Visitor&& visit);
   void Adjoint(const StateSeeds& seeds, Eigen::MatrixXd* J, std::vector<int>* rows);
