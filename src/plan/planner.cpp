@@ -294,7 +294,15 @@ class StageSolver {
         }
       }
     };
-    if (G && options_.reverse_jacobian) {
+    // The adjoint pass where it is the cheaper one: its cost grows with the
+    // rows that depend on the states, the forward pass's with the 2M
+    // coefficients, and on the planner's benchmark program
+    // (plan_bench Iteration) they cost the same at about 2M / 4 such rows.
+    // The count is the last evaluation's, almost always the line search's
+    // at this same point.
+    const bool adjoint =
+        options_.reverse_jacobian && (state_rows_ < 0 || 4 * state_rows_ <= integrator_.num_coefficients());
+    if (G && adjoint) {
       // The rows' gradients by the adjoint pass: its cost grows with the
       // rows that have a seed (the goal rows and the active penalty
       // pieces), not with the 2M coefficients.
@@ -311,6 +319,10 @@ class StageSolver {
       integrator_.Integrate(problem_.start, lambda, &nodes_);
       for (int k = 0; k <= integrator_.num_steps(); ++k) node(k, nodes_.col(k), nullptr);
     }
+    // The rows that depend on the states here (goal rows and the active
+    // penalty pieces): the next Jacobian's, at this point or one close by.
+    state_rows_ = n_;
+    for (int i = n_; i < n_ + p_ * segments_; ++i) state_rows_ += (*psi)[i] != 0.0;
     *violation = p_ + d_ > 0 ? std::max(0.0, worst) : 0.0;
     if (root_) {
       for (int i = n_; i < n_ + p_ * segments_; ++i) {
@@ -395,6 +407,7 @@ class StageSolver {
   bool sweep_on_ = false;
   double weight_ = 0;
   bool root_ = false;
+  int state_rows_ = -1;  // at the last evaluation; -1 before the first
   std::vector<double> tightening_;  // c_true = c_tight - tightening, row by row
   std::vector<bool> geometric_;
   Eigen::VectorXd c_, J_steer_mid_, sweep_, rho_, f1_;

@@ -110,9 +110,11 @@ struct PlannerOptions {
   // G by the adjoint (reverse) pass over the RK4 stages
   // (PathIntegrator::Adjoint), whose cost grows with the rows that depend
   // on the states (the goal rows and the active penalty pieces, 5-25 on
-  // generated scenarios) instead of with the 2M coefficients; false: by the
-  // forward sensitivities (IntegrateWithSensitivity). Both are the exact
-  // Jacobian of the discretized map and agree to round-off.
+  // generated scenarios) instead of with the 2M coefficients, wherever the
+  // last evaluation had at most 2M / 4 such rows, and by the forward
+  // sensitivities (IntegrateWithSensitivity) otherwise; false: always by
+  // the forward ones. Both are the exact Jacobian of the discretized map
+  // and agree to round-off.
   bool reverse_jacobian = true;
   // The Newton step's metric on the speed coefficients (NewtonStep below).
   SpeedStep speed_step = SpeedStep::kMinimumNorm;
