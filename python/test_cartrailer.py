@@ -19,14 +19,25 @@ DOCK = os.path.join(SOURCE_DIR, "scenarios", "dock_trailer.yaml")
 
 
 class PlanMatchesTheProgram(unittest.TestCase):
-    """plan() of the paper's dock scenario is `cartrailer plan`'s plan."""
+    """plan() of the paper's dock scenario is `cartrailer plan`'s plan.
+
+    Both plan a copy whose improvement has a wall-time bound far above its
+    run: the default bound (2 s) is a safety net that a sanitized build on a
+    loaded machine can reach (0.9 s on an idle one), and where it is reached
+    depends on the clock, not on the scenario."""
 
     @classmethod
     def setUpClass(cls):
-        cls.scenario = cartrailer.load_scenario(DOCK)
-        cls.result = cartrailer.plan(cls.scenario)
         cls.out = tempfile.mkdtemp(prefix="cartrailer_py_")
-        subprocess.run([CLI, "plan", DOCK, "-o", cls.out], check=True, stdout=subprocess.DEVNULL)
+        with open(DOCK) as f:
+            text = f.read()
+        assert "\nplanner:\n" in text
+        dock = os.path.join(tempfile.mkdtemp(prefix="cartrailer_py_in_"), "dock_trailer.yaml")
+        with open(dock, "w") as f:
+            f.write(text.replace("\nplanner:\n", "\nplanner:\n  improve_time_limit: 600\n", 1))
+        cls.scenario = cartrailer.load_scenario(dock)
+        cls.result = cartrailer.plan(cls.scenario)
+        subprocess.run([CLI, "plan", dock, "-o", cls.out], check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(cls.out, "plan.json")) as f:
             cls.plan_json = json.load(f)
         with open(os.path.join(cls.out, "path.csv")) as f:

@@ -156,46 +156,51 @@ TEST(VehicleAllocation, DriveColumnWithAndWithoutJacobianAllocatesNothing) {
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, &J); }), 0);
 }
 
+// What a planner iteration's inner loop works on: the dock's plan, its
+// integrator and constraint rows, and the rows' buffers sized before.
+struct DockLoop {
+  const Planned& d = Dock();
+  const PlanProblem& problem = d.scenario.problem;
+  const PlannerOptions& po = d.scenario.planner;
+  const FourierBasis basis{po.num_terms};
+  PathIntegrator integrator{problem.vehicle, basis, po.num_steps};
+  const ConstraintSet constraints{problem, po.tighten_angle, po.tighten_length};
+  const Eigen::VectorXd& lambda = d.plan.result.coefficients;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(constraints.size());
+  Eigen::MatrixXd Jc = Eigen::MatrixXd::Zero(constraints.size(), problem.vehicle.state_dim());
+};
+
 // One planner iteration's inner loop by the forward sensitivities
 // (PlannerOptions::reverse_jacobian false): IntegrateWithSensitivity over
 // all N steps with the constraint rows and their Jacobians at every node
 // and the steering half-step, on a workspace sized before (as planner.cpp
 // does). The default adjoint pass's forward integration: the next test.
 TEST(PlannerAllocation, OneIterationsSensitivityAndConstraintLoopAllocatesNothing) {
-  const Planned& d = Dock();
-  ASSERT_TRUE(d.plan.converged());
-  const PlanProblem& problem = d.scenario.problem;
-  const PlannerOptions& po = d.scenario.planner;
-  const FourierBasis basis(po.num_terms);
-  PathIntegrator integrator(problem.vehicle, basis, po.num_steps);
-  const ConstraintSet constraints(problem, po.tighten_angle, po.tighten_length);
-  ASSERT_GT(constraints.size(), 0);
-  const Eigen::VectorXd& lambda = d.plan.result.coefficients;
-  ASSERT_EQ(lambda.size(), integrator.num_coefficients());
-  const int n = problem.vehicle.state_dim();
-  Eigen::VectorXd c(constraints.size());
-  Eigen::MatrixXd Jc(constraints.size(), n);
-  Eigen::VectorXd J_steer(basis.num_terms());
-  Eigen::RowVectorXd g(integrator.num_coefficients());
+  DockLoop L;
+  ASSERT_TRUE(L.d.plan.converged());
+  ASSERT_GT(L.constraints.size(), 0);
+  ASSERT_EQ(L.lambda.size(), L.integrator.num_coefficients());
+  Eigen::VectorXd J_steer(L.basis.num_terms());
+  Eigen::RowVectorXd g(L.integrator.num_coefficients());
   double sum = 0.0;
   int visited = 0;
   auto iteration = [&] {
-    integrator.IntegrateWithSensitivity(problem.start, lambda,
-                                        [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) {
-                                          constraints.Evaluate(x, &c, &Jc);
-                                          g.noalias() = Jc.row(0) * S;
-                                          if (k < integrator.num_steps()) {
-                                            sum += integrator.SteerHalfStep(x[StateIndex::kSteer], lambda, k,
-                                                                            &J_steer);
-                                          }
-                                          sum += g.sum() + c.sum();
-                                          ++visited;
-                                        });
+    L.integrator.IntegrateWithSensitivity(L.problem.start, L.lambda,
+                                          [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) {
+                                            L.constraints.Evaluate(x, &L.c, &L.Jc);
+                                            g.noalias() = L.Jc.row(0) * S;
+                                            if (k < L.integrator.num_steps()) {
+                                              sum += L.integrator.SteerHalfStep(x[StateIndex::kSteer], L.lambda,
+                                                                                k, &J_steer);
+                                            }
+                                            sum += g.sum() + L.c.sum();
+                                            ++visited;
+                                          });
   };
   iteration();  // the first call may size the constraint set's pose buffers
   visited = 0;
   EXPECT_EQ(AllocationsOf(iteration), 0);
-  EXPECT_EQ(visited, po.num_steps + 1);
+  EXPECT_EQ(visited, L.po.num_steps + 1);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
@@ -204,30 +209,21 @@ TEST(PlannerAllocation, OneIterationsSensitivityAndConstraintLoopAllocatesNothin
 // its first call, which sizes the stages' storage. Adjoint itself sizes
 // its outputs and is not claimed.
 TEST(PlannerAllocation, TheAdjointPassesForwardIntegrationAllocatesNothingAfterItsFirstCall) {
-  const Planned& d = Dock();
-  ASSERT_TRUE(d.plan.converged());
-  const PlanProblem& problem = d.scenario.problem;
-  const PlannerOptions& po = d.scenario.planner;
-  const FourierBasis basis(po.num_terms);
-  PathIntegrator integrator(problem.vehicle, basis, po.num_steps);
-  const ConstraintSet constraints(problem, po.tighten_angle, po.tighten_length);
-  const Eigen::VectorXd& lambda = d.plan.result.coefficients;
-  const int n = problem.vehicle.state_dim();
-  Eigen::VectorXd c(constraints.size());
-  Eigen::MatrixXd Jc(constraints.size(), n);
+  DockLoop L;
+  ASSERT_TRUE(L.d.plan.converged());
   double sum = 0.0;
   int visited = 0;
   auto pass = [&] {
-    integrator.IntegrateForAdjoint(problem.start, lambda, [&](int, const Eigen::VectorXd& x) {
-      constraints.Evaluate(x, &c, &Jc);
-      sum += c.sum() + Jc.sum();
+    L.integrator.IntegrateForAdjoint(L.problem.start, L.lambda, [&](int, const Eigen::VectorXd& x) {
+      L.constraints.Evaluate(x, &L.c, &L.Jc);
+      sum += L.c.sum() + L.Jc.sum();
       ++visited;
     });
   };
   pass();
   visited = 0;
   EXPECT_EQ(AllocationsOf(pass), 0);
-  EXPECT_EQ(visited, po.num_steps + 1);
+  EXPECT_EQ(visited, L.po.num_steps + 1);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

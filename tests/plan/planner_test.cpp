@@ -74,6 +74,16 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
   }
 }
 
+// A stage whose direction pattern is +1 at every node but the two ends,
+// held at rest there (PlanStage::rest_at_ends).
+PlanStage ForwardPatternAtRest(int num_steps) {
+  PlanStage stage;
+  stage.direction.assign(num_steps + 1, 1);
+  stage.direction.front() = stage.direction.back() = 0;
+  stage.rest_at_ends = true;
+  return stage;
+}
+
 // G by the adjoint pass (the default) and by the forward sensitivities:
 // two computations of the same exact Jacobian, which agree to round-off on
 // every row kind (goal, penalty pieces of every constraint, the steering
@@ -83,10 +93,7 @@ TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
 // default (adjoint) one against the residual itself.
 TEST(Planner, AdjointAndForwardJacobiansAgree) {
   InfeasibleDock d;
-  PlanStage pattern;
-  pattern.direction.assign(d.options.num_steps + 1, 1);
-  pattern.direction.front() = pattern.direction.back() = 0;
-  pattern.rest_at_ends = true;
+  const PlanStage pattern = ForwardPatternAtRest(d.options.num_steps);
   // The penalty rows: after the goal rows, up to where the pattern's begin;
   // the steering limit's pieces come first (ConstraintSet's order).
   Eigen::VectorXd plain;
@@ -137,10 +144,7 @@ TEST(Planner, DirectionPatternRowsJacobianIsExact) {
   // direction_floor 0: the aim does not move with lambda, so central
   // differences see the rows alone.
   InfeasibleDock d;
-  PlanStage stage;
-  stage.direction.assign(d.options.num_steps + 1, 1);
-  stage.direction.front() = stage.direction.back() = 0;
-  stage.rest_at_ends = true;
+  PlanStage stage = ForwardPatternAtRest(d.options.num_steps);
   stage.direction_floor = 0;
   for (const bool root : {false, true}) {
     Eigen::VectorXd psi, plain;
