@@ -122,6 +122,8 @@ TEST(PathIntegrator, AdjointEqualsTheSeedsTimesTheForwardSensitivities) {
     bad = seeds;
     bad.w.pop_back();
     EXPECT_THROW(integ.Adjoint(bad, &J, &rows), Error);
+    // A gradient of the wrong size is refused where it is added.
+    EXPECT_THROW(bad.Add(3, 0, Eigen::RowVectorXd::Zero(n + 1)), Error);
   }
 }
 
