@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "cartrailer/model/error.h"
@@ -66,6 +67,8 @@ void AutoPlanOptions::Validate() const {
   Require(time_limit > 0 && std::isfinite(time_limit),
           "planner.time_limit = " + std::to_string(time_limit) + " must be > 0 seconds; try 10");
   Require(stall_window >= 0, "auto planner: stall_window must be >= 0");
+  Require(raced_levels >= 0, "auto planner: raced_levels must be >= 0 (0: every level in turn)");
+  Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
   for (const FrontEndOptions& o : front_end_levels) o.Validate();
   track_fit.Validate();
@@ -269,20 +272,120 @@ class Portfolio {
   bool FrontEnd(bool from_goal, const FrontEndOptions& level, int level_index, double budget) {
     bool widened = false;
     if (FrontEndOnce(from_goal, level, level_index, budget, &widened)) return true;
+    return PlainRegion(widened, from_goal, level, level_index);
+  }
+
+  bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
     if (!widened || Remaining() <= 0) return false;
     FrontEndOptions plain = level;
     plain.goal_region_by_clearance = false;
     return FrontEndOnce(from_goal, plain, level_index, Remaining(), nullptr);
   }
 
+  // The problem a search runs on: centred, from the goal or the start, in
+  // wheelbases.
+  PlanProblem SearchProblem(bool from_goal) const {
+    const PlanProblem rooted = from_goal ? local_.Reversed() : local_;
+    return rooted.Scaled(1.0 / local_.vehicle.params().wheelbase);
+  }
+
+  // The context of the searches from one end (their shared maps), made on
+  // first use.
+  const FrontEndContext& Context(bool from_goal) {
+    std::optional<FrontEndContext>& c = contexts_[from_goal ? 1 : 0];
+    if (!c) c.emplace(SearchProblem(from_goal));
+    return *c;
+  }
+
+  // Whether level l differs from an earlier one by its budget alone.
+  static bool RepeatsAnEarlierLevel(const std::vector<FrontEndOptions>& levels, size_t l) {
+    for (size_t k = 0; k < l; ++k) {
+      if (SameButBudget(levels[k], levels[l])) return true;
+    }
+    return false;
+  }
+
+  static bool SameButBudget(FrontEndOptions a, FrontEndOptions b) {
+    a.max_expansions = b.max_expansions = 0;
+    a.time_limit = b.time_limit = 0;
+    return a == b;
+  }
+
+  // The race of the first `count` levels (AutoPlanOptions::raced_levels):
+  // their searches from both ends (the tighter end first, then the levels
+  // in order; a level that differs from an earlier one by its budget alone
+  // is left to the sequence) take turns, each expanding up to race_slice
+  // nodes in all in the first round, twice as many in the next, up to its
+  // own budget. A search that ends (a rough path, or none) is used or
+  // recorded at once, as it would be in the sequence; the race stops at the
+  // first plan that converged. The searches that ran out of their budget
+  // are kept: a later level that repeats one with a larger budget goes on
+  // from it instead of starting again.
+  bool Race(const std::vector<FrontEndOptions>& levels, int count, bool goal_first) {
+    std::vector<size_t> entries;
+    for (bool from_goal : {goal_first, !goal_first}) {
+      for (int l = 0; l < count; ++l) {
+        if (RepeatsAnEarlierLevel(levels, l)) continue;
+        raced_.push_back({from_goal, l, nullptr, false});
+        entries.push_back(raced_.size() - 1);
+      }
+    }
+    std::vector<bool> done(entries.size(), false);
+    long long cap = auto_.race_slice;
+    int race_nodes = 0;
+    double race_ms = 0;
+    for (bool running = true; running; cap *= 2) {
+      running = false;
+      for (size_t e = 0; e < entries.size(); ++e) {
+        if (done[e]) continue;
+        if (Remaining() <= 0) return false;
+        RacedSearch& r = raced_[entries[e]];
+        if (!r.search) {  // its first turn
+          FrontEndOptions fo = levels[r.level];
+          fo.time_limit = std::max(1e-3, std::min(levels[r.level].time_limit, Remaining()));
+          r.search = std::make_unique<FrontEndSearch>(Context(r.from_goal), fo);
+          front_end_.runs += 1;
+        }
+        FrontEndSearch& search = *r.search;
+        const long long target = std::min<long long>(cap, search.max_expansions());
+        const int nodes_before = search.result().nodes_expanded;
+        const double ms_before = search.result().wall_time_ms;
+        search.Continue(static_cast<int>(target - nodes_before), Remaining());
+        // Every slice counts in the front end's figures, also of the
+        // searches still running when another's plan converged.
+        front_end_.nodes_expanded += search.result().nodes_expanded - nodes_before;
+        front_end_.wall_time_ms += search.result().wall_time_ms - ms_before;
+        race_nodes += search.result().nodes_expanded - nodes_before;
+        race_ms += search.result().wall_time_ms - ms_before;
+        if (!search.ended()) {
+          running = true;
+          continue;
+        }
+        done[e] = true;
+        r.found = search.result().status == FrontEndStatus::kFound;
+        const FrontEndOptions& level = levels[r.level];
+        bool widened = false;
+        const FrontEndResult& fe = search.result();
+        std::ostringstream note;
+        const int others = race_nodes - fe.nodes_expanded;
+        if (others > 0) {
+          note << " (raced: the other searches had expanded " << others << " nodes in "
+               << race_ms - fe.wall_time_ms << " ms)";
+        }
+        if (UseSearch(fe, r.from_goal, level, search.options(), r.level, note.str(), fe.nodes_expanded,
+                      fe.wall_time_ms, &widened, false)) {
+          return true;
+        }
+        if (PlainRegion(widened, r.from_goal, level, r.level)) return true;
+      }
+    }
+    return false;
+  }
+
   // Search, fit, polish (and reverse, polish again). `widened`, when not
   // null, says whether the search found a path into a widened goal region.
   bool FrontEndOnce(bool from_goal, const FrontEndOptions& level, int level_index, double budget,
                     bool* widened) {
-    const PlanProblem& p = local_;
-    const PlanProblem rooted = from_goal ? p.Reversed() : p;
-    const double L0 = p.vehicle.params().wheelbase;
-    const PlanProblem normalized = rooted.Scaled(1.0 / L0);
     FrontEndOptions fo = level;
     fo.time_limit = std::max(1e-3, std::min({level.time_limit, budget, Remaining()}));
     const std::string kind = from_goal ? "front_end_reversed" : "front_end";
@@ -291,10 +394,7 @@ class Portfolio {
     // expansions) finds the same path, and its polish fails the same way:
     // skipped, which leaves its time to the levels after it.
     for (const FoundSearch& f : found_) {
-      FrontEndOptions a = f.options, b = fo;
-      a.max_expansions = b.max_expansions = 0;
-      a.time_limit = b.time_limit = 0;
-      if (f.from_goal == from_goal && a == b && f.nodes_expanded < fo.max_expansions) {
+      if (f.from_goal == from_goal && SameButBudget(f.options, fo) && f.nodes_expanded < fo.max_expansions) {
         PlanAttempt skipped;
         skipped.kind = kind;
         skipped.status = PlanStatus::kMaxIterations;
@@ -308,24 +408,65 @@ class Portfolio {
         return false;
       }
     }
-    const FrontEndResult fe = SearchPath(normalized, fo);
-    front_end_.runs += 1;
-    front_end_.nodes_expanded += fe.nodes_expanded;
-    front_end_.wall_time_ms += fe.wall_time_ms;
+    // The same search, raced with a smaller budget that ran out, goes on
+    // from where it stopped: the same nodes as a fresh run, without
+    // expanding the first ones twice.
+    for (RacedSearch& r : raced_) {
+      if (!r.search) continue;
+      FrontEndSearch& search = *r.search;
+      const FrontEndResult& so_far = search.result();
+      if (r.from_goal != from_goal || r.found || so_far.status != FrontEndStatus::kExpansionLimit ||
+          search.max_expansions() >= fo.max_expansions || !SameButBudget(search.options(), fo)) {
+        continue;
+      }
+      const int nodes_before = so_far.nodes_expanded;
+      const double ms_before = so_far.wall_time_ms;
+      search.RaiseBudget(fo.max_expansions);
+      search.Continue(fo.max_expansions, fo.time_limit);
+      r.found = search.result().status == FrontEndStatus::kFound;
+      const std::string note = " (going on from the search of level " + std::to_string(r.level) + " at " +
+                               std::to_string(nodes_before) + " nodes)";
+      return UseSearch(search.result(), from_goal, level, fo, level_index, note,
+                       search.result().nodes_expanded - nodes_before, search.result().wall_time_ms - ms_before,
+                       widened);
+    }
+    FrontEndSearch search(Context(from_goal), fo);
+    search.Continue(fo.max_expansions, fo.time_limit);
+    const FrontEndResult& fe = search.result();
+    return UseSearch(fe, from_goal, level, fo, level_index, "", fe.nodes_expanded, fe.wall_time_ms, widened);
+  }
+
+  // Records a search that ended and, when it found a rough path, fits and
+  // polishes it. `nodes` and `ms` are what this attempt cost (a search that
+  // went on from a raced one counts only its new expansions); `note` is
+  // added to the attempt's detail after the search's figures. `count`
+  // false: the search's figures are in the front end's already.
+  bool UseSearch(const FrontEndResult& fe, bool from_goal, const FrontEndOptions& level, const FrontEndOptions& fo,
+                 int level_index, const std::string& note, int nodes, double ms, bool* widened,
+                 bool count = true) {
+    const PlanProblem& p = local_;
+    const double L0 = p.vehicle.params().wheelbase;
+    const std::string kind = from_goal ? "front_end_reversed" : "front_end";
+    if (count) {  // (the race counts its searches itself)
+      front_end_.runs += 1;
+      front_end_.nodes_expanded += nodes;
+      front_end_.wall_time_ms += ms;
+    }
     front_end_.last_status = ToString(fe.status);
     std::ostringstream detail;
     detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
-           << " nodes in " << fe.wall_time_ms << " ms";
+           << " nodes in " << fe.wall_time_ms << " ms" << note;
     if (fe.status != FrontEndStatus::kFound) {
       PlanAttempt a;
       a.kind = kind;
       a.status = PlanStatus::kMaxIterations;
-      a.wall_time_ms = fe.wall_time_ms;
+      a.wall_time_ms = ms;
       a.detail = detail.str() + "; no rough path, nothing polished";
       attempts_.push_back(a);
       return false;
     }
     front_end_.found += 1;
+    const PlanProblem& normalized = Context(from_goal).problem();
     // (normalized: lengths in wheelbases)
     const bool into_widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
                               fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
@@ -377,11 +518,11 @@ class Portfolio {
     PlanResult r = Polish(polish, main, lambda, &detail);
     r.wall_time_ms += fit_ms;
     if (!polish_from_goal || r.status != PlanStatus::kConverged) {
-      r.wall_time_ms += fe.wall_time_ms;
+      r.wall_time_ms += ms;
       return Record(std::move(r), kind, detail.str(), !polish_from_goal);
     }
     // Reverse the polished path and polish it in the true direction.
-    const double first_ms = r.wall_time_ms + fe.wall_time_ms;
+    const double first_ms = r.wall_time_ms + ms;
     const int first_iterations = r.iterations;
     PlanResult back = Polish(p, main, ReverseCoefficients(r.coefficients), &detail);
     back.wall_time_ms += first_ms;
@@ -501,6 +642,15 @@ class Portfolio {
     bool into_widened;  // it ended in a goal region widened by the free space
   };
   std::vector<FoundSearch> found_;
+  // The raced searches (Race), kept for the levels that go on from them.
+  struct RacedSearch {
+    bool from_goal;
+    int level;
+    std::unique_ptr<FrontEndSearch> search;
+    bool found;
+  };
+  std::vector<RacedSearch> raced_;
+  std::optional<FrontEndContext> contexts_[2];  // from the start, from the goal
   PlanResult best_;
   double best_badness_ = std::numeric_limits<double>::infinity();
   bool have_best_ = false;
@@ -541,13 +691,26 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   };
   const Named last = {"forward_backward_forward", 10, 0.3, true, 0, 0};
   const auto& levels = auto_options.front_end_levels;
-  for (size_t level = 0; level < levels.size(); ++level) {
-    if (level == 1 && auto_options.named_guesses) {
-      for (const Named& n : named) {
-        if (done()) return run.Finish();
-        if (run.Named(n, false)) return run.Finish();
-      }
+  // The first levels race (Portfolio::Race), the named guesses come after
+  // them (after the first level when none race), then the other levels in
+  // turn.
+  const size_t raced = std::min(levels.size(), static_cast<size_t>(auto_options.raced_levels));
+  const size_t named_before = std::max<size_t>(1, raced);
+  if (raced > 0 && run.Race(levels, static_cast<int>(raced), goal_first)) return run.Finish();
+  bool named_pending = auto_options.named_guesses;
+  // true: a named guess converged or the time ran out.
+  auto named_guesses = [&]() {
+    named_pending = false;
+    for (const Named& n : named) {
+      if (done() || run.Named(n, false)) return true;
     }
+    return false;
+  };
+  for (size_t level = 0; level < levels.size(); ++level) {
+    // (A level within the raced ones that repeats an earlier one with
+    // another budget did not race: it runs here, going on from it.)
+    if (level < raced && !Portfolio::RepeatsAnEarlierLevel(levels, level)) continue;
+    if (level >= named_before && named_pending && named_guesses()) return run.Finish();
     for (bool from_goal : {goal_first, !goal_first}) {
       if (done()) return run.Finish();
       // Each search is bounded by its expansion budget (the coarse one is
@@ -557,15 +720,8 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
       if (run.FrontEnd(from_goal, levels[level], static_cast<int>(level), budget)) return run.Finish();
     }
   }
-  if (auto_options.named_guesses) {
-    if (levels.size() < 2) {
-      for (const Named& n : named) {
-        if (done()) return run.Finish();
-        if (run.Named(n, false)) return run.Finish();
-      }
-    }
-    if (!done()) run.Named(last, true);
-  }
+  if (named_pending && named_guesses()) return run.Finish();
+  if (auto_options.named_guesses && !done()) run.Named(last, true);
   return run.Finish();
 }
 

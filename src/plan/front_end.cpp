@@ -349,6 +349,38 @@ class PoseHeuristic {
   std::vector<double> cost_;
 };
 
+// The obstacle field and the heuristic maps of a search: the costly part of
+// setting one up (a distance field and a Dijkstra map per body on up to
+// 250000 cells, the pose lattice). They depend on the problem and the
+// steering limit the search keeps (steer_limit - tighten_angle) alone, so
+// searches of one problem with other options share them.
+struct SearchMaps {
+  SearchMaps(const PlanProblem& p, double tighten_angle) : grid(p, p.vehicle.params().wheelbase) {
+    const Vehicle& veh = p.vehicle;
+    const double wb = veh.params().wheelbase;
+    const double limit = SteerLevelLimit(p, tighten_angle);
+    std::vector<Pose> goal_poses;
+    veh.BodyPoses(p.goal, &goal_poses, nullptr);
+    // Each body's axle to its goal position.
+    for (int b = 0; b < veh.num_bodies(); ++b) {
+      const Footprint fp = veh.BodyFootprint(b);
+      const double r = std::min({0.5 * fp.width, fp.front, fp.rear}) + p.clearance_margin - grid.res();
+      distance.push_back(grid.DistanceMap(goal_poses[b].position, std::max(0.0, r)));
+    }
+    const Footprint car = veh.BodyFootprint(0);
+    pose = std::make_unique<PoseHeuristic>(grid, wb, limit, 0.5 * (car.front - car.rear), 0.5 * car.width,
+                                           goal_poses[0]);
+  }
+  // The largest steering level of a search (rad).
+  static double SteerLevelLimit(const PlanProblem& p, double tighten_angle) {
+    const double steer_max = std::max(1e-3, p.steer_limit - tighten_angle);
+    return std::isfinite(p.steer_limit) ? steer_max : 35.0 * M_PI / 180.0;
+  }
+  Grid grid;
+  std::vector<std::vector<double>> distance;
+  std::unique_ptr<PoseHeuristic> pose;
+};
+
 struct Node {
   Eigen::VectorXd x;
   double g = 0;
@@ -362,11 +394,16 @@ struct Node {
 
 class Search {
  public:
-  Search(const PlanProblem& p, const FrontEndOptions& o)
-      : p_(p), o_(o), veh_(p.vehicle), wb_(p.vehicle.params().wheelbase), grid_(p, wb_) {
+  Search(const PlanProblem& p, const FrontEndOptions& o, const SearchMaps& maps)
+      : p_(p),
+        o_(o),
+        veh_(p.vehicle),
+        wb_(p.vehicle.params().wheelbase),
+        grid_(maps.grid),
+        maps_(maps.distance),
+        pose_h_(*maps.pose) {
     nb_ = veh_.num_bodies();
-    const double steer_max = std::max(1e-3, p.steer_limit - o.tighten_angle);
-    const double limit = std::isfinite(p.steer_limit) ? steer_max : 35.0 * M_PI / 180.0;
+    const double limit = SearchMaps::SteerLevelLimit(p, o.tighten_angle);
     for (int l = 0; l < o.steer_levels; ++l) {
       levels_.push_back(limit * (2.0 * l / (o.steer_levels - 1) - 1.0));
     }
@@ -412,14 +449,7 @@ class Search {
     const double end_clear = std::min(ExactClearance(p.start), goal_clear);
     margin_ = std::min(p.clearance_margin, 0.999 * end_clear) +
               std::clamp(0.5 * (end_clear - p.clearance_margin), 0.0, o.extra_clearance * wb_);
-    // Heuristic maps: each body's axle to its goal position.
     veh_.BodyPoses(p.goal, &goal_poses_, nullptr);
-    for (int b = 0; b < nb_; ++b) {
-      const double r = std::min({0.5 * fp_[b].width, fp_[b].front, fp_[b].rear}) + p.clearance_margin -
-                       grid_.res();
-      maps_.push_back(grid_.DistanceMap(goal_poses_[b].position, std::max(0.0, r)));
-    }
-    pose_h_ = std::make_unique<PoseHeuristic>(grid_, wb_, limit, offset_[0], 0.5 * fp_[0].width, goal_poses_[0]);
     // The goal region never holds the start: when the ends are close (a
     // small lateral shift) it shrinks to 30 % of their distance.
     {
@@ -444,140 +474,180 @@ class Search {
     const double turn = o.primitive_length * std::tan(limit);
     const double bin = std::clamp(0.5 * turn, 1.5 * M_PI / 180, 2 * M_PI / o.heading_bins);
     heading_bins_ = static_cast<int>(std::ceil(2 * M_PI / bin));
+    max_expansions_ = o.max_expansions;
   }
 
-  FrontEndResult Run() {
+  // Expands at most `expansions` more nodes (never more than
+  // max_expansions in all) and for at most `seconds` of this call; false
+  // once the search has ended (found, exhausted, out of budget or time).
+  // The same search run in slices or at once expands the same nodes in the
+  // same order: a slice only truncates the A* loop.
+  bool Continue(int expansions, double seconds) {
+    if (ended_) return false;
     const auto t0 = Clock::now();
-    FrontEndResult out;
-    Node root;
-    root.x = p_.start;
-    nodes_.push_back(root);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-    open.push({Heuristic(root.x), 0});
-    // Per closed-set cell: the lowest cost reached, and whether expanded.
-    struct Cell {
-      double g = std::numeric_limits<double>::infinity();
-      bool closed = false;
+    if (!started_) {
+      started_ = true;
+      Node root;
+      root.x = p_.start;
+      nodes_.push_back(root);
+      open_.push({Heuristic(root.x), 0});
+      cells_.reserve(1 << 16);
+    }
+    const double budget_ms = 1e3 * std::min(seconds, o_.time_limit);
+    const int stop_at = static_cast<int>(std::min<long long>(
+        static_cast<long long>(out_.nodes_expanded) + std::max(0, expansions), max_expansions_));
+    while (goal_node_ < 0 && !open_.empty()) {
+      if (out_.nodes_expanded >= max_expansions_) {
+        out_.status = FrontEndStatus::kExpansionLimit;
+        ended_ = true;
+        break;
+      }
+      if (out_.nodes_expanded >= stop_at) break;  // the slice is spent
+      if ((out_.nodes_expanded & 63) == 0) {
+        const double call_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (elapsed_ms_ + call_ms > 1e3 * o_.time_limit || call_ms > budget_ms) {
+          out_.status = FrontEndStatus::kTimeLimit;
+          ended_ = true;
+          break;
+        }
+      }
+      Expand();
+    }
+    elapsed_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (goal_node_ >= 0) {
+      out_.status = FrontEndStatus::kFound;
+      ended_ = true;
+      const auto t1 = Clock::now();
+      Finish();
+      elapsed_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    } else if (open_.empty()) {
+      out_.status = FrontEndStatus::kNoPath;
+      ended_ = true;
+    } else if (!ended_) {
+      out_.status = FrontEndStatus::kExpansionLimit;  // so far
+    }
+    out_.goal_region_position = pos_tol_;
+    out_.goal_region_angle = ang_tol_;
+    out_.wall_time_ms = elapsed_ms_;
+    return !ended_;
+  }
+
+  const FrontEndResult& result() const { return out_; }
+  bool ended() const { return ended_; }
+  int max_expansions() const { return max_expansions_; }
+  // A larger budget for a search that ran out of its own: the search goes
+  // on as if it had had that budget from the start.
+  void RaiseBudget(int max_expansions) {
+    if (max_expansions <= max_expansions_) return;
+    max_expansions_ = max_expansions;
+    if (ended_ && out_.status == FrontEndStatus::kExpansionLimit && goal_node_ < 0 && !open_.empty()) {
+      ended_ = false;
+    }
+  }
+
+ private:
+  // One A* expansion: the best open node's successors.
+  void Expand() {
+    const int id = open_.top().second;
+    open_.pop();
+    Cell& cell = cells_[Key(nodes_[id])];
+    if (id != 0 && cell.closed) return;
+    cell.closed = true;
+    ++out_.nodes_expanded;
+    const Node current = nodes_[id];
+    // Adds the successor reached by `segs` (ending in `end`); true when it
+    // is in the goal region.
+    auto consider = [&](int dir, int level, double steer_change, std::vector<FrontEndSegment>&& segs,
+                        const Eigen::VectorXd& end) {
+      Node next;
+      next.x = end;
+      next.parent = id;
+      next.level = level;
+      next.direction = dir;
+      double length = 0;
+      for (const FrontEndSegment& sg : segs) length += sg.length;
+      next.segments = std::move(segs);
+      next.g = current.g + length * (dir < 0 ? o_.reverse_factor : 1.0) +
+               (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
+               steer_change * o_.steer_change_cost * wb_;
+      Cell& c = cells_[Key(next)];
+      if (c.closed || c.g <= next.g) return false;
+      c.g = next.g;
+      nodes_.push_back(std::move(next));
+      ++out_.nodes_generated;
+      const int nid = static_cast<int>(nodes_.size()) - 1;
+      if (InGoal(nodes_[nid].x)) {
+        goal_node_ = nid;
+        return true;
+      }
+      open_.push({nodes_[nid].g + o_.heuristic_weight * Heuristic(nodes_[nid].x), nid});
+      return false;
     };
-    std::unordered_map<uint64_t, Cell> cells;
-    cells.reserve(1 << 16);
-    int goal_node = -1;
-    while (goal_node < 0 && !open.empty()) {
-      if (out.nodes_expanded >= o_.max_expansions) {
-        out.status = FrontEndStatus::kExpansionLimit;
-        break;
-      }
-      if ((out.nodes_expanded & 63) == 0 &&
-          std::chrono::duration<double>(Clock::now() - t0).count() > o_.time_limit) {
-        out.status = FrontEndStatus::kTimeLimit;
-        break;
-      }
-      const int id = open.top().second;
-      open.pop();
-      Cell& cell = cells[Key(nodes_[id])];
-      if (id != 0 && cell.closed) continue;
-      cell.closed = true;
-      ++out.nodes_expanded;
-      const Node current = nodes_[id];
-      // Adds the successor reached by `segs` (ending in `end`); true when it
-      // is in the goal region.
-      auto consider = [&](int dir, int level, double steer_change, std::vector<FrontEndSegment>&& segs,
-                          const Eigen::VectorXd& end) {
-        Node next;
-        next.x = end;
-        next.parent = id;
-        next.level = level;
-        next.direction = dir;
-        double length = 0;
-        for (const FrontEndSegment& sg : segs) length += sg.length;
-        next.segments = std::move(segs);
-        next.g = current.g + length * (dir < 0 ? o_.reverse_factor : 1.0) +
-                 (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
-                 steer_change * o_.steer_change_cost * wb_;
-        Cell& c = cells[Key(next)];
-        if (c.closed || c.g <= next.g) return false;
-        c.g = next.g;
-        nodes_.push_back(std::move(next));
-        ++out.nodes_generated;
-        const int nid = static_cast<int>(nodes_.size()) - 1;
-        if (InGoal(nodes_[nid].x)) {
-          goal_node = nid;
-          return true;
-        }
-        open.push({nodes_[nid].g + o_.heuristic_weight * Heuristic(nodes_[nid].x), nid});
-        return false;
-      };
-      const double level_step = levels_[1] - levels_[0];
-      for (int dir : {1, -1}) {
-        if (dir < 0 && stabilized_) {
-          // Reversing with trailers: the stabilized primitives.
-          for (int k = 0; k < o_.steer_levels && goal_node < 0; ++k) {
-            for (double fraction : {1.0, 0.5, 0.25}) {
-              std::vector<FrontEndSegment> segs;
-              Eigen::VectorXd end;
-              if (DriveStabilized(current.x, references_[k], fraction * o_.primitive_length * wb_, &segs, &end)) {
-                const double change = std::abs(end[StateIndex::kSteer] - current.x[StateIndex::kSteer]) / level_step;
-                consider(dir, o_.steer_levels + k, change, std::move(segs), end);
-                break;
-              }
-            }
-          }
-          continue;
-        }
-        for (int to = 0; to < o_.steer_levels; ++to) {
-          if (current.level >= 0 && current.level < o_.steer_levels &&
-              std::abs(to - current.level) > o_.max_level_change) {
-            continue;
-          }
-          if ((current.level < 0 || current.level >= o_.steer_levels) &&
-              std::abs(levels_[to] - current.x[StateIndex::kSteer]) > o_.max_level_change * level_step + 1e-12) {
-            continue;
-          }
-          // Shortened primitives where the full one collides: tight slots
-          // need small moves.
+    const double level_step = levels_[1] - levels_[0];
+    for (int dir : {1, -1}) {
+      if (dir < 0 && stabilized_) {
+        // Reversing with trailers: the stabilized primitives.
+        for (int k = 0; k < o_.steer_levels && goal_node_ < 0; ++k) {
           for (double fraction : {1.0, 0.5, 0.25}) {
-            FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
+            std::vector<FrontEndSegment> segs;
             Eigen::VectorXd end;
-            if (Drive(current.x, seg, &end)) {
-              const double change = current.level >= 0 && current.level < o_.steer_levels
-                                        ? std::abs(to - current.level)
-                                        : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
-              consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), {seg}, end);
+            if (DriveStabilized(current.x, references_[k], fraction * o_.primitive_length * wb_, &segs, &end)) {
+              const double change = std::abs(end[StateIndex::kSteer] - current.x[StateIndex::kSteer]) / level_step;
+              consider(dir, o_.steer_levels + k, change, std::move(segs), end);
               break;
             }
           }
-          if (goal_node >= 0) break;
         }
-        if (goal_node >= 0) break;
+        continue;
       }
+      for (int to = 0; to < o_.steer_levels; ++to) {
+        if (current.level >= 0 && current.level < o_.steer_levels &&
+            std::abs(to - current.level) > o_.max_level_change) {
+          continue;
+        }
+        if ((current.level < 0 || current.level >= o_.steer_levels) &&
+            std::abs(levels_[to] - current.x[StateIndex::kSteer]) > o_.max_level_change * level_step + 1e-12) {
+          continue;
+        }
+        // Shortened primitives where the full one collides: tight slots
+        // need small moves.
+        for (double fraction : {1.0, 0.5, 0.25}) {
+          FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
+          Eigen::VectorXd end;
+          if (Drive(current.x, seg, &end)) {
+            const double change = current.level >= 0 && current.level < o_.steer_levels
+                                      ? std::abs(to - current.level)
+                                      : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
+            consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), {seg}, end);
+            break;
+          }
+        }
+        if (goal_node_ >= 0) break;
+      }
+      if (goal_node_ >= 0) break;
     }
-    if (goal_node >= 0) {
-      out.status = FrontEndStatus::kFound;
-      std::vector<int> chain;
-      for (int id = goal_node; id > 0; id = nodes_[id].parent) chain.push_back(id);
-      std::reverse(chain.begin(), chain.end());
-      for (int id : chain) {
-        for (const FrontEndSegment& sg : nodes_[id].segments) out.segments.push_back(sg);
-      }
-      if (o_.steer_to_goal && !out.segments.empty()) AppendSteerToGoal(nodes_[goal_node].x, &out.segments);
-      // The state after every segment, driven as the search drove it (the
-      // same RK4 steps: the same numbers).
-      out.states.resize(veh_.state_dim(), static_cast<int>(out.segments.size()) + 1);
-      out.states.col(0) = p_.start;
-      for (size_t i = 0; i < out.segments.size(); ++i) {
-        out.states.col(static_cast<int>(i) + 1) =
-            DriveSegment(veh_, out.states.col(static_cast<int>(i)), out.segments[i], Steps(out.segments[i].length));
-      }
-      const Eigen::VectorXd end = out.states.rightCols(1);
-      GoalGap(end, &out.goal_gap_position, &out.goal_gap_angle);
-    } else if (out.status == FrontEndStatus::kNoPath && !open.empty()) {
-      out.status = FrontEndStatus::kExpansionLimit;
+  }
+
+  // The path of a search that found one: the chain of primitives to the
+  // goal node, the steering segment, and the states.
+  void Finish() {
+    std::vector<int> chain;
+    for (int id = goal_node_; id > 0; id = nodes_[id].parent) chain.push_back(id);
+    std::reverse(chain.begin(), chain.end());
+    for (int id : chain) {
+      for (const FrontEndSegment& sg : nodes_[id].segments) out_.segments.push_back(sg);
     }
-    out.goal_region_position = pos_tol_;
-    out.goal_region_angle = ang_tol_;
-    out.wall_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    return out;
+    if (o_.steer_to_goal && !out_.segments.empty()) AppendSteerToGoal(nodes_[goal_node_].x, &out_.segments);
+    // The state after every segment, driven as the search drove it (the
+    // same RK4 steps: the same numbers).
+    out_.states.resize(veh_.state_dim(), static_cast<int>(out_.segments.size()) + 1);
+    out_.states.col(0) = p_.start;
+    for (size_t i = 0; i < out_.segments.size(); ++i) {
+      out_.states.col(static_cast<int>(i) + 1) =
+          DriveSegment(veh_, out_.states.col(static_cast<int>(i)), out_.segments[i], Steps(out_.segments[i].length));
+    }
+    const Eigen::VectorXd end = out_.states.rightCols(1);
+    GoalGap(end, &out_.goal_gap_position, &out_.goal_gap_angle);
   }
 
  private:
@@ -705,7 +775,7 @@ class Search {
       h = std::max(h, maps_[b][grid_.CellOf(poses_[b].position)]);
     }
     const double turn = std::abs(WrapAngle(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]));
-    h = std::max(h, (*pose_h_)(x[StateIndex::kX], x[StateIndex::kY], x[StateIndex::Heading(0)]));
+    h = std::max(h, pose_h_(x[StateIndex::kX], x[StateIndex::kY], x[StateIndex::Heading(0)]));
     h = std::max(h, r_min_ * turn);
     // A trailer's heading turns by at most about its heading error per
     // hitch-to-axle length driven (d theta_i / ds = sin(beta_i) / L_i plus
@@ -785,7 +855,7 @@ class Search {
   const FrontEndOptions& o_;
   const Vehicle& veh_;
   double wb_;
-  Grid grid_;
+  const Grid& grid_;
   int nb_ = 1;
   int heading_bins_ = 72;
   double pos_tol_ = 0, ang_tol_ = 0;
@@ -800,21 +870,98 @@ class Search {
   std::vector<const ConvexPolygon*> pieces_;
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boxes_;
   std::vector<Pose> poses_, goal_poses_;
-  std::vector<std::vector<double>> maps_;
-  std::unique_ptr<PoseHeuristic> pose_h_;
+  const std::vector<std::vector<double>>& maps_;
+  const PoseHeuristic& pose_h_;
   std::vector<Node> nodes_;
   Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
+  // The A* state, kept between slices.
+  struct Cell {
+    double g = std::numeric_limits<double>::infinity();
+    bool closed = false;
+  };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;
+  std::unordered_map<uint64_t, Cell> cells_;
+  FrontEndResult out_;
+  int goal_node_ = -1;
+  int max_expansions_ = 0;
+  bool started_ = false, ended_ = false;
+  double elapsed_ms_ = 0;
 };
 
 }  // namespace
 
-FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& options) {
-  options.Validate();
+// A problem and the maps of its searches, by the tighten angle they were
+// built for.
+struct FrontEndContext::Impl {
+  explicit Impl(const PlanProblem& p) : problem(p) {}
+  const SearchMaps& Maps(double tighten_angle) {
+    for (const auto& [angle, maps] : built) {
+      if (angle == tighten_angle) return *maps;
+    }
+    built.emplace_back(tighten_angle, std::make_unique<SearchMaps>(problem, tighten_angle));
+    return *built.back().second;
+  }
+  PlanProblem problem;
+  std::vector<std::pair<double, std::unique_ptr<SearchMaps>>> built;
+};
+
+FrontEndContext::FrontEndContext(const PlanProblem& problem) {
   const int n = problem.vehicle.state_dim();
   Require(problem.start.size() == n && problem.start.allFinite(), "front end: start must be a finite state");
   Require(problem.goal.size() == n && problem.goal.allFinite(), "front end: goal must be a finite state");
-  Search search(problem, options);
-  return search.Run();
+  impl_ = std::make_shared<Impl>(problem);
+}
+
+const PlanProblem& FrontEndContext::problem() const { return impl_->problem; }
+
+int FrontEndContext::maps_built() const { return static_cast<int>(impl_->built.size()); }
+
+// The search with its own copy of the options and a share of the context
+// (Search keeps references into both).
+struct FrontEndSearch::Impl {
+  Impl(std::shared_ptr<FrontEndContext::Impl> c, const FrontEndOptions& o)
+      : context(std::move(c)), options(o), search(context->problem, options, context->Maps(o.tighten_angle)) {}
+  std::shared_ptr<FrontEndContext::Impl> context;
+  FrontEndOptions options;
+  Search search;
+};
+
+FrontEndSearch::FrontEndSearch(const PlanProblem& problem, const FrontEndOptions& options)
+    : FrontEndSearch(FrontEndContext(problem), options) {}
+
+FrontEndSearch::FrontEndSearch(const FrontEndContext& context, const FrontEndOptions& options) {
+  options.Validate();
+  impl_ = std::make_unique<Impl>(context.impl_, options);
+}
+
+FrontEndSearch::~FrontEndSearch() = default;
+FrontEndSearch::FrontEndSearch(FrontEndSearch&&) noexcept = default;
+FrontEndSearch& FrontEndSearch::operator=(FrontEndSearch&&) noexcept = default;
+
+bool FrontEndSearch::Continue(int expansions, double seconds) {
+  Require(expansions >= 0, "FrontEndSearch::Continue: expansions must be >= 0");
+  Require(seconds >= 0, "FrontEndSearch::Continue: seconds must be >= 0");
+  return impl_->search.Continue(expansions, seconds);
+}
+
+bool FrontEndSearch::ended() const { return impl_->search.ended(); }
+
+const FrontEndResult& FrontEndSearch::result() const { return impl_->search.result(); }
+
+const FrontEndOptions& FrontEndSearch::options() const { return impl_->options; }
+
+int FrontEndSearch::max_expansions() const { return impl_->search.max_expansions(); }
+
+void FrontEndSearch::RaiseBudget(int max_expansions) {
+  Require(max_expansions >= 1, "FrontEndSearch::RaiseBudget: max_expansions must be >= 1");
+  impl_->search.RaiseBudget(max_expansions);
+}
+
+FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& options) {
+  FrontEndSearch search(problem, options);
+  search.Continue(options.max_expansions, std::numeric_limits<double>::infinity());
+  return search.result();
 }
 
 namespace {

@@ -88,15 +88,21 @@ TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
   EXPECT_LE(check.jackknife_excess, 0.0);
 }
 
+// With the term, the first search finds a path. The levels in turn, not
+// raced (AutoPlanOptions::raced_levels 0): with the race, the second
+// level's search finds its path first (at 1907 expansions, while the first
+// needs 8550).
 TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
-  PlanScenarioOptions o;
-  o.time_limit = 900;  // bounded by expansions
-  const ScenarioPlan plan = PlanScenario(s, o);
-  ASSERT_TRUE(plan.converged()) << plan.result.message;
-  EXPECT_EQ(plan.result.attempts.back().detail.rfind("level 0, found", 0), 0u) << plan.result.attempts.back().detail;
-  EXPECT_FALSE(plan.check.collided);
-  EXPECT_GE(plan.check.min_clearance, s.problem.clearance_margin);
+  AutoPlanOptions a;
+  a.time_limit = 900;  // bounded by expansions
+  a.raced_levels = 0;
+  const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+  EXPECT_EQ(plan.attempts.back().detail.rfind("level 0, found", 0), 0u) << plan.attempts.back().detail;
+  const PathCheck check = CheckPlan(s, plan);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
 }
 
 // A search that found its path, repeated with a larger budget, finds the

@@ -406,6 +406,119 @@ TEST(FrontEnd, OneCellSizeEverywhereFindsThePaperDocksPathWithinTheBudget) {
   ExpectEverySampleClear(p, r);
 }
 
+// The paper's dock from the dock out, as the automatic planner searches it
+// (centred on the start, reversed, in wheelbases).
+PlanProblem PaperDockFromTheGoal() {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  return Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+}
+
+void ExpectSameSearch(const FrontEndResult& a, const FrontEndResult& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
+  EXPECT_EQ(a.nodes_generated, b.nodes_generated);
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (size_t i = 0; i < a.segments.size(); ++i) {
+    EXPECT_EQ(a.segments[i].direction, b.segments[i].direction);
+    EXPECT_EQ(a.segments[i].length, b.segments[i].length);
+    EXPECT_EQ(a.segments[i].steer_start, b.segments[i].steer_start);
+    EXPECT_EQ(a.segments[i].steer_end, b.segments[i].steer_end);
+  }
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.goal_gap_position, b.goal_gap_position);
+  EXPECT_EQ(a.goal_gap_angle, b.goal_gap_angle);
+}
+
+// The automatic planner races searches in slices (plan/auto_plan.h): a
+// search run in slices of 777 expansions is the search run at once, to the
+// last bit.
+TEST(FrontEndSearch, InSlicesIsTheSearchAtOnce) {
+  const PlanProblem p = PaperDockFromTheGoal();
+  FrontEndOptions uniform = AutoPlanOptions::DefaultFrontEndLevels()[1];
+  ASSERT_FALSE(uniform.fine_near_obstacles);
+  const FrontEndResult whole = SearchPath(p, uniform);
+  ASSERT_EQ(whole.status, FrontEndStatus::kFound);
+  FrontEndSearch sliced(p, uniform);
+  EXPECT_EQ(sliced.result().nodes_expanded, 0);  // nothing expanded yet
+  int slices = 0;
+  while (sliced.Continue(777, 600)) {
+    ++slices;
+    EXPECT_EQ(sliced.result().nodes_expanded, 777 * slices);
+    EXPECT_EQ(sliced.result().status, FrontEndStatus::kExpansionLimit);  // so far
+    EXPECT_TRUE(sliced.result().segments.empty());
+  }
+  EXPECT_GE(slices, whole.nodes_expanded / 777);
+  EXPECT_TRUE(sliced.ended());
+  ExpectSameSearch(sliced.result(), whole);
+  // An ended search stays as it is.
+  EXPECT_FALSE(sliced.Continue(1000, 600));
+  ExpectSameSearch(sliced.result(), whole);
+}
+
+// A search that ran out of its budget goes on with a larger one as if it
+// had had that one from the start (the automatic planner's long levels go
+// on from the raced short ones); a smaller one changes nothing.
+TEST(FrontEndSearch, GoesOnWithALargerBudgetAsIfItHadHadIt) {
+  const PlanProblem p = PaperDockFromTheGoal();
+  FrontEndOptions small = AutoPlanOptions::DefaultFrontEndLevels()[1];
+  small.max_expansions = 3000;
+  FrontEndOptions large = small;
+  large.max_expansions = 20000;
+  const FrontEndResult fresh = SearchPath(p, large);
+  ASSERT_EQ(fresh.status, FrontEndStatus::kFound);
+  ASSERT_GT(fresh.nodes_expanded, small.max_expansions);
+  FrontEndSearch search(p, small);
+  EXPECT_FALSE(search.Continue(1 << 30, 600));  // never past its budget
+  EXPECT_EQ(search.result().status, FrontEndStatus::kExpansionLimit);
+  EXPECT_EQ(search.result().nodes_expanded, small.max_expansions);
+  search.RaiseBudget(100);  // smaller: ignored
+  EXPECT_EQ(search.max_expansions(), small.max_expansions);
+  EXPECT_FALSE(search.Continue(1000, 600));
+  EXPECT_EQ(search.result().nodes_expanded, small.max_expansions);
+  search.RaiseBudget(large.max_expansions);
+  EXPECT_FALSE(search.ended());
+  EXPECT_FALSE(search.Continue(1 << 30, 600));
+  ExpectSameSearch(search.result(), fresh);
+  EXPECT_THROW(search.Continue(-1, 1), Error);
+  EXPECT_THROW(search.Continue(1, -1), Error);
+  EXPECT_THROW(search.RaiseBudget(0), Error);
+}
+
+// Searches of one context build the obstacle field and the heuristic maps
+// once per tighten angle, and a search with shared maps is the search with
+// its own.
+TEST(FrontEndSearch, SearchesOfOneContextShareTheirMaps) {
+  const PlanProblem p = PaperDockFromTheGoal();
+  const std::vector<FrontEndOptions> levels = AutoPlanOptions::DefaultFrontEndLevels();
+  const FrontEndContext context(p);
+  EXPECT_EQ(context.maps_built(), 0);
+  FrontEndOptions a = levels[0], b = levels[1];
+  a.max_expansions = b.max_expansions = 500;
+  FrontEndSearch first(context, a);
+  EXPECT_EQ(context.maps_built(), 1);
+  FrontEndSearch second(context, b);
+  EXPECT_EQ(context.maps_built(), 1);
+  first.Continue(1 << 30, 600);
+  second.Continue(1 << 30, 600);
+  ExpectSameSearch(first.result(), SearchPath(p, a));
+  ExpectSameSearch(second.result(), SearchPath(p, b));
+  FrontEndOptions looser = b;
+  looser.tighten_angle = 2 * b.tighten_angle;
+  FrontEndSearch third(context, looser);
+  EXPECT_EQ(context.maps_built(), 2);
+  third.Continue(1 << 30, 600);
+  ExpectSameSearch(third.result(), SearchPath(p, looser));
+  // A copy of the context shares it.
+  const FrontEndContext copy = context;
+  FrontEndSearch fourth(copy, a);
+  EXPECT_EQ(context.maps_built(), 2);
+  Eigen::VectorXd short_start = p.start.head(2);
+  PlanProblem bad = p;
+  bad.start = short_start;
+  EXPECT_THROW(FrontEndContext{bad}, Error);
+}
+
 io::Scenario WithoutPlanner(const std::string& name) {
   std::ifstream in(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   std::stringstream text;
@@ -459,6 +572,83 @@ TEST(AutoPlan, IsDeterministic) {
   ASSERT_EQ(a.result.status, b.result.status);
   EXPECT_EQ(a.result.coefficients, b.result.coefficients);
   EXPECT_EQ(a.result.attempts.size(), b.result.attempts.size());
+}
+
+// tests/data/generated/dock_108.yaml (instance 108 of `cartrailer generate
+// dock --count 200 --seed 2026`): the coarse search finds nothing from either
+// end within 15000 expansions; the one with one cell size everywhere finds
+// a path from the dock at 727. With the first two levels racing (the
+// default), that path is found while the coarse one has spent 2000, and the
+// plan is the same to the last bit as the sequence's, which finds it after
+// both coarse searches (named guesses off; budgets of 3000 so that the
+// sequence costs less test time).
+TEST(AutoPlan, RacedSearchesFindTheSequencesPathSooner) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_108.yaml");
+  AutoPlanOptions raced;
+  raced.time_limit = 900;  // bounded by expansions
+  raced.named_guesses = false;
+  raced.front_end_levels.resize(2);
+  for (FrontEndOptions& l : raced.front_end_levels) l.max_expansions = 3000;
+  ASSERT_EQ(raced.raced_levels, 2);
+  ASSERT_EQ(raced.race_slice, 2000);
+  AutoPlanOptions sequence = raced;
+  sequence.raced_levels = 0;
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, raced);
+  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, sequence);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
+  EXPECT_EQ(r.coefficients, q.coefficients);
+  // The race: the coarse search from the dock had its first 2000, then the
+  // other level's found its path; one attempt, which says so.
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_EQ(r.attempts[0].kind, "front_end_reversed");
+  EXPECT_EQ(r.attempts[0].detail.rfind("level 1, found, 727 nodes", 0), 0u) << r.attempts[0].detail;
+  EXPECT_NE(r.attempts[0].detail.find("(raced: the other searches had expanded 2000 nodes"), std::string::npos)
+      << r.attempts[0].detail;
+  EXPECT_EQ(r.front_end.nodes_expanded, 2000 + 727);
+  EXPECT_EQ(r.front_end.runs, 2);
+  // The sequence: both coarse searches spent their budgets first.
+  ASSERT_EQ(q.attempts.size(), 3u);
+  EXPECT_EQ(q.attempts[0].detail.rfind("level 0, expansion_limit, 3000 nodes", 0), 0u) << q.attempts[0].detail;
+  EXPECT_EQ(q.attempts[1].detail.rfind("level 0, expansion_limit, 3000 nodes", 0), 0u) << q.attempts[1].detail;
+  EXPECT_EQ(q.attempts[2].detail.rfind("level 1, found, 727 nodes", 0), 0u) << q.attempts[2].detail;
+  EXPECT_EQ(q.front_end.nodes_expanded, 2 * 3000 + 727);
+  AutoPlanOptions bad = raced;
+  bad.raced_levels = -1;
+  EXPECT_THROW(bad.Validate(), Error);
+  bad = raced;
+  bad.race_slice = 0;
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
+// tests/data/generated/dock_66.yaml: the coarse search from the dock finds
+// its path at 8550 expansions. With budgets of 1000 for the two raced levels
+// nothing is found in the race; the third level (the coarse one with 20000)
+// goes on from the raced coarse search instead of starting again: the same
+// plan as the sequence's, 1000 expansions fewer.
+TEST(AutoPlan, ALongLevelGoesOnFromTheRacedSearch) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
+  const std::vector<FrontEndOptions> levels = AutoPlanOptions::DefaultFrontEndLevels();
+  AutoPlanOptions raced;
+  raced.time_limit = 900;  // bounded by expansions
+  raced.named_guesses = false;
+  raced.front_end_levels = {levels[0], levels[1], levels[0]};
+  raced.front_end_levels[0].max_expansions = raced.front_end_levels[1].max_expansions = 1000;
+  raced.front_end_levels[2].max_expansions = 20000;
+  AutoPlanOptions sequence = raced;
+  sequence.raced_levels = 0;
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, raced);
+  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, sequence);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
+  EXPECT_EQ(r.coefficients, q.coefficients);
+  const PlanAttempt& last = r.attempts.back();
+  EXPECT_EQ(last.kind, "front_end_reversed");
+  EXPECT_EQ(last.detail.rfind("level 2, found, 8550 nodes", 0), 0u) << last.detail;
+  EXPECT_NE(last.detail.find("(going on from the search of level 0 at 1000 nodes)"), std::string::npos)
+      << last.detail;
+  EXPECT_EQ(q.attempts.back().detail.rfind("level 2, found, 8550 nodes", 0), 0u) << q.attempts.back().detail;
+  EXPECT_EQ(r.front_end.nodes_expanded + 1000, q.front_end.nodes_expanded);
 }
 
 TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {

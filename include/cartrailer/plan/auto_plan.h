@@ -4,22 +4,25 @@
 //
 // 1. The given start (a named guess or coefficients the user chose), if any,
 //    with the given stages.
-// 2. The global front end (plan/front_end.h), rooted at the tighter end of
-//    the maneuver first: when the goal is the tighter end (a slot, a dock)
-//    the search and the Newton polish run on the reversed problem (from the
-//    goal out to the start), where a towed trailer is pulled forward and
-//    stable, and the polished path is reversed (exactly, in coefficient
-//    space: u(s) -> -u(1 - s)) and polished once more in the true direction.
-//    Then the other end; after the named guesses of 3., seven steering
-//    levels at the same budget, the coarse search with ten times its budget,
-//    other primitive sets (seven and nine levels with a greedier heuristic
-//    weight), then a finer resolution. When the polish from the start fails
-//    after the reversed problem's converged, that path is kept integrated
-//    from the goal (PathOrigin::kGoal); a polish that stops next to a
-//    solution runs once more aiming at the exact check alone. A search
-//    that stopped in a goal region widened by
-//    the goal's free space, and whose polish failed, runs once more with the
-//    plain region.
+// 2. The global front end (plan/front_end.h), each search rooted at either
+//    end. When the goal is the tighter end (a slot, a dock) the search and
+//    the Newton polish run on the reversed problem (from the goal out to
+//    the start), where a towed trailer is pulled forward and stable, and the
+//    polished path is reversed (exactly, in coefficient space: u(s) ->
+//    -u(1 - s)) and polished once more in the true direction. The searches
+//    of the first two levels (the coarse one, and the same with one cell
+//    size everywhere) race from both ends, the tighter end first
+//    (raced_levels below); after them the named guesses of 3., then seven
+//    steering levels at the same budget, the two first levels with ten
+//    times their budget (going on from the raced searches), other primitive
+//    sets (seven and nine levels with a greedier heuristic weight), then a
+//    finer resolution, each from the tighter end first. When the polish
+//    from the start fails after the reversed problem's converged, that path
+//    is kept integrated from the goal (PathOrigin::kGoal); a polish that
+//    stops next to a solution runs once more aiming at the exact check
+//    alone. A search that stopped in a goal region widened by the goal's
+//    free space, and whose polish failed, runs once more with the plain
+//    region.
 // 3. A portfolio of named guesses (forward-backward-forward and sinusoidal,
 //    two amplitudes, with and without an obstacle-free first stage).
 // Every start but the last runs with stall detection, so a start that leads
@@ -48,6 +51,19 @@ struct AutoPlanOptions {
   int max_iterations = 150;
   // Resolutions of the front end, coarse first (lengths in wheelbases).
   std::vector<FrontEndOptions> front_end_levels = DefaultFrontEndLevels();
+  // The first raced_levels levels race: their searches from both ends take
+  // turns, each expanding up to race_slice nodes in all in the first round
+  // and twice as many in each round after, up to its own budget, and the
+  // first search to end is used first (FrontEndSearch). Which search finds
+  // a path first varies from scene to scene: where the first level's search
+  // spends its whole budget and finds nothing, another often finds a path
+  // in a few hundred expansions (measured on 115 generated docks and 104
+  // corridors, docs/planner.md). Deterministic: turns are counted in
+  // expansions. The levels after them, and the named guesses, follow in
+  // turn; a later level that repeats a raced one with a larger budget goes
+  // on from it. 0: every level in turn, the named guesses after the first.
+  int raced_levels = 2;
+  int race_slice = 2000;
   // Named guesses tried last.
   bool named_guesses = true;
   // false: only the given start (the paper's method, for reproducing it);

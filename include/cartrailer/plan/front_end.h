@@ -24,6 +24,7 @@
 // The search stops in a goal region around problem.goal; the polish closes
 // the remaining gap.
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,69 @@ struct FrontEndResult {
 // Searches a path from problem.start to near problem.goal. Throws Error for
 // bad options or a start/goal of the wrong size.
 FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& options);
+
+// A problem and what its searches share: the obstacle field and the
+// heuristic maps (a distance field and a Dijkstra map per body on up to
+// 250000 cells, and the car's pose lattice; 1-40 ms to build on the
+// generated scenarios, often more than the search). They depend on the
+// problem and the options' tighten_angle alone: searches of one context
+// with other options build them once. Copies share one context. Not
+// thread-safe: the maps are built on first use, by the search that needs
+// them.
+class FrontEndContext {
+ public:
+  // Copies the problem. Throws Error for a start or goal of the wrong size.
+  explicit FrontEndContext(const PlanProblem& problem);
+  const PlanProblem& problem() const;
+  // How many sets of maps were built so far (one per tighten_angle used).
+  int maps_built() const;
+
+ private:
+  friend class FrontEndSearch;
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+// The same search, run in slices: several searches can then take turns
+// (the automatic planner races them, plan/auto_plan.h), and a search that
+// ran out of its budget can go on with a larger one. A search run in
+// slices expands the same nodes in the same order as SearchPath with the
+// same budget, and ends with the same result (the time limits aside).
+// Keeps its own copy of the options.
+class FrontEndSearch {
+ public:
+  // Throws Error as SearchPath does. Nothing is expanded yet.
+  FrontEndSearch(const PlanProblem& problem, const FrontEndOptions& options);
+  // A search of the context's problem, sharing its maps (built here when
+  // this is the first search with options.tighten_angle). The search keeps
+  // the context alive.
+  FrontEndSearch(const FrontEndContext& context, const FrontEndOptions& options);
+  ~FrontEndSearch();
+  FrontEndSearch(FrontEndSearch&&) noexcept;
+  FrontEndSearch& operator=(FrontEndSearch&&) noexcept;
+
+  // Expands at most `expansions` more nodes (never past max_expansions()
+  // in all) for at most `seconds` of this call (and options.time_limit in
+  // all). Returns true while the search can go on: not found, the
+  // reachable space not exhausted, budget and time left. Throws Error for
+  // a negative argument.
+  bool Continue(int expansions, double seconds);
+  bool ended() const;
+  // The result so far: status kExpansionLimit while the search can go on;
+  // segments and states once found. nodes_expanded and wall_time_ms count
+  // every slice.
+  const FrontEndResult& result() const;
+  const FrontEndOptions& options() const;
+  int max_expansions() const;
+  // A larger budget (options.max_expansions is the first): a search that
+  // ended on its budget goes on, as if it had had the larger one from the
+  // start. A smaller one is ignored. Throws Error when < 1.
+  void RaiseBudget(int max_expansions);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The state after driving `segment` from `x` (RK4 with `substeps` equal
 // steps of the distance); `samples`, when not null, receives the state
