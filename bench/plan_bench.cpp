@@ -3,6 +3,7 @@
 //   plan_bench --benchmark_filter=Solve   the paper's experiments, in-process
 //   plan_bench --benchmark_filter=Cli     the whole `cartrailer plan` process
 //   plan_bench --benchmark_filter=Iteration   cost of one Newton iteration vs M, N, trailers
+//   plan_bench --benchmark_filter=FrontEnd    one front-end search (expansions per second)
 // Report medians with --benchmark_repetitions=N --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,8 @@
 #include <string>
 
 #include "cartrailer/io/scenario.h"
+#include "cartrailer/plan/auto_plan.h"
+#include "cartrailer/plan/front_end.h"
 #include "cartrailer/plan/planner.h"
 
 namespace ct = cartrailer;
@@ -77,6 +80,37 @@ BENCHMARK(Iteration)
     ->ArgNames({"M", "N", "trailers"})
     ->ArgsProduct({{11, 51, 101}, {100, 400, 2000}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
+
+// One front-end search as the automatic planner runs it (centred,
+// reversed: from the goal, in wheelbases), its maps built once: 0 the
+// paper's dock with one cell size everywhere (finds its path at about 6200
+// expansions), 1 a generated dock (tests/data/generated/dock_108.yaml) with
+// the coarse level, which spends its 15000 expansions and finds nothing.
+void FrontEnd(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const std::string file = which == 0 ? ScenarioPath(2)
+                                      : std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_108.yaml";
+  const ct::io::Scenario s = ct::io::LoadScenario(file);
+  const ct::PlanProblem p = ct::Translated(s.problem, -s.problem.start.head<2>())
+                                .Reversed()
+                                .Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  const ct::FrontEndOptions o = ct::AutoPlanOptions::DefaultFrontEndLevels()[which == 0 ? 1 : 0];
+  const ct::FrontEndContext context(p);
+  ct::FrontEndResult r;
+  for (auto _ : state) {
+    ct::FrontEndSearch search(context, o);
+    search.Continue(o.max_expansions, 600);
+    r = search.result();
+    benchmark::DoNotOptimize(r.nodes_expanded);
+  }
+  state.SetLabel(std::string(which == 0 ? "paper dock, one cell size" : "dock_108, coarse") + " " +
+                 ct::ToString(r.status));
+  state.counters["expanded"] = r.nodes_expanded;
+  state.counters["expansions_per_s"] =
+      benchmark::Counter(static_cast<double>(r.nodes_expanded) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(FrontEnd)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,7 +8,6 @@
 #include <memory>
 #include <queue>
 #include <sstream>
-#include <unordered_map>
 
 #include "cartrailer/model/error.h"
 #include "cartrailer/model/geometry.h"
@@ -388,8 +387,64 @@ struct Node {
   int level = -1;  // steering level (then stabilized references); -1 for the start's own angle
   int direction = 0;
   // The primitive that led here: one linear-steering segment, or the
-  // sub-steps of a stabilized reverse primitive.
-  std::vector<FrontEndSegment> segments;
+  // sub-steps of a stabilized reverse primitive (a range of the search's
+  // segment pool).
+  int first_segment = 0;
+  int num_segments = 0;
+};
+
+// The closed set: the lowest cost reached per cell and whether it was
+// expanded, in an open-addressing table (linear probing, at most half
+// full). The keys are mixed already (Search::Key).
+struct Cell {
+  double g = std::numeric_limits<double>::infinity();
+  bool closed = false;
+};
+
+class CellTable {
+ public:
+  CellTable() { Resize(1 << 16); }
+  // The cell of `key`, inserted when new. The reference holds until the
+  // next insertion.
+  Cell& operator[](uint64_t key) {
+    if (2 * (size_ + 1) > keys_.size()) Resize(2 * keys_.size());
+    size_t i = Slot(key);
+    while (used_[i] && keys_[i] != key) i = (i + 1) & mask_;
+    if (!used_[i]) {
+      used_[i] = 1;
+      keys_[i] = key;
+      cells_[i] = Cell{};
+      ++size_;
+    }
+    return cells_[i];
+  }
+
+ private:
+  size_t Slot(uint64_t key) const { return static_cast<size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_); }
+  void Resize(size_t n) {
+    std::vector<uint64_t> keys = std::move(keys_);
+    std::vector<Cell> cells = std::move(cells_);
+    std::vector<uint8_t> used = std::move(used_);
+    keys_.assign(n, 0);
+    cells_.assign(n, Cell{});
+    used_.assign(n, 0);
+    mask_ = n - 1;
+    shift_ = 64;
+    for (size_t m = n; m > 1; m >>= 1) --shift_;
+    for (size_t j = 0; j < used.size(); ++j) {
+      if (!used[j]) continue;
+      size_t i = Slot(keys[j]);
+      while (used_[i]) i = (i + 1) & mask_;
+      used_[i] = 1;
+      keys_[i] = keys[j];
+      cells_[i] = cells[j];
+    }
+  }
+  std::vector<uint64_t> keys_;
+  std::vector<Cell> cells_;
+  std::vector<uint8_t> used_;
+  size_t size_ = 0, mask_ = 0;
+  int shift_ = 64;
 };
 
 class Search {
@@ -491,7 +546,6 @@ class Search {
       root.x = p_.start;
       nodes_.push_back(root);
       open_.push({Heuristic(root.x), 0});
-      cells_.reserve(1 << 16);
     }
     const double budget_ms = 1e3 * std::min(seconds, o_.time_limit);
     const int stop_at = static_cast<int>(std::min<long long>(
@@ -554,10 +608,15 @@ class Search {
     if (id != 0 && cell.closed) return;
     cell.closed = true;
     ++out_.nodes_expanded;
-    const Node current = nodes_[id];
+    // (nodes_ grows below: the current node's fields are copied.)
+    struct {
+      const Eigen::VectorXd& x;
+      double g;
+      int level, direction;
+    } current{current_x_ = nodes_[id].x, nodes_[id].g, nodes_[id].level, nodes_[id].direction};
     // Adds the successor reached by `segs` (ending in `end`); true when it
     // is in the goal region.
-    auto consider = [&](int dir, int level, double steer_change, std::vector<FrontEndSegment>&& segs,
+    auto consider = [&](int dir, int level, double steer_change, const FrontEndSegment* segs, int num_segs,
                         const Eigen::VectorXd& end) {
       Node next;
       next.x = end;
@@ -565,14 +624,16 @@ class Search {
       next.level = level;
       next.direction = dir;
       double length = 0;
-      for (const FrontEndSegment& sg : segs) length += sg.length;
-      next.segments = std::move(segs);
+      for (int k = 0; k < num_segs; ++k) length += segs[k].length;
       next.g = current.g + length * (dir < 0 ? o_.reverse_factor : 1.0) +
                (current.direction != 0 && current.direction != dir ? o_.cusp_cost * wb_ : 0.0) +
                steer_change * o_.steer_change_cost * wb_;
       Cell& c = cells_[Key(next)];
       if (c.closed || c.g <= next.g) return false;
       c.g = next.g;
+      next.first_segment = static_cast<int>(segment_pool_.size());
+      next.num_segments = num_segs;
+      segment_pool_.insert(segment_pool_.end(), segs, segs + num_segs);
       nodes_.push_back(std::move(next));
       ++out_.nodes_generated;
       const int nid = static_cast<int>(nodes_.size()) - 1;
@@ -589,11 +650,11 @@ class Search {
         // Reversing with trailers: the stabilized primitives.
         for (int k = 0; k < o_.steer_levels && goal_node_ < 0; ++k) {
           for (double fraction : {1.0, 0.5, 0.25}) {
-            std::vector<FrontEndSegment> segs;
-            Eigen::VectorXd end;
-            if (DriveStabilized(current.x, references_[k], fraction * o_.primitive_length * wb_, &segs, &end)) {
-              const double change = std::abs(end[StateIndex::kSteer] - current.x[StateIndex::kSteer]) / level_step;
-              consider(dir, o_.steer_levels + k, change, std::move(segs), end);
+            if (DriveStabilized(current.x, references_[k], fraction * o_.primitive_length * wb_, &stabilized_segs_,
+                                &end_)) {
+              const double change = std::abs(end_[StateIndex::kSteer] - current.x[StateIndex::kSteer]) / level_step;
+              consider(dir, o_.steer_levels + k, change, stabilized_segs_.data(),
+                       static_cast<int>(stabilized_segs_.size()), end_);
               break;
             }
           }
@@ -613,12 +674,11 @@ class Search {
         // need small moves.
         for (double fraction : {1.0, 0.5, 0.25}) {
           FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
-          Eigen::VectorXd end;
-          if (Drive(current.x, seg, &end)) {
+          if (Drive(current.x, seg, &end_)) {
             const double change = current.level >= 0 && current.level < o_.steer_levels
                                       ? std::abs(to - current.level)
                                       : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
-            consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), {seg}, end);
+            consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), &seg, 1, end_);
             break;
           }
         }
@@ -635,7 +695,9 @@ class Search {
     for (int id = goal_node_; id > 0; id = nodes_[id].parent) chain.push_back(id);
     std::reverse(chain.begin(), chain.end());
     for (int id : chain) {
-      for (const FrontEndSegment& sg : nodes_[id].segments) out_.segments.push_back(sg);
+      const Node& n = nodes_[id];
+      out_.segments.insert(out_.segments.end(), segment_pool_.begin() + n.first_segment,
+                           segment_pool_.begin() + n.first_segment + n.num_segments);
     }
     if (o_.steer_to_goal && !out_.segments.empty()) AppendSteerToGoal(nodes_[goal_node_].x, &out_.segments);
     // The state after every segment, driven as the search drove it (the
@@ -691,16 +753,17 @@ class Search {
                        std::vector<FrontEndSegment>* segs, Eigen::VectorXd* end) {
     const int steps = Steps(length);
     const double h = length / steps;
-    Eigen::VectorXd x = x0, next;
+    Eigen::VectorXd& x = stab_x_;
+    x = x0;
     segs->clear();
     for (int i = 0; i < steps; ++i) {
       const double steer = x[StateIndex::kSteer];
       const double cmd = StabilizingSteer(veh_, x, reference, levels_.back(), jk_caps_);
       const double target = std::clamp(cmd, steer - max_rate_ * h, steer + max_rate_ * h);
       const FrontEndSegment seg{-1, h, steer, std::clamp(target, levels_.front(), levels_.back())};
-      if (!Drive(x, seg, &next)) return false;
+      if (!Drive(x, seg, &stab_next_)) return false;
       segs->push_back(seg);
-      x = next;
+      x = stab_next_;
     }
     *end = x;
     return true;
@@ -875,13 +938,13 @@ class Search {
   std::vector<Node> nodes_;
   Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
   // The A* state, kept between slices.
-  struct Cell {
-    double g = std::numeric_limits<double>::infinity();
-    bool closed = false;
-  };
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;
-  std::unordered_map<uint64_t, Cell> cells_;
+  CellTable cells_;
+  std::vector<FrontEndSegment> segment_pool_;
+  // Scratch of an expansion.
+  Eigen::VectorXd current_x_, end_, stab_x_, stab_next_;
+  std::vector<FrontEndSegment> stabilized_segs_;
   FrontEndResult out_;
   int goal_node_ = -1;
   int max_expansions_ = 0;
