@@ -473,6 +473,7 @@ class Portfolio {
     found_.push_back({fo, from_goal, level_index, fe.nodes_expanded, into_widened});
     if (widened) *widened = into_widened;
     detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
+    if (fe.shots_succeeded > 0) detail << ", ends with a goal shot (" << fe.shots_failed << " failed before)";
     if (!level.goal_region_by_clearance) detail << ", plain goal region";
     // A towed trailer is unstable in reverse: inputs that follow the rough
     // path closely still let the hitch angles run away when integrated

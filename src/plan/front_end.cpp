@@ -43,6 +43,9 @@ void FrontEndOptions::Validate() const {
   if (!(reverse_factor >= 1)) bad("reverse_factor", reverse_factor, "must be >= 1");
   if (!(cusp_cost >= 0) || !(steer_change_cost >= 0)) bad("cusp_cost", cusp_cost, "costs must be >= 0");
   if (!(heuristic_weight >= 1)) bad("heuristic_weight", heuristic_weight, "must be >= 1");
+  if (shot_interval < 1) bad("shot_interval", shot_interval, "must be >= 1");
+  if (shots_after < 0) bad("shots_after", shots_after, "must be >= 0");
+  if (!(shot_radius >= 0) || !std::isfinite(shot_radius)) bad("shot_radius", shot_radius, "must be finite and >= 0");
   if (!(trailer_heading_weight >= 0) || !std::isfinite(trailer_heading_weight)) {
     bad("trailer_heading_weight", trailer_heading_weight, "must be a finite number >= 0");
   }
@@ -608,6 +611,10 @@ class Search {
     if (id != 0 && cell.closed) return;
     cell.closed = true;
     ++out_.nodes_expanded;
+    if (o_.goal_shots && out_.nodes_expanded > o_.shots_after &&
+        (out_.nodes_expanded - o_.shots_after - 1) % o_.shot_interval == 0 && Shot(id)) {
+      return;
+    }
     // (nodes_ grows below: the current node's fields are copied.)
     struct {
       const Eigen::VectorXd& x;
@@ -686,6 +693,114 @@ class Search {
       }
       if (goal_node_ >= 0) break;
     }
+  }
+
+  // A goal shot (the analytic expansion of Dolgov et al. 2010; closed-loop
+  // as the primitives of Ljungqvist et al. 2019): from node `id`, within
+  // shot_radius of the goal, the vehicle is driven by a controller that
+  // steers it onto the goal's line, and the shot succeeds when it enters
+  // the goal region with every sample valid. Reversing with trailers, the
+  // last trailer's axle is steered onto its goal line by a look-ahead point
+  // on the line, 1.5 of its hitch lengths nearer the goal than the axle's
+  // projection (so that it converges onto the line rather than aims at a
+  // point it may not reach straight): its heading error sets the
+  // reference of its jackknife angle (reversing at a steady angle r, the
+  // last trailer turns by -sin r / (L + M cos r) per distance), which the
+  // stabilizing cascade holds (StabilizingSteer). Forward, the car's axle
+  // is steered onto its goal line by pure pursuit of the same kind of
+  // point, and the trailers follow. Each sub-step steers linearly, at most
+  // at the primitives' steering rate: the shot is a path of the model like
+  // any primitive. On success the goal node holds the shot's segments.
+  bool Shot(int id) {
+    const Eigen::VectorXd x0 = nodes_[id].x;
+    veh_.BodyPoses(x0, &poses_, nullptr);
+    const double dist = (poses_[0].position - goal_poses_[0].position).norm();
+    if (dist > o_.shot_radius * wb_) return false;
+    const double budget = 1.5 * dist + wb_;
+    for (int dir : {-1, 1}) {
+      if (dir < 0 && !stabilized_) continue;  // reversing without trailers: the search's own primitives
+      const int body = dir < 0 ? nb_ - 1 : 0;
+      const Pose& goal = goal_poses_[body];
+      const Eigen::Vector2d eg(std::cos(goal.heading), std::sin(goal.heading));
+      double lookahead = 1.5 * wb_;
+      if (dir < 0) {
+        const TrailerParams& t = veh_.params().trailers.back();
+        lookahead = 1.5 * (t.hitch_to_axle + t.hitch_offset);
+      }
+      Eigen::VectorXd x = x0, next;
+      shot_segs_.clear();
+      double driven = 0;
+      const int steps = Steps(budget);
+      const double h = budget / steps;
+      bool ok = false;
+      double best_gap = std::numeric_limits<double>::infinity(), best_driven = 0;
+      Eigen::VectorXd best_x;
+      size_t best_count = 0;
+      for (int i = 0; i < steps; ++i) {
+        veh_.BodyPoses(x, &poses_, nullptr);
+        const Eigen::Vector2d p = poses_[body].position;
+        // Along the line: reversing, the goal is behind the last trailer
+        // (a > 0 ahead of it); forward, ahead of the car.
+        const double a = dir < 0 ? (p - goal.position).dot(eg) : (goal.position - p).dot(eg);
+        if (a < -pos_tol_) break;  // past the goal
+        const Eigen::Vector2d target = goal.position + (dir < 0 ? 1.0 : -1.0) * (a - lookahead) * eg;
+        const Eigen::Vector2d to = target - p;
+        const double heading = poses_[body].heading;
+        double steer;
+        if (dir < 0) {
+          // The heading that moves the axle (backwards) toward the target.
+          const double wanted = to.norm() > 1e-9 * wb_ ? std::atan2(-to.y(), -to.x()) : goal.heading;
+          const double error = WrapAngle(wanted - heading);
+          const double reference = std::clamp(-2.0 * error, references_.front(), references_.back());
+          steer = StabilizingSteer(veh_, x, reference, levels_.back(), jk_caps_);
+        } else {
+          const double alpha = WrapAngle(std::atan2(to.y(), to.x()) - heading);
+          const double ld = std::max(to.norm(), 0.25 * wb_);
+          steer = std::atan(2.0 * wb_ * std::sin(alpha) / ld);
+        }
+        const double now = x[StateIndex::kSteer];
+        const double target_steer =
+            std::clamp(std::clamp(steer, now - max_rate_ * h, now + max_rate_ * h), levels_.front(), levels_.back());
+        const FrontEndSegment seg{dir, h, now, target_steer};
+        if (!Drive(x, seg, &next)) break;
+        // In the goal region the shot goes on while it gets closer (the
+        // gap in units of the region's tolerances), and ends where it was
+        // closest: the polish then has little left to close.
+        double gap_position, gap_angle;
+        GoalGap(next, &gap_position, &gap_angle);
+        const double gap = std::max(gap_position / pos_tol_, gap_angle / ang_tol_);
+        if (ok && gap >= best_gap) break;
+        shot_segs_.push_back(seg);
+        x = next;
+        driven += h;
+        if (gap <= 1.0) {
+          ok = true;
+          best_gap = gap;
+          best_x = x;
+          best_count = shot_segs_.size();
+          best_driven = driven;
+        }
+      }
+      if (!ok) continue;
+      x = best_x;
+      shot_segs_.resize(best_count);
+      driven = best_driven;
+      Node goal_node;
+      goal_node.x = x;
+      goal_node.parent = id;
+      goal_node.level = -1;
+      goal_node.direction = dir;
+      goal_node.g = nodes_[id].g + driven;
+      goal_node.first_segment = static_cast<int>(segment_pool_.size());
+      goal_node.num_segments = static_cast<int>(shot_segs_.size());
+      segment_pool_.insert(segment_pool_.end(), shot_segs_.begin(), shot_segs_.end());
+      nodes_.push_back(std::move(goal_node));
+      goal_node_ = static_cast<int>(nodes_.size()) - 1;
+      ++out_.shots_succeeded;
+      return true;
+    }
+    ++out_.shots_failed;
+    return false;
   }
 
   // The path of a search that found one: the chain of primitives to the
@@ -944,7 +1059,7 @@ class Search {
   std::vector<FrontEndSegment> segment_pool_;
   // Scratch of an expansion.
   Eigen::VectorXd current_x_, end_, stab_x_, stab_next_;
-  std::vector<FrontEndSegment> stabilized_segs_;
+  std::vector<FrontEndSegment> stabilized_segs_, shot_segs_;
   FrontEndResult out_;
   int goal_node_ = -1;
   int max_expansions_ = 0;

@@ -65,7 +65,10 @@ TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
   AutoPlanOptions a;
   a.time_limit = 900;  // bounded by expansions
-  for (FrontEndOptions& level : a.front_end_levels) level.trailer_heading_weight = 0;
+  for (FrontEndOptions& level : a.front_end_levels) {
+    level.trailer_heading_weight = 0;
+    level.goal_shots = false;  // (with them the first search finds one: the long budget is what this tests)
+  }
   // Without the levels of one cell size everywhere (the first finds this
   // dock at 2649 expansions), the long coarse search is the third.
   ASSERT_FALSE(a.front_end_levels[1].fine_near_obstacles);
@@ -91,7 +94,7 @@ TEST(GeneratedSampleLong, ADockThatNeedsTheLongCoarseSearchConverges) {
 // With the term, the first search finds a path. The levels in turn, not
 // raced (AutoPlanOptions::raced_levels 0): with the race, the second
 // level's search finds its path first (at 1907 expansions, while the first
-// needs 8550).
+// needs 2531).
 TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
   AutoPlanOptions a;
@@ -111,7 +114,7 @@ TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
 TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipped) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_66.yaml");
   // The first level with 10000 expansions (it finds this dock's path from
-  // the goal at 8550), so that the other end's searches, which find
+  // the goal at 2531), so that the other end's searches, which find
   // nothing, cost less.
   FrontEndOptions coarse = AutoPlanOptions::DefaultFrontEndLevels().front();
   coarse.max_expansions = 10000;

@@ -25,6 +25,7 @@ PlanResult PlanWith(const Scenario& s, bool sign_preserving) {
   // of the heuristic, which finds dock_115 another path): the comparison is
   // of the two steps from one rough path.
   a.front_end_levels[0].trailer_heading_weight = 0;
+  a.front_end_levels[0].goal_shots = false;  // (nor the goal shots, which find dock_115 another path)
   a.named_guesses = false;
   a.time_limit = 900;  // bounded by expansions and iterations
   a.sign_preserving_polish = sign_preserving;

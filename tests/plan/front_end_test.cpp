@@ -13,6 +13,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "../common/catmobile.h"
 #include "cartrailer/io/pipeline.h"
@@ -214,6 +215,10 @@ TEST(FrontEnd, APathEndsSteeredAtTheGoalsAngle) {
   p.goal[StateIndex::kSteer] = Deg(5);  // on no level of the grid
   FrontEndOptions o;
   o.time_limit = 600;  // bounded by max_expansions
+  // Without goal shots: a shot ends where it came closest to the goal, and a
+  // segment beyond it in the same direction leaves the region more often
+  // than not (the polish then turns the wheel to the goal's angle).
+  o.goal_shots = false;
   o.steer_to_goal = false;
   const FrontEndResult plain = SearchPath(p, o);
   ASSERT_EQ(plain.status, FrontEndStatus::kFound);
@@ -343,6 +348,62 @@ TEST(FrontEnd, BacksATrailerWithStabilizedPrimitivesExactly) {
   EXPECT_LE(check.steer_excess, 0.0);
 }
 
+// Goal shots (FrontEndOptions::goal_shots): from the root, in the open, a
+// train of two trailers backed onto a goal line 4 wheelbases behind and 0.15
+// to the side, and the car alone driven forward onto one ahead. Each shot is
+// one closed-loop drive that ends the search at its first expansion, every
+// sample of it a clear state of the model; without shots the search needs
+// more.
+PlanProblem OpenLot(int trailers, const Eigen::Vector2d& goal) {
+  PlanProblem p;
+  p.vehicle = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  p.start = Eigen::VectorXd::Zero(4 + trailers);
+  p.goal = Eigen::VectorXd::Zero(4 + trailers);
+  p.goal.head(2) = goal;
+  p.steer_limit = Deg(30);
+  p.jackknife_limits.assign(trailers, Deg(60));
+  p.room = ConvexPolygon::Box(-12, 12, -8, 8, "room");
+  p.clearance_margin = 0.05;
+  return p;
+}
+
+TEST(FrontEnd, AGoalShotEndsTheSearchWithAClosedLoopDriveOfTheModel) {
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by expansions
+  o.goal_region_by_clearance = false;  // the plain region: 0.4 wheelbases, 12 degrees
+  o.shots_after = 0;
+  for (const auto& [trailers, goal, direction] :
+       {std::tuple{2, Eigen::Vector2d(-4.0, 0.15), -1}, std::tuple{0, Eigen::Vector2d(4.0, 0.5), 1}}) {
+    SCOPED_TRACE(trailers);
+    const PlanProblem p = OpenLot(trailers, goal);
+    const FrontEndResult r = SearchPath(p, o);
+    ASSERT_EQ(r.status, FrontEndStatus::kFound);
+    EXPECT_EQ(r.nodes_expanded, 1);
+    EXPECT_EQ(r.shots_succeeded, 1);
+    for (const FrontEndSegment& sg : r.segments) EXPECT_EQ(sg.direction, direction);
+    ExpectEverySampleClear(p, r);
+    FrontEndOptions without = o;
+    without.goal_shots = false;
+    const FrontEndResult q = SearchPath(p, without);
+    EXPECT_EQ(q.shots_succeeded + q.shots_failed, 0);
+    EXPECT_GT(q.nodes_expanded, 1);
+  }
+  // Before shots_after expansions, none.
+  FrontEndOptions late = o;
+  late.shots_after = 1000;
+  const FrontEndResult r = SearchPath(OpenLot(0, Eigen::Vector2d(4.0, 0.5)), late);
+  EXPECT_EQ(r.shots_succeeded + r.shots_failed, 0);
+  FrontEndOptions bad = o;
+  bad.shot_interval = 0;
+  EXPECT_THROW(bad.Validate(), Error);
+  bad = o;
+  bad.shots_after = -1;
+  EXPECT_THROW(bad.Validate(), Error);
+  bad = o;
+  bad.shot_radius = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
@@ -462,7 +523,7 @@ TEST(FrontEndSearch, InSlicesIsTheSearchAtOnce) {
 TEST(FrontEndSearch, GoesOnWithALargerBudgetAsIfItHadHadIt) {
   const PlanProblem p = PaperDockFromTheGoal();
   FrontEndOptions small = AutoPlanOptions::DefaultFrontEndLevels()[1];
-  small.max_expansions = 3000;
+  small.max_expansions = 1000;
   FrontEndOptions large = small;
   large.max_expansions = 20000;
   const FrontEndResult fresh = SearchPath(p, large);
@@ -622,7 +683,8 @@ TEST(AutoPlan, RacedSearchesFindTheSequencesPathSooner) {
 }
 
 // tests/data/generated/dock_66.yaml: the coarse search from the dock finds
-// its path at 8550 expansions. With budgets of 1000 for the two raced levels
+// its path at 2531 expansions (with a goal shot). With budgets of 1000 for
+// the two raced levels
 // nothing is found in the race; the third level (the coarse one with 20000)
 // goes on from the raced coarse search instead of starting again: the same
 // plan as the sequence's, 1000 expansions fewer.
@@ -644,10 +706,10 @@ TEST(AutoPlan, ALongLevelGoesOnFromTheRacedSearch) {
   EXPECT_EQ(r.coefficients, q.coefficients);
   const PlanAttempt& last = r.attempts.back();
   EXPECT_EQ(last.kind, "front_end_reversed");
-  EXPECT_EQ(last.detail.rfind("level 2, found, 8550 nodes", 0), 0u) << last.detail;
+  EXPECT_EQ(last.detail.rfind("level 2, found, 2531 nodes", 0), 0u) << last.detail;
   EXPECT_NE(last.detail.find("(going on from the search of level 0 at 1000 nodes)"), std::string::npos)
       << last.detail;
-  EXPECT_EQ(q.attempts.back().detail.rfind("level 2, found, 8550 nodes", 0), 0u) << q.attempts.back().detail;
+  EXPECT_EQ(q.attempts.back().detail.rfind("level 2, found, 2531 nodes", 0), 0u) << q.attempts.back().detail;
   EXPECT_EQ(r.front_end.nodes_expanded + 1000, q.front_end.nodes_expanded);
 }
 

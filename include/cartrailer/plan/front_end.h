@@ -102,6 +102,16 @@ struct FrontEndOptions {
   // last primitive ends more than tighten_angle from it and the goal's
   // angle is within the tightened limit. false: it ends as the search did.
   bool steer_to_goal = true;
+  // Goal shots (analytic expansion): every shot_interval-th expansion
+  // within shot_radius (wheelbases, the car's axle to its goal position),
+  // the vehicle is driven onto the goal's line by a controller, in reverse
+  // (with trailers: the last trailer steered by its jackknife reference,
+  // held by StabilizingSteer) and forward (pure pursuit of the car); a shot
+  // that reaches the goal region clear ends the search. false: none.
+  bool goal_shots = true;
+  int shots_after = 2000;  // expansions before the first shot
+  int shot_interval = 5;
+  double shot_radius = 6.0;
   // Search budget.
   int max_expansions = 200000;
   double time_limit = 5.0;  // seconds
@@ -134,6 +144,9 @@ struct FrontEndResult {
   Eigen::MatrixXd states;
   int nodes_expanded = 0;
   int nodes_generated = 0;
+  // Goal shots tried that failed, and that reached the goal (0 or 1).
+  int shots_failed = 0;
+  int shots_succeeded = 0;
   double wall_time_ms = 0.0;
   // Largest distance of an axle from its goal position at the path's end
   // (problem unit), and the largest heading error (rad).
