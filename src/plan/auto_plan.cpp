@@ -415,7 +415,7 @@ class Portfolio {
       if (!r.search) continue;
       FrontEndSearch& search = *r.search;
       const FrontEndResult& so_far = search.result();
-      if (r.from_goal != from_goal || r.found || so_far.status != FrontEndStatus::kExpansionLimit ||
+      if (r.from_goal != from_goal || r.found || !search.ended() || so_far.status != FrontEndStatus::kExpansionLimit ||
           search.max_expansions() >= fo.max_expansions || !SameButBudget(search.options(), fo)) {
         continue;
       }
@@ -707,11 +707,18 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
     }
     return false;
   };
-  for (size_t level = 0; level < levels.size(); ++level) {
-    // (A level within the raced ones that repeats an earlier one with
-    // another budget did not race: it runs here, going on from it.)
-    if (level < raced && !Portfolio::RepeatsAnEarlierLevel(levels, level)) continue;
-    if (level >= named_before && named_pending && named_guesses()) return run.Finish();
+  // The levels in turn: a level within the raced ones that differs from an
+  // earlier one by its budget alone did not race, and comes first after the
+  // named guesses (going on from the raced search when its budget is
+  // larger, skipped when that one found its path); then the levels after
+  // the raced ones.
+  std::vector<size_t> order;
+  for (size_t level = 0; level < raced; ++level) {
+    if (Portfolio::RepeatsAnEarlierLevel(levels, level)) order.push_back(level);
+  }
+  for (size_t level = raced; level < levels.size(); ++level) order.push_back(level);
+  for (size_t level : order) {
+    if (named_pending && (level >= named_before || level < raced) && named_guesses()) return run.Finish();
     for (bool from_goal : {goal_first, !goal_first}) {
       if (done()) return run.Finish();
       // Each search is bounded by its expansion budget (the coarse one is

@@ -533,6 +533,9 @@ class Search {
     const double bin = std::clamp(0.5 * turn, 1.5 * M_PI / 180, 2 * M_PI / o.heading_bins);
     heading_bins_ = static_cast<int>(std::ceil(2 * M_PI / bin));
     max_expansions_ = o.max_expansions;
+    out_.status = FrontEndStatus::kExpansionLimit;  // (so far: nothing expanded)
+    out_.goal_region_position = pos_tol_;
+    out_.goal_region_angle = ang_tol_;
   }
 
   // Expands at most `expansions` more nodes (never more than
@@ -981,8 +984,8 @@ class Search {
     return pos <= pos_tol_ && ang <= ang_tol_;
   }
 
-  // Near walls and obstacles the closed set is finer (cells 0.4x, headings
-  // 3x): squeezing out of a slot takes moves far smaller than the open-space
+  // Near walls and obstacles the closed set is finer (cells 0.5x and 0.2x,
+  // headings 2x and 6x): squeezing out of a slot takes moves far smaller than the open-space
   // cell, which a uniform grid would merge into one cell and prune.
   // 0 in the open, 1 near a wall or obstacle, 2 where the car's bounding
   // circle touches one (the car may still be clear: it is not a circle).

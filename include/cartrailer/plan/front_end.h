@@ -22,7 +22,9 @@
 // hitch-to-axle length driven.
 //
 // The search stops in a goal region around problem.goal; the polish closes
-// the remaining gap.
+// the remaining gap. Near the goal, goal shots (a closed-loop analytic
+// expansion: the vehicle driven onto the goal's line by a controller, see
+// FrontEndOptions::goal_shots) can end the search early.
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
@@ -102,9 +104,10 @@ struct FrontEndOptions {
   // last primitive ends more than tighten_angle from it and the goal's
   // angle is within the tightened limit. false: it ends as the search did.
   bool steer_to_goal = true;
-  // Goal shots (analytic expansion): every shot_interval-th expansion
-  // within shot_radius (wheelbases, the car's axle to its goal position),
-  // the vehicle is driven onto the goal's line by a controller, in reverse
+  // Goal shots (analytic expansion): at every shot_interval-th expansion
+  // after the first shots_after, from the node expanded when its car's axle
+  // is within shot_radius (wheelbases) of its goal position, the vehicle is
+  // driven onto the goal's line by a controller, in reverse
   // (with trailers: the last trailer steered by its jackknife reference,
   // held by StabilizingSteer) and forward (pure pursuit of the car); a shot
   // that reaches the goal region clear ends the search. false: none.
@@ -203,10 +206,12 @@ class FrontEndSearch {
   FrontEndSearch& operator=(FrontEndSearch&&) noexcept;
 
   // Expands at most `expansions` more nodes (never past max_expansions()
-  // in all) for at most `seconds` of this call (and options.time_limit in
-  // all). Returns true while the search can go on: not found, the
-  // reachable space not exhausted, budget and time left. Throws Error for
-  // a negative argument.
+  // in all). A call that runs longer than `seconds`, or a search that runs
+  // longer than options.time_limit over all its calls, ends the search
+  // with kTimeLimit (seconds = 0 ends it at once): the time is a safety
+  // bound, slices are counted in expansions. Returns true while the search
+  // can go on: not found, the reachable space not exhausted, budget and
+  // time left. Throws Error for a negative argument.
   bool Continue(int expansions, double seconds);
   bool ended() const;
   // The result so far: status kExpansionLimit while the search can go on;
