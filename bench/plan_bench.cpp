@@ -83,9 +83,10 @@ BENCHMARK(Iteration)
 
 // One front-end search as the automatic planner runs it (centred,
 // reversed: from the goal, in wheelbases), its maps built once: 0 the
-// paper's dock with one cell size everywhere (finds its path at about 6200
-// expansions), 1 a generated dock (tests/data/generated/dock_108.yaml) with
-// the coarse level, which spends its 15000 expansions and finds nothing.
+// paper's dock with one cell size everywhere, 1 a generated dock
+// (tests/data/generated/dock_108.yaml) with the coarse level (with goal
+// shots they find their paths at 2881 and 5786 expansions; without, at
+// 6158 and not within the 15000).
 void FrontEnd(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   const std::string file = which == 0 ? ScenarioPath(2)

@@ -406,7 +406,7 @@ struct Cell {
 
 class CellTable {
  public:
-  CellTable() { Resize(1 << 16); }
+  CellTable() { Resize(1 << 12); }
   // The cell of `key`, inserted when new. The reference holds until the
   // next insertion.
   Cell& operator[](uint64_t key) {
