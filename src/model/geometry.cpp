@@ -162,8 +162,14 @@ ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp) {
 
 double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& polygon,
                     Eigen::RowVector3d* J_gap_pose) {
+  return FootprintGap(pose, Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading)), fp, polygon,
+                      J_gap_pose);
+}
+
+double FootprintGap(const Pose& pose, const Eigen::Vector2d& axis, const Footprint& fp, const ConvexPolygon& polygon,
+                    Eigen::RowVector3d* J_gap_pose) {
   const std::array<Eigen::Vector2d, 4> local = LocalCorners(fp);
-  const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
+  const double ch = axis.x(), sh = axis.y();
   std::array<Eigen::Vector2d, 4> arm;  // corner - position, world frame
   for (int k = 0; k < 4; ++k) {
     arm[k] = Eigen::Vector2d(ch * local[k].x() - sh * local[k].y(), sh * local[k].x() + ch * local[k].y());
@@ -210,8 +216,14 @@ double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& 
 
 double FootprintOutside(const Pose& pose, const Footprint& fp, const ConvexPolygon& room,
                         Eigen::RowVector3d* J_out_pose) {
+  return FootprintOutside(pose, Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading)), fp, room,
+                          J_out_pose);
+}
+
+double FootprintOutside(const Pose& pose, const Eigen::Vector2d& axis, const Footprint& fp, const ConvexPolygon& room,
+                        Eigen::RowVector3d* J_out_pose) {
   const std::array<Eigen::Vector2d, 4> local = LocalCorners(fp);
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double c = axis.x(), s = axis.y();
   std::array<Eigen::Vector2d, 4> arm;
   for (int k = 0; k < 4; ++k) {
     arm[k] = Eigen::Vector2d(c * local[k].x() - s * local[k].y(), s * local[k].x() + c * local[k].y());

@@ -647,11 +647,15 @@ class Search {
       nodes_.push_back(std::move(next));
       ++out_.nodes_generated;
       const int nid = static_cast<int>(nodes_.size()) - 1;
-      if (InGoal(nodes_[nid].x)) {
+      // (The poses once for the goal test and the heuristic.)
+      veh_.BodyPoses(nodes_[nid].x, &poses_, nullptr);
+      double gap_position, gap_angle;
+      GoalGapOfPoses(&gap_position, &gap_angle);
+      if (gap_position <= pos_tol_ && gap_angle <= ang_tol_) {
         goal_node_ = nid;
         return true;
       }
-      open_.push({nodes_[nid].g + o_.heuristic_weight * Heuristic(nodes_[nid].x), nid});
+      open_.push({nodes_[nid].g + o_.heuristic_weight * HeuristicOfPoses(nodes_[nid].x), nid});
       return false;
     };
     const double level_step = levels_[1] - levels_[0];
@@ -918,14 +922,25 @@ class Search {
     for (int t = 1; t < nb_; ++t) {
       if (std::abs(Vehicle::Jackknife(x, t)) > jk_limit_[t - 1]) return false;
     }
-    veh_.BodyPoses(x, &poses_, nullptr);
+    // The bodies' poses as Vehicle::BodyPoses places them (the same
+    // expressions), each heading's cosine and sine computed once: this test
+    // runs at every sample of every primitive.
+    Pose pose;
+    pose.position = x.head<2>();
+    Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
     for (int b = 0; b < nb_; ++b) {
-      const Pose& pose = poses_[b];
-      const Eigen::Vector2d axis(std::cos(pose.heading), std::sin(pose.heading));
+      if (b > 0) {
+        const TrailerParams& t = veh_.params().trailers[b - 1];
+        const Eigen::Vector2d front_axis = axis;
+        const double th = x[StateIndex::Heading(b)];
+        axis = Eigen::Vector2d(std::cos(th), std::sin(th));
+        pose.position = pose.position - t.hitch_offset * front_axis - t.hitch_to_axle * axis;
+      }
+      pose.heading = x[StateIndex::Heading(b)];
       const Eigen::Vector2d c = pose.position + offset_[b] * axis;
       if (p_.room && !grid_.Inside(c)) return false;
       if (grid_.Clearance(c) >= radius_[b] + margin_) continue;  // clear by the field
-      if (p_.room && FootprintOutside(pose, fp_[b], *p_.room, nullptr) > -margin_) return false;
+      if (p_.room && FootprintOutside(pose, axis, fp_[b], *p_.room, nullptr) > -margin_) return false;
       const double reach = radius_[b] + margin_;
       for (size_t k = 0; k < pieces_.size(); ++k) {
         const auto& [lo, hi] = boxes_[k];
@@ -933,7 +948,7 @@ class Search {
             c.y() - reach > hi.y()) {
           continue;
         }
-        if (FootprintGap(pose, fp_[b], *pieces_[k], nullptr) < margin_) return false;
+        if (FootprintGap(pose, axis, fp_[b], *pieces_[k], nullptr) < margin_) return false;
       }
     }
     return true;
@@ -951,6 +966,11 @@ class Search {
 
   double Heuristic(const Eigen::VectorXd& x) {
     veh_.BodyPoses(x, &poses_, nullptr);
+    return HeuristicOfPoses(x);
+  }
+
+  // Heuristic with poses_ holding x's body poses already.
+  double HeuristicOfPoses(const Eigen::VectorXd& x) {
     double h = 0;
     for (int b = 0; b < nb_; ++b) {
       h = std::max(h, maps_[b][grid_.CellOf(poses_[b].position)]);
@@ -970,6 +990,11 @@ class Search {
 
   void GoalGap(const Eigen::VectorXd& x, double* position, double* angle) {
     veh_.BodyPoses(x, &poses_, nullptr);
+    GoalGapOfPoses(position, angle);
+  }
+
+  // GoalGap with poses_ holding the state's body poses already.
+  void GoalGapOfPoses(double* position, double* angle) const {
     *position = 0;
     *angle = 0;
     for (int b = 0; b < nb_; ++b) {

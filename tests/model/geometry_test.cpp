@@ -140,6 +140,24 @@ TEST(Geometry, GapAndOutsideGradientsMatchCentralDifferences) {
   }
 }
 
+// The overloads with the heading's axis given (the front end's checks)
+// give the same numbers, and the same gradients, to the last bit.
+TEST(Geometry, GapAndOutsideWithTheAxisGivenAreTheSameNumbers) {
+  const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
+  const ConvexPolygon room({{-3, -3}, {4, -2.5}, {3.5, 3}, {-2, 3.5}}, "room");
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-2.5, 3.5), th(-6.3, 6.3);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Pose pose{{u(rng), u(rng)}, th(rng)};
+    const Eigen::Vector2d axis(std::cos(pose.heading), std::sin(pose.heading));
+    Eigen::RowVector3d g1, g2;
+    EXPECT_EQ(FootprintGap(pose, kCar, box, &g1), FootprintGap(pose, axis, kCar, box, &g2));
+    EXPECT_EQ(g1, g2);
+    EXPECT_EQ(FootprintOutside(pose, kCar, room, &g1), FootprintOutside(pose, axis, kCar, room, &g2));
+    EXPECT_EQ(g1, g2);
+  }
+}
+
 TEST(Geometry, ClearanceInsideIsTheExactDistanceToTheWalls) {
   const ConvexPolygon room = ConvexPolygon::Box(-5, 5, -2, 2, "room");
   const Pose pose{{0.0, 2.0 - 0.35 - 0.2}, 0.0};  // 0.2 below the top wall

@@ -62,6 +62,14 @@ double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& 
 double FootprintOutside(const Pose& pose, const Footprint& fp, const ConvexPolygon& room,
                         Eigen::RowVector3d* J_out_pose);
 
+// FootprintGap and FootprintOutside with the heading's axis (cos, sin) given,
+// for callers that have it already (the front end's checks): the same
+// numbers as the functions above when axis is (cos heading, sin heading).
+double FootprintGap(const Pose& pose, const Eigen::Vector2d& axis, const Footprint& fp, const ConvexPolygon& polygon,
+                    Eigen::RowVector3d* J_gap_pose);
+double FootprintOutside(const Pose& pose, const Eigen::Vector2d& axis, const Footprint& fp, const ConvexPolygon& room,
+                        Eigen::RowVector3d* J_out_pose);
+
 // Exact signed distance between two convex polygons: the distance when they
 // are apart, minus the penetration depth when they overlap.
 double SignedDistance(const ConvexPolygon& a, const ConvexPolygon& b);
