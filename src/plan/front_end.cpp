@@ -548,6 +548,8 @@ class Search {
     const auto t0 = Clock::now();
     if (!started_) {
       started_ = true;
+      nodes_.reserve(1 << 14);
+      segment_pool_.reserve(1 << 15);
       Node root;
       root.x = p_.start;
       nodes_.push_back(root);
@@ -643,7 +645,7 @@ class Search {
       c.g = next.g;
       next.first_segment = static_cast<int>(segment_pool_.size());
       next.num_segments = num_segs;
-      segment_pool_.insert(segment_pool_.end(), segs, segs + num_segs);
+      for (int k = 0; k < num_segs; ++k) segment_pool_.push_back(segs[k]);
       nodes_.push_back(std::move(next));
       ++out_.nodes_generated;
       const int nid = static_cast<int>(nodes_.size()) - 1;
