@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/front_end_expect.h"
 #include "cartrailer/io/pipeline.h"
 #include "cartrailer/io/plan_io.h"
 #include "cartrailer/io/scenario.h"
@@ -128,13 +129,7 @@ TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipp
   ASSERT_EQ(a.status, FrontEndStatus::kFound);
   ASSERT_EQ(b.status, FrontEndStatus::kFound);
   EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
-  ASSERT_EQ(a.segments.size(), b.segments.size());
-  for (size_t i = 0; i < a.segments.size(); ++i) {
-    EXPECT_EQ(a.segments[i].direction, b.segments[i].direction);
-    EXPECT_EQ(a.segments[i].length, b.segments[i].length);
-    EXPECT_EQ(a.segments[i].steer_start, b.segments[i].steer_start);
-    EXPECT_EQ(a.segments[i].steer_end, b.segments[i].steer_end);
-  }
+  test_support::ExpectSameSegments(a.segments, b.segments);
   // One Newton iteration per polish: the polish of the found path fails, and
   // the level that repeats the search with the larger budget is skipped from
   // that end, not from the other (where the first search found nothing).

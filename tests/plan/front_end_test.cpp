@@ -14,8 +14,10 @@
 #include <regex>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "../common/catmobile.h"
+#include "../common/front_end_expect.h"
 #include "cartrailer/io/pipeline.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/model/error.h"
@@ -479,13 +481,7 @@ void ExpectSameSearch(const FrontEndResult& a, const FrontEndResult& b) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
   EXPECT_EQ(a.nodes_generated, b.nodes_generated);
-  ASSERT_EQ(a.segments.size(), b.segments.size());
-  for (size_t i = 0; i < a.segments.size(); ++i) {
-    EXPECT_EQ(a.segments[i].direction, b.segments[i].direction);
-    EXPECT_EQ(a.segments[i].length, b.segments[i].length);
-    EXPECT_EQ(a.segments[i].steer_start, b.segments[i].steer_start);
-    EXPECT_EQ(a.segments[i].steer_end, b.segments[i].steer_end);
-  }
+  test_support::ExpectSameSegments(a.segments, b.segments);
   EXPECT_EQ(a.states, b.states);
   EXPECT_EQ(a.goal_gap_position, b.goal_gap_position);
   EXPECT_EQ(a.goal_gap_angle, b.goal_gap_angle);
@@ -635,6 +631,14 @@ TEST(AutoPlan, IsDeterministic) {
   EXPECT_EQ(a.result.attempts.size(), b.result.attempts.size());
 }
 
+// The plan with `raced` and with the same options in turn (raced_levels 0).
+std::pair<PlanResult, PlanResult> RacedAndSequence(const io::Scenario& s, const AutoPlanOptions& raced) {
+  AutoPlanOptions sequence = raced;
+  sequence.raced_levels = 0;
+  return {PlanAuto(s.problem, s.stages, nullptr, s.planner, raced),
+          PlanAuto(s.problem, s.stages, nullptr, s.planner, sequence)};
+}
+
 // tests/data/generated/dock_108.yaml (instance 108 of `cartrailer generate
 // dock --count 200 --seed 2026`): the coarse search finds nothing from either
 // end within 15000 expansions; the one with one cell size everywhere finds
@@ -652,10 +656,7 @@ TEST(AutoPlan, RacedSearchesFindTheSequencesPathSooner) {
   for (FrontEndOptions& l : raced.front_end_levels) l.max_expansions = 3000;
   ASSERT_EQ(raced.raced_levels, 2);
   ASSERT_EQ(raced.race_slice, 2000);
-  AutoPlanOptions sequence = raced;
-  sequence.raced_levels = 0;
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, raced);
-  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, sequence);
+  const auto [r, q] = RacedAndSequence(s, raced);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
   EXPECT_EQ(r.coefficients, q.coefficients);
@@ -697,10 +698,7 @@ TEST(AutoPlan, ALongLevelGoesOnFromTheRacedSearch) {
   raced.front_end_levels = {levels[0], levels[1], levels[0]};
   raced.front_end_levels[0].max_expansions = raced.front_end_levels[1].max_expansions = 1000;
   raced.front_end_levels[2].max_expansions = 20000;
-  AutoPlanOptions sequence = raced;
-  sequence.raced_levels = 0;
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, raced);
-  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, sequence);
+  const auto [r, q] = RacedAndSequence(s, raced);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
   EXPECT_EQ(r.coefficients, q.coefficients);
