@@ -47,6 +47,7 @@ ConstraintSet::ConstraintSet(const PlanProblem& problem, double tighten_angle,
     centre_offset_.push_back(0.5 * (fp.front - fp.rear));
   }
   centre_.resize(nt + 1);
+  axis_.resize(nt + 1);
 }
 
 void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
@@ -63,11 +64,13 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
   const std::vector<Eigen::MatrixXd>& JP = given && J_pose ? *J_pose : J_pose_;
   const double margin = problem_.clearance_margin + tighten_length_;
   const bool screen = screening_ && !problem_.obstacles.empty();
+  // Each body's heading axis once: every room and obstacle row of the body
+  // places its footprint with it (the same numbers as from the heading).
+  if (need_poses) {
+    for (size_t b = 0; b < axis_.size(); ++b) axis_[b] = Eigen::Vector2d(std::cos(P[b].heading), std::sin(P[b].heading));
+  }
   if (screen) {
-    for (size_t b = 0; b < centre_.size(); ++b) {
-      centre_[b] = P[b].position +
-                   centre_offset_[b] * Eigen::Vector2d(std::cos(P[b].heading), std::sin(P[b].heading));
-    }
+    for (size_t b = 0; b < centre_.size(); ++b) centre_[b] = P[b].position + centre_offset_[b] * axis_[b];
   }
   Eigen::RowVector3d g;
   for (int r = 0; r < size(); ++r) {
@@ -90,7 +93,7 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
         break;
       }
       case ConstraintKind::kRoom: {
-        const double out = FootprintOutside(P[row.body], problem_.vehicle.BodyFootprint(row.body),
+        const double out = FootprintOutside(P[row.body], axis_[row.body], problem_.vehicle.BodyFootprint(row.body),
                                             *problem_.room, J_c_x ? &g : nullptr);
         (*c)[r] = out + margin + (sweep ? (*sweep)[row.body] : 0.0);
         if (J_c_x) J_c_x->row(r).noalias() = g * JP[row.body];  // no temporary: allocates nothing
@@ -120,7 +123,7 @@ void ConstraintSet::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* c,
               continue;
             }
           }
-          const double v = margin - FootprintGap(P[row.body], fp, piece, J_c_x ? &g : nullptr);
+          const double v = margin - FootprintGap(P[row.body], axis_[row.body], fp, piece, J_c_x ? &g : nullptr);
           if (v > worst) {
             worst = v;
             if (J_c_x) worst_g = -g;

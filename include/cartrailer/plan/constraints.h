@@ -67,6 +67,7 @@ class ConstraintSet {
   // current call.
   std::vector<double> radius_, centre_offset_;
   mutable std::vector<Eigen::Vector2d> centre_;
+  mutable std::vector<Eigen::Vector2d> axis_;  // each body's (cos, sin) of its heading
 };
 
 }  // namespace cartrailer
