@@ -167,7 +167,7 @@ FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& opt
 
 // A problem and what its searches share: the obstacle field and the
 // heuristic maps (a distance field and a Dijkstra map per body on up to
-// 250000 cells, and the car's pose lattice; 1-40 ms to build on the
+// 250000 cells, and the car's pose lattice; 1-33 ms to build on the
 // generated scenarios, often more than the search). They depend on the
 // problem and the options' tighten_angle alone: searches of one context
 // with other options build them once. Copies share one context. Not
