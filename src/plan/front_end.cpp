@@ -745,8 +745,10 @@ class Search {
       double best_gap = std::numeric_limits<double>::infinity(), best_driven = 0;
       Eigen::VectorXd best_x;
       size_t best_count = 0;
+      // poses_ holds x's body poses at the top of every step (GoalGap below
+      // places next's, which becomes x).
+      veh_.BodyPoses(x, &poses_, nullptr);
       for (int i = 0; i < steps; ++i) {
-        veh_.BodyPoses(x, &poses_, nullptr);
         const Eigen::Vector2d p = poses_[body].position;
         // Along the line: reversing, the goal is behind the last trailer
         // (a > 0 ahead of it); forward, ahead of the car.
