@@ -38,7 +38,11 @@ nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options
           {"trials", r.trials}, {"accepted", r.accepted}, {"shortened", r.shortened},
           {"wall_time_ms", r.wall_time_ms},
           {"cleanup",
-           {{"accepted", r.cleaned}, {"cusps_before", r.cusps_before}, {"cusps_after", r.cusps_after}}}};
+           {{"accepted", r.cleaned},
+            {"cusps_before", r.cusps_before},
+            {"cusps_after", r.cusps_after},
+            {"merges_tried", r.merges_tried},
+            {"merges_accepted", r.merges_accepted}}}};
 }
 
 ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options) {

@@ -183,6 +183,10 @@ void ReadImprove(const Field& f, ImproveOptions* m) {
   if (!(std::isfinite(m->min_run) && m->min_run >= 0)) {
     f["improve_min_run"].Fail("must be >= 0 wheelbases of travel (0 turns the clean-up of direction changes off); try 0.05");
   }
+  m->merge_run = f["improve_merge_run"].Number(m->merge_run);
+  if (!(std::isfinite(m->merge_run) && m->merge_run >= 0)) {
+    f["improve_merge_run"].Fail("must be >= 0 wheelbases of travel (0 turns the merges of single short runs off); try 1");
+  }
 }
 
 void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
@@ -190,7 +194,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                "stages", "goal_tolerance", "penalty_sharpness", "penalty_weight",
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
                "root_penalty", "polish_threshold", "min_step", "time_limit", "objective",
-               "improve_iterations", "improve_time_limit", "improve_min_run", "fallback",
+               "improve_iterations", "improve_time_limit", "improve_min_run", "improve_merge_run", "fallback",
                "rough_path_fit"});
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;

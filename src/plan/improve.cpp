@@ -1,5 +1,6 @@
 #include "cartrailer/plan/improve.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -100,6 +101,11 @@ void ImproveOptions::Validate() const {
           "improve.min_run = " + Num(min_run) + " must be >= 0 wheelbases (0 turns the clean-up off)");
   Require(cleanup_iterations >= 1,
           "improve.cleanup_iterations = " + std::to_string(cleanup_iterations) + " must be >= 1");
+  Require(std::isfinite(merge_run) && merge_run >= 0,
+          "improve.merge_run = " + Num(merge_run) + " must be >= 0 wheelbases (0 turns the merges off)");
+  Require(merge_tries >= 0, "improve.merge_tries = " + std::to_string(merge_tries) + " must be >= 0");
+  Require(merge_iterations >= 1,
+          "improve.merge_iterations = " + std::to_string(merge_iterations) + " must be >= 1");
 }
 
 double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double wheelbase, double cusp_scale,
@@ -158,17 +164,19 @@ double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double
   return cost;
 }
 
-std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min_travel, int window,
-                                        bool* rest_at_ends, int* changes) {
-  Require(speed.size() >= 2 && speed.allFinite(), "MergeShortRuns: give at least 2 finite speeds");
-  Require(min_travel >= 0 && window >= 0, "MergeShortRuns: min_travel and window must be >= 0");
+namespace {
+
+struct Run {
+  int sign, first, last;
+  double travel;
+};
+
+// The runs of one sign of a speed profile (|speed| <= 1e-9 of the largest
+// joins the run it is in) and the travel of each (rectangle rule).
+std::vector<Run> SpeedRuns(const Eigen::VectorXd& speed) {
   const int N = static_cast<int>(speed.size()) - 1;
   const double h = 1.0 / N;
   const double zero = 1e-9 * speed.cwiseAbs().maxCoeff();
-  struct Run {
-    int sign, first, last;
-    double travel;
-  };
   std::vector<Run> runs;
   for (int k = 0; k <= N; ++k) {
     const double v = speed[k];
@@ -182,22 +190,24 @@ std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min
     runs.back().travel += std::abs(v) * h;
   }
   if (runs.front().sign == 0) runs.front().sign = 1;  // an all-zero profile
-  while (runs.size() > 1) {
-    size_t shortest = 0;
-    for (size_t i = 1; i < runs.size(); ++i) {
-      if (runs[i].travel < runs[shortest].travel) shortest = i;
-    }
-    if (!(runs[shortest].travel < min_travel)) break;
-    // Into its neighbours: [lo, hi] become one run of the neighbours' sign.
-    size_t lo = shortest, hi = shortest;
-    if (shortest > 0) lo = shortest - 1;
-    if (shortest + 1 < runs.size()) hi = shortest + 1;
-    const int sign = runs[shortest == 0 ? 1 : shortest - 1].sign;
-    Run merged{sign, runs[lo].first, runs[hi].last, 0.0};
-    for (size_t i = lo; i <= hi; ++i) merged.travel += runs[i].travel;
-    runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(lo), runs.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
-    runs.insert(runs.begin() + static_cast<std::ptrdiff_t>(lo), merged);
-  }
+  return runs;
+}
+
+// Merges runs[i] into its neighbours: an inner one joins the two around it
+// (two direction changes fewer), an end one the next (one fewer).
+void MergeRunAt(std::vector<Run>& runs, size_t i) {
+  size_t lo = i, hi = i;
+  if (i > 0) lo = i - 1;
+  if (i + 1 < runs.size()) hi = i + 1;
+  const int sign = runs[i == 0 ? 1 : i - 1].sign;
+  Run merged{sign, runs[lo].first, runs[hi].last, 0.0};
+  for (size_t j = lo; j <= hi; ++j) merged.travel += runs[j].travel;
+  runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(lo), runs.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
+  runs.insert(runs.begin() + static_cast<std::ptrdiff_t>(lo), merged);
+}
+
+std::vector<signed char> RunPattern(const std::vector<Run>& runs, int N, int window, bool* rest_at_ends,
+                                    int* changes) {
   std::vector<signed char> direction(N + 1);
   for (const Run& r : runs) {
     for (int k = r.first; k <= r.last; ++k) direction[k] = static_cast<signed char>(r.sign);
@@ -213,6 +223,67 @@ std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min
   }
   if (changes) *changes = static_cast<int>(runs.size()) - 1;
   return direction;
+}
+
+}  // namespace
+
+std::vector<signed char> MergeShortRuns(const Eigen::VectorXd& speed, double min_travel, int window,
+                                        bool* rest_at_ends, int* changes) {
+  Require(speed.size() >= 2 && speed.allFinite(), "MergeShortRuns: give at least 2 finite speeds");
+  Require(min_travel >= 0 && window >= 0, "MergeShortRuns: min_travel and window must be >= 0");
+  std::vector<Run> runs = SpeedRuns(speed);
+  while (runs.size() > 1) {
+    size_t shortest = 0;
+    for (size_t i = 1; i < runs.size(); ++i) {
+      if (runs[i].travel < runs[shortest].travel) shortest = i;
+    }
+    if (!(runs[shortest].travel < min_travel)) break;
+    MergeRunAt(runs, shortest);
+  }
+  return RunPattern(runs, static_cast<int>(speed.size()) - 1, window, rest_at_ends, changes);
+}
+
+std::vector<double> RunTravels(const Eigen::VectorXd& speed) {
+  Require(speed.size() >= 2 && speed.allFinite(), "RunTravels: give at least 2 finite speeds");
+  std::vector<double> travels;
+  for (const Run& r : SpeedRuns(speed)) travels.push_back(r.travel);
+  return travels;
+}
+
+std::vector<signed char> MergeRun(const Eigen::VectorXd& speed, int index, int window, bool* rest_at_ends,
+                                  int* changes) {
+  Require(speed.size() >= 2 && speed.allFinite(), "MergeRun: give at least 2 finite speeds");
+  Require(window >= 0, "MergeRun: window must be >= 0");
+  std::vector<Run> runs = SpeedRuns(speed);
+  Require(runs.size() >= 2 && index >= 0 && index < static_cast<int>(runs.size()),
+          "MergeRun: run " + std::to_string(index) + " of " + std::to_string(runs.size()) +
+              " cannot be merged (give the index of a run of a profile with at least 2)");
+  MergeRunAt(runs, static_cast<size_t>(index));
+  return RunPattern(runs, static_cast<int>(speed.size()) - 1, window, rest_at_ends, changes);
+}
+
+Eigen::VectorXd ClipSpeedToPattern(const FourierBasis& basis, const Eigen::VectorXd& lambda,
+                                   const std::vector<signed char>& pattern) {
+  const int M = basis.num_terms();
+  Require(lambda.size() == 2 * M, "ClipSpeedToPattern: expected " + std::to_string(2 * M) + " coefficients");
+  Require(pattern.size() >= 2, "ClipSpeedToPattern: give a pattern of at least 2 nodes");
+  const int N = static_cast<int>(pattern.size()) - 1;
+  Eigen::MatrixXd Phi(N + 1, M);
+  Eigen::VectorXd change = Eigen::VectorXd::Zero(N + 1);
+  Eigen::VectorXd phi(M);
+  bool any = false;
+  for (int k = 0; k <= N; ++k) {
+    basis.Evaluate(static_cast<double>(k) / N, phi);
+    Phi.row(k) = phi.transpose();
+    const double u = phi.dot(lambda.head(M));
+    if (pattern[k] != 0 && pattern[k] * u < 0) {
+      change[k] = -u;
+      any = true;
+    }
+  }
+  Eigen::VectorXd out = lambda;
+  if (any) out.head(M) += Phi.colPivHouseholderQr().solve(change);
+  return out;
 }
 
 ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
@@ -255,40 +326,82 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   // (the default objective `length` with a penalty on direction changes).
   // Free nodes either side of each direction change kept, where it may move.
   const int window = std::max(2, options.num_steps / 100);
-  if (improve.min_run > 0 && max_cusps > 0) {
+  // Each direction change removed may cost up to cusp_weight wheelbases of
+  // length (kTime: the time to drive them at full speed).
+  const double per_cusp =
+      improve.cusp_weight * (improve.objective == PlanObjective::kTime ? L0 / improve.max_speed : 1.0);
+  // The planner corrects the plan to `pattern`; accepted when it converges
+  // (its exact check) with fewer direction changes at a cost of at most
+  // per_cusp per change removed above the current one.
+  auto try_pattern = [&](const std::vector<signed char>& pattern, bool rest, bool clip, int iterations, int stall) {
     PlanStage clean = stages.back();
+    clean.direction = pattern;
+    clean.rest_at_ends = rest;
+    clean.max_iterations = iterations;
+    PlannerOptions o = options;
+    o.time_limit = std::max(1e-3, improve.time_limit - Seconds(t0));
+    o.stall_window = stall;  // a clean-up that does not close gives up early
+    Eigen::VectorXd from = lambda;
+    if (clip) from = ClipSpeedToPattern(basis, lambda, pattern);
+    const PlanResult cleaned = Plan(problem, {clean}, from, o);
+    const int cusps = CountCusps(cleaned);
+    if (cleaned.status != PlanStatus::kConverged || cusps >= max_cusps) return false;
+    Eigen::VectorXd cleaned_gradient;
+    const double cleaned_cost = PlanCost(improve, basis, L0, cusp_scale, cleaned.coefficients, &cleaned_gradient);
+    if (!(cleaned_cost <= cost + per_cusp * (max_cusps - cusps))) return false;
+    cost = cleaned_cost;
+    lambda = cleaned.coefficients;
+    gradient = cleaned_gradient;
+    out.objective.push_back(cost);
+    out.status = ImproveStatus::kImproved;
+    out.cleaned = true;
+    out.cusps_after = max_cusps = cusps;
+    PlanResult kept_plan = cleaned;
+    kept_plan.stages = plan.stages;
+    kept_plan.iterations = plan.iterations;
+    out.plan = std::move(kept_plan);
+    return true;
+  };
+  if (improve.min_run > 0 && max_cusps > 0) {
+    bool rest = false;
     int kept = 0;
-    clean.direction = MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run,
-                                     window, &clean.rest_at_ends, &kept);
-    if (kept < max_cusps) {
-      clean.max_iterations = improve.cleanup_iterations;
-      PlannerOptions o = options;
-      o.time_limit = std::max(1e-3, improve.time_limit - Seconds(t0));
-      o.stall_window = 3;  // a clean-up that does not close gives up early
-      const PlanResult cleaned = Plan(problem, {clean}, lambda, o);
-      const int cusps = CountCusps(cleaned);
-      if (cleaned.status == PlanStatus::kConverged && cusps < max_cusps) {
-        Eigen::VectorXd cleaned_gradient;
-        const double cleaned_cost =
-            PlanCost(improve, basis, L0, cusp_scale, cleaned.coefficients, &cleaned_gradient);
-        // Each direction change removed may cost up to cusp_weight
-        // wheelbases of length (kTime: the time to drive them at full speed).
-        const double per_cusp = improve.cusp_weight * (improve.objective == PlanObjective::kTime
-                                                           ? L0 / improve.max_speed
-                                                           : 1.0);
-        if (cleaned_cost <= cost + per_cusp * (max_cusps - cusps)) {
-          cost = cleaned_cost;
-          lambda = cleaned.coefficients;
-          gradient = cleaned_gradient;
-          out.objective.push_back(cost);
-          out.status = ImproveStatus::kImproved;
-          out.cleaned = true;
-          out.cusps_after = max_cusps = cusps;
-          PlanResult kept_plan = cleaned;
-          kept_plan.stages = plan.stages;
-          kept_plan.iterations = plan.iterations;
-          out.plan = std::move(kept_plan);
-        }
+    const std::vector<signed char> pattern =
+        MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run, window, &rest, &kept);
+    if (kept < max_cusps) try_pattern(pattern, rest, false, improve.cleanup_iterations, 3);
+  }
+  // Then the runs shorter than merge_run, one at a time, the shortest
+  // first: the clean-up above merges every run below min_run at once, and
+  // fails as a whole when one of them cannot go; a run of a tenth of a
+  // wheelbase often can, alone. The correction starts from the plan with
+  // its speed clipped to the new pattern (ClipSpeedToPattern), which
+  // trades the pattern's violation for a goal error of the run's travel.
+  // A refused run is not tried again until a merge is accepted; three
+  // refusals in a row end the merges (on 300 generated plans, 1 of 26 tries
+  // after three refusals in a row was accepted, against 166 of 452 before).
+  {
+    std::vector<int> refused;  // runs refused since the last merge (their index)
+    int refusals_in_a_row = 0;
+    while (out.merges_tried < improve.merge_tries && refusals_in_a_row < 3 && max_cusps > 0 &&
+           Seconds(t0) < improve.time_limit) {
+      const Eigen::VectorXd speed = SpeedInWheelbases(out.plan, L0);
+      const std::vector<double> travels = RunTravels(speed);
+      int shortest = -1;
+      for (int i = 0; i < static_cast<int>(travels.size()); ++i) {
+        if (!(travels[i] < improve.merge_run)) continue;
+        if (std::find(refused.begin(), refused.end(), i) != refused.end()) continue;
+        if (shortest < 0 || travels[i] < travels[shortest]) shortest = i;
+      }
+      if (shortest < 0) break;
+      ++out.merges_tried;
+      bool rest = false;
+      const std::vector<signed char> pattern = MergeRun(speed, shortest, window, &rest, nullptr);
+      if (try_pattern(pattern, rest, /*clip=*/true, improve.merge_iterations, /*stall=*/4)) {
+        ++out.merges_accepted;
+        refused.clear();
+        refusals_in_a_row = 0;
+      } else {
+        refused.push_back(shortest);
+        ++refusals_in_a_row;
       }
     }
   }

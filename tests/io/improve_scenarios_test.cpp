@@ -39,17 +39,23 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
   EXPECT_FALSE(check.collided);
   EXPECT_LE((r.plan.nodes.col(r.plan.nodes.cols() - 1) - s.problem.goal).head(2).norm(),
             s.planner.goal_tolerance * s.problem.vehicle.params().wheelbase * 2);
-  // Never more direction changes; the clean-up's entry (when accepted) may
-  // cost up to cusp_weight wheelbases per change it removed, and every
-  // later entry is lower than the one before.
+  // Never more direction changes; the clean-up's entries (the merge of
+  // every short run, then of single ones, when accepted) may cost up to
+  // cusp_weight wheelbases per change they removed, and every later entry
+  // (an accepted trial) is lower than the one before.
   ASSERT_FALSE(r.objective.empty());
   EXPECT_EQ(r.cusps_before, CountCusps(plan));
   EXPECT_EQ(r.cusps_after, CountCusps(r.plan));
   EXPECT_LE(r.cusps_after, r.cusps_before);
-  const size_t first = r.cleaned ? 2 : 1;
+  const size_t cleanups = r.objective.size() - 1 - static_cast<size_t>(r.accepted);
+  EXPECT_EQ(r.cleaned, cleanups > 0);
+  EXPECT_GE(cleanups, static_cast<size_t>(r.merges_accepted));
+  EXPECT_LE(r.merges_accepted, r.merges_tried);
+  const size_t first = 1 + cleanups;
   if (r.cleaned) {
     EXPECT_LT(r.cusps_after, r.cusps_before);
-    EXPECT_LE(r.objective[1], r.objective[0] + s.improve.cusp_weight * (r.cusps_before - r.cusps_after));
+    EXPECT_LE(r.objective[cleanups],
+              r.objective[0] + s.improve.cusp_weight * (r.cusps_before - r.cusps_after));
   }
   for (size_t i = first; i < r.objective.size(); ++i) EXPECT_LT(r.objective[i], r.objective[i - 1]);
   EXPECT_EQ(r.status, ImproveStatus::kImproved);
@@ -117,6 +123,44 @@ TEST(ImproveScenarioCleanUp, ThePlannerHoldsTheMergedDirectionPattern) {
   const PathCheck check = CheckPlan(s, r);
   EXPECT_FALSE(check.collided);
   EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+}
+
+// ImproveOptions::merge_run: the paper's double trailer plan reverses,
+// drives forward, reverses and drives forward again (3 direction changes,
+// the last run under a wheelbase). The clean-up of every run under 0.05
+// wheelbases leaves it so; merged alone, from the plan with its speed
+// clipped, the last run goes: back up, pull forward, back up, as the paper
+// describes the maneuver. Exactly checked, and with the merges off the
+// plan keeps its 3.
+TEST(ImproveScenarioMerges, TheDoubleTrailersLastShortRunIsMergedAlone) {
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/double_trailer_park.yaml");
+  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged);
+  s.improve.time_limit = 1e3;
+  s.improve.merge_run = 0;
+  const ImproveResult off = ImproveScenarioPlan(s, plan);
+  ASSERT_EQ(off.plan.status, PlanStatus::kConverged);
+  EXPECT_EQ(off.merges_tried, 0);
+  EXPECT_EQ(CountCusps(off.plan), 3);
+  s.improve.merge_run = ImproveOptions().merge_run;
+  const ImproveResult on = ImproveScenarioPlan(s, plan);
+  ASSERT_EQ(on.plan.status, PlanStatus::kConverged);
+  EXPECT_GE(on.merges_accepted, 1);
+  EXPECT_EQ(CountCusps(on.plan), 2);
+  const auto speed = on.plan.inputs.row(InputIndex::kSpeed);
+  EXPECT_LT(speed[1], 0.0);                  // backs up first
+  EXPECT_LT(speed[speed.size() - 2], 0.0);  // and last
+  const PathCheck check = CheckPlan(s, on.plan);
+  EXPECT_LE(check.steer_excess, 0.0);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+  EXPECT_FALSE(check.collided);
+  // At most cusp_weight wheelbases longer per direction change removed.
+  const double L0 = s.problem.vehicle.params().wheelbase;
+  EXPECT_LE(PathLength(on.plan), PathLength(off.plan) + s.improve.cusp_weight * L0);
+  // No tries allowed: none made.
+  s.improve.merge_tries = 0;
+  EXPECT_EQ(ImproveScenarioPlan(s, plan).merges_tried, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, ImproveScenario,

@@ -137,6 +137,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner.improve_time_limit: must be > 0"},
         BadCase{"negative clean-up run", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_min_run: -0.1}",
                 "planner.improve_min_run: must be >= 0 wheelbases"},
+        BadCase{"negative merge run", "clearance_margin: 1.0}", "clearance_margin: 1.0, improve_merge_run: -1}",
+                "planner.improve_merge_run: must be >= 0 wheelbases"},
         BadCase{"unknown rough path fit", "clearance_margin: 1.0}", "clearance_margin: 1.0, rough_path_fit: spline}",
                 "planner.rough_path_fit: 'spline' is not a fit; use states"},
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));

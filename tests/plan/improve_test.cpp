@@ -156,6 +156,99 @@ TEST(ImproveTest, MergeShortRunsRefusesBadInput) {
   }
   o.trial_residual = std::numeric_limits<double>::infinity();
   EXPECT_NO_THROW(o.Validate());
+  for (double bad : {-0.1, std::nan("")}) {
+    o.merge_run = bad;
+    EXPECT_THROW(o.Validate(), Error) << bad;
+  }
+  o.merge_run = 1.0;
+  o.merge_tries = -1;
+  EXPECT_THROW(o.Validate(), Error);
+  o.merge_tries = 6;
+  o.merge_iterations = 0;
+  EXPECT_THROW(o.Validate(), Error);
+  o.merge_iterations = 12;
+  EXPECT_NO_THROW(o.Validate());
+}
+
+TEST(ImproveTest, RunTravelsAndMergeRunMergeTheRunAskedFor) {
+  // F 0.4, R 0.02, F 0.3, R 0.27 (N = 100, h = 0.01, by the rectangle rule).
+  const Eigen::VectorXd u = Runs({{40, 1.0}, {4, -0.5}, {30, 1.0}, {27, -1.0}});
+  const std::vector<double> travels = RunTravels(u);
+  ASSERT_EQ(travels.size(), 4u);
+  EXPECT_NEAR(travels[0], 0.40, 1e-12);
+  EXPECT_NEAR(travels[1], 0.02, 1e-12);
+  EXPECT_NEAR(travels[2], 0.30, 1e-12);
+  EXPECT_NEAR(travels[3], 0.27, 1e-12);
+  // The inner run 2 alone, though run 1 is shorter: runs 1-3 become one
+  // reverse run; run 0 keeps its change, with 2 free nodes either side.
+  bool rest = false;
+  int changes = -1;
+  std::vector<signed char> d = MergeRun(u, 2, 2, &rest, &changes);
+  EXPECT_EQ(changes, 1);
+  EXPECT_TRUE(rest);  // forward at the start, reverse at the end
+  for (int k = 1; k < 100; ++k) {
+    const int expected = (k >= 38 && k <= 41) ? 0 : (k < 40 ? 1 : -1);
+    EXPECT_EQ(d[k], expected) << "node " << k;
+  }
+  // The end run 3: it joins run 2 (one change fewer); the ends' directions
+  // are then the same, so no rest.
+  d = MergeRun(u, 3, 0, &rest, &changes);
+  EXPECT_EQ(changes, 2);
+  EXPECT_FALSE(rest);
+  for (int k = 0; k <= 100; ++k) EXPECT_EQ(d[k], (k < 40 || k >= 44) ? 1 : -1) << "node " << k;
+  // MergeShortRuns with a bound between run 1 and the others is the same
+  // as MergeRun of run 1.
+  int short_changes = -1;
+  EXPECT_EQ(MergeRun(u, 1, 2, &rest, &changes), MergeShortRuns(u, 0.1, 2, &rest, &short_changes));
+  EXPECT_EQ(changes, short_changes);
+  EXPECT_THROW(MergeRun(u, 4, 2, nullptr, nullptr), Error);
+  EXPECT_THROW(MergeRun(u, -1, 2, nullptr, nullptr), Error);
+  EXPECT_THROW(MergeRun(Eigen::VectorXd::Ones(5), 0, 2, nullptr, nullptr), Error);  // one run only
+  EXPECT_THROW(RunTravels(Eigen::VectorXd::Ones(1)), Error);
+}
+
+TEST(ImproveTest, ClipSpeedToPatternIsTheLeastSquaresChangeOfTheSpeedAlone) {
+  // A speed that goes forward, briefly back, then forward: the pattern
+  // forward everywhere asks the reverse part to go.
+  const int M = 11, N = 200;
+  const FourierBasis basis(M);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * M);
+  lambda[0] = 0.3;
+  lambda[1] = 1.0;  // u = 0.3 + cos(2 pi s) (the basis' order: 1, cos, sin, ...)
+  lambda[M + 2] = 0.7;  // some steering rate, which must stay
+  std::vector<signed char> pattern(N + 1, 1);
+  const Eigen::VectorXd clipped = ClipSpeedToPattern(basis, lambda, pattern);
+  EXPECT_EQ(clipped.tail(M), lambda.tail(M));
+  // The normal equations of the least-squares change: the residual of the
+  // wanted change (minus the wrong-sign speed) is orthogonal to the basis.
+  Eigen::MatrixXd Phi(N + 1, M);
+  Eigen::VectorXd wanted = Eigen::VectorXd::Zero(N + 1);
+  Eigen::VectorXd phi(M);
+  int wrong_before = 0, wrong_after = 0;
+  double worst_before = 0, worst_after = 0;
+  for (int k = 0; k <= N; ++k) {
+    basis.Evaluate(static_cast<double>(k) / N, phi);
+    Phi.row(k) = phi.transpose();
+    const double before = phi.dot(lambda.head(M)), after = phi.dot(clipped.head(M));
+    if (before < 0) {
+      wanted[k] = -before;
+      ++wrong_before;
+    }
+    wrong_after += after < 0;
+    worst_before = std::min(worst_before, before);
+    worst_after = std::min(worst_after, after);
+  }
+  ASSERT_GT(wrong_before, 20);
+  const Eigen::VectorXd residual = Phi * (clipped.head(M) - lambda.head(M)) - wanted;
+  EXPECT_LT((Phi.transpose() * residual).norm(), 1e-10 * (Phi.transpose() * wanted).norm());
+  // The truncated series cannot clip exactly, but most of the reverse goes.
+  EXPECT_LT(-worst_after, 0.25 * -worst_before);
+  EXPECT_LT(wrong_after, wrong_before);
+  // A pattern the speed already holds (or free nodes) changes nothing.
+  std::vector<signed char> held(N + 1, 0);
+  EXPECT_EQ(ClipSpeedToPattern(basis, lambda, held), lambda);
+  EXPECT_THROW(ClipSpeedToPattern(basis, lambda.head(M), pattern), Error);
+  EXPECT_THROW(ClipSpeedToPattern(basis, lambda, std::vector<signed char>(1, 1)), Error);
 }
 
 }  // namespace cartrailer::improve_test
