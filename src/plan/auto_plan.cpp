@@ -70,6 +70,8 @@ void AutoPlanOptions::Validate() const {
   Require(raced_levels >= 0, "auto planner: raced_levels must be >= 0 (0: every level in turn)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
+  Require(tight_region >= 0 && tight_region < 1,
+          "auto planner: tight_region must be in [0, 1) (0: no retry in a tight goal region)");
   for (const FrontEndOptions& o : front_end_levels) o.Validate();
   track_fit.Validate();
 }
@@ -272,7 +274,15 @@ class Portfolio {
   bool FrontEnd(bool from_goal, const FrontEndOptions& level, int level_index, double budget) {
     bool widened = false;
     if (FrontEndOnce(from_goal, level, level_index, budget, &widened)) return true;
-    return PlainRegion(widened, from_goal, level, level_index);
+    return Retries(widened, from_goal, level, level_index);
+  }
+
+  // After a search whose rough path's polish did not converge: the plain
+  // goal region when it had stopped in a widened one, then (once per level
+  // and end) the tight region when the rough path ended far from the goal.
+  bool Retries(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
+    if (PlainRegion(widened, from_goal, level, level_index)) return true;
+    return TightRegion(from_goal, level, level_index);
   }
 
   bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
@@ -280,6 +290,32 @@ class Portfolio {
     FrontEndOptions plain = level;
     plain.goal_region_by_clearance = false;
     return FrontEndOnce(from_goal, plain, level_index, Remaining(), nullptr);
+  }
+
+  // The search once more with its goal region's tolerances scaled by
+  // AutoPlanOptions::tight_region and goal shots from its first expansion,
+  // when the last rough path (of this level and end) was not polished and
+  // ended more than that fraction of its region away from the goal, in
+  // position or in a heading: the polish has the gap to close among the
+  // obstacles, and with two trailers an 8-12 degree gap of the last one is
+  // a maneuver of its own. The shots are how a search enters a small region.
+  bool TightRegion(bool from_goal, const FrontEndOptions& level, int level_index) {
+    const double f = auto_.tight_region;
+    if (f <= 0 || Remaining() <= 0 || !last_gap_.valid || last_gap_.from_goal != from_goal ||
+        last_gap_.level != level_index) {
+      return false;
+    }
+    last_gap_.valid = false;
+    if (!(last_gap_.position > f * last_gap_.region_position || last_gap_.angle > f * last_gap_.region_angle)) {
+      return false;
+    }
+    FrontEndOptions tight = level;
+    tight.goal_region_by_clearance = false;
+    tight.goal_position_tolerance = f * std::min(last_gap_.region_position, level.goal_position_tolerance);
+    tight.goal_heading_tolerance = f * std::min(last_gap_.region_angle, level.goal_heading_tolerance);
+    tight.goal_shots = true;
+    tight.shots_after = 0;
+    return FrontEndOnce(from_goal, tight, level_index, Remaining(), nullptr, " (tight goal region)");
   }
 
   // The problem a search runs on: centred, from the goal or the start, in
@@ -376,7 +412,7 @@ class Portfolio {
                       fe.wall_time_ms, &widened, false)) {
           return true;
         }
-        if (PlainRegion(widened, r.from_goal, level, r.level)) return true;
+        if (Retries(widened, r.from_goal, level, r.level)) return true;
       }
     }
     return false;
@@ -385,7 +421,7 @@ class Portfolio {
   // Search, fit, polish (and reverse, polish again). `widened`, when not
   // null, says whether the search found a path into a widened goal region.
   bool FrontEndOnce(bool from_goal, const FrontEndOptions& level, int level_index, double budget,
-                    bool* widened) {
+                    bool* widened, const std::string& retry_note = "") {
     FrontEndOptions fo = level;
     fo.time_limit = std::max(1e-3, std::min({level.time_limit, budget, Remaining()}));
     const std::string kind = from_goal ? "front_end_reversed" : "front_end";
@@ -433,7 +469,8 @@ class Portfolio {
     FrontEndSearch search(Context(from_goal), fo);
     search.Continue(fo.max_expansions, fo.time_limit);
     const FrontEndResult& fe = search.result();
-    return UseSearch(fe, from_goal, level, fo, level_index, "", fe.nodes_expanded, fe.wall_time_ms, widened);
+    return UseSearch(fe, from_goal, level, fo, level_index, retry_note, fe.nodes_expanded, fe.wall_time_ms,
+                     widened);
   }
 
   // Records a search that ended and, when it found a rough path, fits and
@@ -471,6 +508,8 @@ class Portfolio {
     const bool into_widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
                               fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
     found_.push_back({fo, from_goal, level_index, fe.nodes_expanded, into_widened});
+    last_gap_ = {true, from_goal, level_index, fe.goal_gap_position, fe.goal_gap_angle, fe.goal_region_position,
+                 fe.goal_region_angle};
     if (widened) *widened = into_widened;
     detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
     if (fe.shots_succeeded > 0) detail << ", ends with a goal shot (" << fe.shots_failed << " failed before)";
@@ -643,6 +682,14 @@ class Portfolio {
     bool into_widened;  // it ended in a goal region widened by the free space
   };
   std::vector<FoundSearch> found_;
+  // The gap to the goal of the last rough path (TightRegion), normalized.
+  struct Gap {
+    bool valid = false;
+    bool from_goal = false;
+    int level = -1;
+    double position = 0, angle = 0, region_position = 0, region_angle = 0;
+  };
+  Gap last_gap_;
   // The raced searches (Race), kept for the levels that go on from them.
   struct RacedSearch {
     bool from_goal;

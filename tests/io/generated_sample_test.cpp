@@ -137,6 +137,7 @@ TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipp
   o.time_limit = 900;
   o.max_iterations = 1;
   o.named_guesses = false;
+  o.tight_region = 0;  // the skip is under test, not the search in a tight goal region
   o.front_end_levels = {coarse, longer};
   const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
   ASSERT_NE(plan.status, PlanStatus::kConverged) << "the polish converged in one iteration";

@@ -44,6 +44,9 @@ AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = 
   a.time_limit = 900;  // bounded by expansions and iterations
   a.exact_check_aim = exact_check_aim;
   a.deep_penalty_retry = deep_penalty_retry;
+  // The polish's own retries are under test here, not the search's again
+  // in a tight goal region after they failed.
+  a.tight_region = 0;
   return a;
 }
 
@@ -88,8 +91,18 @@ TEST(PolishRetry, FarFromASolutionItConvergesWithTheNonSaturatingPenalty) {
 
 TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) {
   const Scenario& s = Corridor();
-  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false));
+  AutoPlanOptions o = FirstSearchOnly(true, false);
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
   EXPECT_NE(r.status, PlanStatus::kConverged);
+  // The search once more in a tight goal region (AutoPlanOptions::
+  // tight_region) gives a rough path that ends nearer the goal, whose
+  // polish converges without that retry.
+  o.tight_region = AutoPlanOptions().tight_region;
+  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
+  ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
+  EXPECT_NE(q.attempts.back().detail.find("(tight goal region)"), std::string::npos) << q.attempts.back().detail;
+  EXPECT_EQ(q.attempts.back().detail.find("non-saturating"), std::string::npos) << q.attempts.back().detail;
+  ExpectTheIndependentCheckPasses(s, q);
 }
 
 TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAndNoSweepAllowance) {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -709,6 +710,52 @@ TEST(AutoPlan, ALongLevelGoesOnFromTheRacedSearch) {
       << last.detail;
   EXPECT_EQ(q.attempts.back().detail.rfind("level 2, found, 2531 nodes", 0), 0u) << q.attempts.back().detail;
   EXPECT_EQ(r.front_end.nodes_expanded + 1000, q.front_end.nodes_expanded);
+}
+
+// tests/data/generated/cluttered_47.yaml (instance 47 of `cartrailer generate
+// cluttered --count 200 --seed 2026`, two trailers among clutter): the coarse
+// search finds a rough path from either end within 200 expansions, ending
+// 0.29 wheelbases and 8.6 degrees (from the goal) and 0.39 and 11.6 (from the
+// start) away, beyond half of its goal region (0.4, 12 degrees); both
+// polishes stall. Each search then runs once more in the region of half
+// that size, with goal shots from its first expansion (here within 3000
+// expansions, so the test stays short: with the default 15000 the one from
+// the goal finds a path at 14132 and the plan converges, which nothing else
+// in the portfolio did within 10 s). With tight_region 0, no such retry.
+TEST(AutoPlan, APolishThatFailsFarFromTheGoalRetriesTheSearchInATightRegion) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/cluttered_47.yaml");
+  AutoPlanOptions o;
+  o.time_limit = 900;  // bounded by expansions
+  o.named_guesses = false;
+  o.front_end_levels.resize(1);
+  o.front_end_levels[0].max_expansions = 3000;
+  o.raced_levels = 1;
+  ASSERT_EQ(o.tight_region, 0.5);
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
+  auto tight = [](const PlanAttempt& a) { return a.detail.find("(tight goal region)") != std::string::npos; };
+  int retries = 0;
+  for (size_t i = 0; i < r.attempts.size(); ++i) {
+    if (!tight(r.attempts[i])) continue;
+    ++retries;
+    // Right after the failed polish of the same level and end.
+    ASSERT_GT(i, 0u);
+    const PlanAttempt& before = r.attempts[i - 1];
+    EXPECT_EQ(before.kind, r.attempts[i].kind);
+    EXPECT_EQ(before.detail.rfind("level 0, found, ", 0), 0u) << before.detail;
+    EXPECT_NE(before.status, PlanStatus::kConverged);
+    EXPECT_FALSE(tight(before));
+    EXPECT_EQ(r.attempts[i].detail.rfind("level 0, ", 0), 0u) << r.attempts[i].detail;
+  }
+  EXPECT_EQ(retries, 2);  // once per end
+  o.tight_region = 0;
+  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, o);
+  for (const PlanAttempt& a : q.attempts) EXPECT_FALSE(tight(a)) << a.detail;
+  EXPECT_EQ(q.attempts.size() + 2, r.attempts.size());
+  AutoPlanOptions bad;
+  for (double f : {-0.1, 1.0, std::nan("")}) {
+    bad.tight_region = f;
+    EXPECT_THROW(bad.Validate(), Error) << f;
+  }
 }
 
 TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
