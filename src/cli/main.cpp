@@ -1,4 +1,4 @@
-// cartrailer: plan, time and track maneuvers of a car with 0, 1 or 2 trailers.
+// cartrailer: plan, time and track maneuvers of a car with zero, one or more off-axle trailers.
 // Exit status: 0 success, 1 a numerical failure (did not converge; the best
 // iterate is still written), 2 bad input (message on stderr, nothing written),
 // 3 an internal error: an exception that bad input cannot explain (out of
@@ -36,7 +36,10 @@ namespace {
 int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool json,
             const std::string& initial, double time_limit, std::size_t max_memory) {
   ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
-  if (!initial.empty()) s.initial_guess.coefficients_file = initial;
+  // A path on the command line is the shell's, relative to the working
+  // directory (the scenario's own initial_guess.coefficients is relative to
+  // the scenario's folder).
+  if (!initial.empty()) s.initial_guess.coefficients_file = std::filesystem::absolute(initial).string();
   ct::io::CheckPlanMemory(s, max_memory);
   ct::io::PlanScenarioOptions options;
   options.time_limit = time_limit;
@@ -209,7 +212,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cartrailer: plan, time and track tight maneuvers of a car towing 0, 1 or 2 trailers"};
+  CLI::App app{"cartrailer: plan, time and track tight maneuvers of a car towing zero, one or more off-axle trailers"};
   app.require_subcommand(1);
 
   std::string scenario, out_dir, initial;

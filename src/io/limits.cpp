@@ -119,7 +119,7 @@ void CheckPlanMemory(const Scenario& s, std::size_t max_bytes) {
   const std::string field = blame_steps ? "planner.steps" : "planner.fourier_terms";
   long accepted = blame_steps ? max_steps : largest(false);
   if (!blame_steps && accepted % 2 == 0) --accepted;  // fourier_terms is odd
-  throw Error(Where(s, field) + "= " +
+  throw Error(Where(s, field) +
               std::to_string(blame_steps ? s.planner.num_steps : s.planner.num_terms) + " with " +
               (blame_steps ? "fourier_terms = " + std::to_string(s.planner.num_terms)
                            : "steps = " + std::to_string(s.planner.num_steps)) +

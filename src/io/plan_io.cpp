@@ -1,5 +1,7 @@
 #include "cartrailer/io/plan_io.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -76,6 +78,20 @@ std::pair<std::filesystem::path, std::string> ParentAndName(const std::string& d
   return {parent, name};
 }
 
+// The files a cartrailer run folder holds (plan, simulate, report and
+// calibrate write them; report's figures are fig_*.svg).
+bool IsRunFile(const std::string& name) {
+  static const char* const kNames[] = {"scenario.yaml", "path.csv",      "coefficients.csv", "plan.json",
+                                       "summary.json",  "trajectory.csv", "gains.csv",        "log.csv",
+                                       "report.html",   "calibration.csv", "calibration.json"};
+  for (const char* n : kNames) {
+    if (name == n) return true;
+  }
+  const std::string svg = ".svg";
+  return name.rfind("fig_", 0) == 0 && name.size() > 4 + svg.size() &&
+         name.compare(name.size() - svg.size(), svg.size(), svg) == 0;
+}
+
 }  // namespace
 
 void OutputSet::Add(const std::string& name, std::string contents) {
@@ -121,6 +137,25 @@ void OutputSet::Publish(const std::string& dir) const {
   const bool replace = fs::exists(fs::symlink_status(target));
   if (replace && !fs::is_directory(fs::status(target, ec))) {
     throw Error(dir + ": exists and is not a directory; give a folder name for -o");
+  }
+  if (replace) {
+    // The folder is replaced as a whole: only an earlier run's folder (the
+    // names a run writes, or these) may go, never a user's files or folders.
+    std::vector<std::string> foreign;
+    for (const fs::directory_entry& e : fs::directory_iterator(target, ec)) {
+      const std::string n = e.path().filename().string();
+      const bool ours = std::any_of(files_.begin(), files_.end(), [&](const auto& f) { return f.first == n; });
+      if (!(ours || IsRunFile(n))) foreign.push_back(n + (e.is_directory(ec) && !e.is_symlink(ec) ? "/" : ""));
+    }
+    if (ec) throw Error(dir + ": cannot read the folder to replace (" + ec.message() + ")");
+    if (!foreign.empty()) {
+      std::sort(foreign.begin(), foreign.end());
+      std::string list;
+      for (size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
+      if (foreign.size() > 5) list += ", ... (" + std::to_string(foreign.size()) + " in all)";
+      throw Error(dir + ": holds what no cartrailer run writes (" + list +
+                  "); -o replaces the whole folder, so they would be lost. Give a new folder, or move them out");
+    }
   }
   // Temporary folders of runs that were killed (the caller holds the lock,
   // so no other run is writing one now).

@@ -122,6 +122,9 @@ ConvexPolygon ReadConvex(const Field& f, const Units& u) {
       if (xy.size() != 2) p[i].Fail("expected a vertex [x, y]");
       v.emplace_back(xy[0] * u.length, xy[1] * u.length);
     }
+    // A closed ring (the last vertex repeats the first, as GeoJSON writes
+    // polygons) is the same polygon.
+    if (v.size() > 3 && v.back() == v.front()) v.pop_back();
     try {
       return ConvexPolygon(v, p.path());
     } catch (const Error& e) {
@@ -199,9 +202,11 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
-  if (o.num_terms < 1 || o.num_terms % 2 == 0) {
-    f["fourier_terms"].Fail("= " + std::to_string(o.num_terms) +
-                            " must be odd and >= 1 (the constant, then cos/sin pairs); try 51");
+  // (3 at least: a single constant term cannot steer toward a goal, and the
+  // named guesses need the first cos/sin pair)
+  if (o.num_terms < 3 || o.num_terms % 2 == 0) {
+    f["fourier_terms"].Fail(std::to_string(o.num_terms) +
+                            " must be odd and >= 3 (the constant, then cos/sin pairs); try 51");
   }
   o.num_steps = f["steps"].Integer(o.num_steps);
   for (const char* key : {"steps", "fourier_terms"}) {
@@ -289,7 +294,7 @@ void CheckTrackingWeights(const Field& tr, const Units& u, const TrackingSpec& k
     if (!(t.value >= t.smallest_si)) {
       std::ostringstream m;
       m.precision(3);
-      m << "= " << t.value / t.unit << " gives an infinite LQR weight (1/tolerance^2, times terminal_factor); "
+      m << t.value / t.unit << " gives an infinite LQR weight (1/tolerance^2, times terminal_factor); "
         << "the smallest accepted value is " << std::scientific << t.smallest_si / t.unit * 1.01;
       tr[t.key].Fail(m.str());
     }
@@ -299,7 +304,7 @@ void CheckTrackingWeights(const Field& tr, const Units& u, const TrackingSpec& k
   if (!std::isfinite(k.terminal_factor * largest_q)) {
     std::ostringstream m;
     m.precision(3);
-    m << "= " << k.terminal_factor << " gives an infinite terminal weight; the largest accepted value is "
+    m << k.terminal_factor << " gives an infinite terminal weight; the largest accepted value is "
       << std::scientific << std::numeric_limits<double>::max() / largest_q * 0.99;
     tr["terminal_factor"].Fail(m.str());
   }

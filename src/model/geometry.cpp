@@ -69,17 +69,28 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
   double scale = 0;
   for (const auto& v : vertices) scale = std::max(scale, (v - origin).cwiseAbs().maxCoeff());
   const double eps = 1e-12 * std::max(1.0, scale * scale);
+  // Repeated points first: at one, the convexity test below would see a
+  // zero turn and blame the convexity.
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = vertices[i];
-    const Eigen::Vector2d& b = vertices[(i + 1) % n];
-    const Eigen::Vector2d& c = vertices[(i + 2) % n];
-    if ((b - a).norm() <= 1e-12 * std::max(1.0, scale)) {
+    if ((vertices[(i + 1) % n] - vertices[i]).norm() <= 1e-12 * std::max(1.0, scale)) {
       std::ostringstream m;
       m << field << ": vertices " << i << " and " << (i + 1) % n
         << " coincide; remove the repeated point";
       throw Error(m.str());
     }
-    if (Cross(b - a, c - b) <= eps) {
+  }
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = vertices[i];
+    const Eigen::Vector2d& b = vertices[(i + 1) % n];
+    const Eigen::Vector2d& c = vertices[(i + 2) % n];
+    const double turn = Cross(b - a, c - b);
+    if (std::abs(turn) <= eps) {
+      std::ostringstream m;
+      m << field << ": vertex " << (i + 1) % n
+        << " lies on the straight line through its neighbours; remove it (a vertex must turn the outline)";
+      throw Error(m.str());
+    }
+    if (turn < 0) {
       std::ostringstream m;
       m << field << ": the polygon is not strictly convex at vertex " << (i + 1) % n
         << " (or is self-intersecting); split it into convex pieces";

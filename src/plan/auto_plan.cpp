@@ -386,7 +386,7 @@ class Portfolio {
         const long long target = std::min<long long>(cap, search.max_expansions());
         const int nodes_before = search.result().nodes_expanded;
         const double ms_before = search.result().wall_time_ms;
-        search.Continue(static_cast<int>(target - nodes_before), Remaining());
+        search.Continue(static_cast<int>(target - nodes_before), std::max(0.0, Remaining()));
         // Every slice counts in the front end's figures, also of the
         // searches still running when another's plan converged.
         front_end_.nodes_expanded += search.result().nodes_expanded - nodes_before;
@@ -629,6 +629,8 @@ class Portfolio {
       o.max_iterations = 1;
       const std::vector<PlanStage> main(1);
       best_ = Plan(local_, main, InitialGuess("forward_backward_forward", o.num_terms, 6, 0), o);
+      // (not that iteration's cap: the time ran out before any start ran)
+      if (best_.status != PlanStatus::kConverged && Remaining() <= 0) best_.status = PlanStatus::kTimeLimit;
       have_best_ = true;
     }
     PlanResult r = std::move(best_);

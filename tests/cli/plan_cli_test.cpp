@@ -57,6 +57,60 @@ TEST(PlanCli, WritesPathCoefficientsAndPlanJsonWithTheContractColumns) {
   fs::remove_all(again);
 }
 
+// -o replaces the whole folder: a folder that holds a user's own files
+// (here the scenario itself, notes and a subfolder) is refused with status
+// 2, and every file stays.
+TEST(PlanCli, AFolderWithTheUsersFilesIsNotReplaced) {
+  const fs::path project = TempDir("project");
+  fs::create_directories(project / "sub");
+  fs::copy_file(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml", project / "park.yaml");
+  std::ofstream(project / "notes.txt") << "mine";
+  std::ofstream(project / "sub" / "other.yaml") << "name: other";
+  EXPECT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + project.string()), 2);
+  EXPECT_TRUE(fs::is_regular_file(project / "park.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(project / "notes.txt"));
+  EXPECT_TRUE(fs::is_regular_file(project / "sub" / "other.yaml"));
+  EXPECT_FALSE(fs::exists(project / "plan.json"));
+  // A run's own folder is replaced by the next run.
+  const fs::path run = project / "run";
+  ASSERT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + run.string()), 0);
+  ASSERT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + run.string()), 0);
+  // --initial is a path of the shell's, from the working directory.
+  const std::string cd = "cd " + project.string() + " && ";
+  EXPECT_EQ(std::system((cd + CT_CLI + " plan park.yaml --initial run/coefficients.csv -o again >/dev/null 2>&1").c_str()),
+            0);
+  std::ifstream in(project / "again" / "plan.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["iterations"], 0);
+  fs::remove_all(project);
+}
+
+// A time limit too short for any start: exit 1, status time_limit, the best
+// iterate written (not an internal error, whatever the limit).
+TEST(PlanCli, ATimeLimitTooShortForAnyStartEndsWithStatusTimeLimit) {
+  const fs::path out = TempDir("tl");
+  const fs::path scenario = fs::temp_directory_path() / "cartrailer_tl.yaml";
+  {
+    std::ifstream src(std::string(CT_SOURCE_DIR) + "/scenarios/double_trailer_park.yaml");
+    std::stringstream text;
+    text << src.rdbuf();
+    std::string s = text.str();
+    s = s.substr(0, s.find("planner:"));  // the automatic planner, no given start
+    std::ofstream(scenario) << s;
+  }
+  EXPECT_EQ(RunCli("plan " + scenario.string() + " --time-limit 0.001 -o " + out.string()), 1);
+  std::ifstream in(out / "plan.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["status"], "time_limit");
+  EXPECT_TRUE(fs::is_regular_file(out / "path.csv"));
+  // Limits that end inside the first searches: converged or not, never bad
+  // input (2) or an internal error (3).
+  for (const char* limit : {"0.005", "0.01", "0.02", "0.04"}) {
+    const int status = RunCli("plan " + scenario.string() + " --time-limit " + limit + " -o " + out.string());
+    EXPECT_TRUE(status == 0 || status == 1) << limit << ": " << status;
+  }
+  fs::remove_all(out);
+  fs::remove(scenario);
+}
+
 TEST(PlanCli, BadInputExitsWithStatusTwoAndWritesNothing) {
   const fs::path out = TempDir("bad");
   const fs::path scenario = fs::temp_directory_path() / "cartrailer_bad.yaml";

@@ -42,13 +42,13 @@ TEST(OutputSet, PublishReplacesTheWholeFolderAndLeavesNoTemporaries) {
   const fs::path dir = parent / "run";
   OutputSet first;
   first.Add("a.txt", "1");
-  first.Add("b.txt", "2");
+  first.Add("plan.json", "2");
   {
     const OutputLock lock(dir.string());
     first.Publish(dir.string());
   }
-  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "b.txt"}));
-  std::ofstream(dir / "stale.txt") << "from an earlier run";
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "plan.json"}));
+  std::ofstream(dir / "fig_xy.svg") << "from an earlier run's report";
   OutputSet second;
   second.Add("a.txt", "3");
   {
@@ -59,6 +59,43 @@ TEST(OutputSet, PublishReplacesTheWholeFolderAndLeavesNoTemporaries) {
   EXPECT_EQ(ReadText((dir / "a.txt").string()), "3");
   // Only the folder and its lock file remain in the parent.
   EXPECT_EQ(Names(parent), (std::vector<std::string>{".run.lock", "run"}));
+  fs::remove_all(parent);
+}
+
+// -o replaces a whole folder: one that holds a user's files (a scenario,
+// notes, a subfolder) is refused before anything is written, and the
+// message names them.
+TEST(OutputSet, PublishRefusesAFolderWithFilesNoRunWrites) {
+  const fs::path parent = TempDir("publish_foreign");
+  const fs::path dir = parent / "project";
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "my_lot.yaml") << "name: mine";
+  std::ofstream(dir / "plan.json") << "{}";
+  std::ofstream(dir / "sub" / "other.yaml") << "name: other";
+  OutputSet set;
+  set.Add("plan.json", "new");
+  try {
+    set.Publish(dir.string());
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("my_lot.yaml, sub/"), std::string::npos) << m;
+    EXPECT_NE(m.find("would be lost"), std::string::npos) << m;
+    EXPECT_EQ(m.find("plan.json"), std::string::npos) << m;
+  }
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"my_lot.yaml", "plan.json", "sub"}));
+  EXPECT_EQ(ReadText((dir / "plan.json").string()), "{}");
+  EXPECT_EQ(Names(parent), (std::vector<std::string>{"project"}));  // no temporary folder left
+  // An earlier run's folder (the names a run writes) and an empty folder are
+  // replaced.
+  fs::remove_all(dir / "sub");
+  fs::remove(dir / "my_lot.yaml");
+  set.Publish(dir.string());
+  EXPECT_EQ(ReadText((dir / "plan.json").string()), "new");
+  const fs::path empty = parent / "empty";
+  fs::create_directories(empty);
+  set.Publish(empty.string());
+  EXPECT_EQ(Names(empty), (std::vector<std::string>{"plan.json"}));
   fs::remove_all(parent);
 }
 

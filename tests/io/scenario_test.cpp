@@ -50,6 +50,19 @@ TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {
   EXPECT_EQ(s.planner.num_terms, 51);
 }
 
+TEST(Scenario, AClosedRingIsThePolygonWithoutItsRepeatedFirstVertex) {
+  // GeoJSON writes a polygon's first vertex again at the end.
+  const std::string open = Replace(kValid, "box: {x: [-39.25, -15.25], y: [-64, -40]}",
+                                   "polygon: [[-39, -64], [-15, -64], [-15, -40], [-39, -40]]");
+  const std::string closed = Replace(kValid, "box: {x: [-39.25, -15.25], y: [-64, -40]}",
+                                     "polygon: [[-39, -64], [-15, -64], [-15, -40], [-39, -40], [-39, -64]]");
+  const Scenario a = ParseScenario(open, "t.yaml"), b = ParseScenario(closed, "t.yaml");
+  ASSERT_EQ(b.problem.obstacles.size(), 1u);
+  ASSERT_EQ(b.problem.obstacles[0].pieces.size(), 1u);
+  EXPECT_EQ(b.problem.obstacles[0].pieces[0].vertices(), a.problem.obstacles[0].pieces[0].vertices());
+  EXPECT_EQ(b.problem.obstacles[0].pieces[0].vertices().size(), 4u);
+}
+
 TEST(Scenario, TheRoughPathFitIsByStatesUnlessTheScenarioAsksForInputs) {
   EXPECT_TRUE(ParseScenario(kValid, "t.yaml").fit_states);
   for (const char* fit : {"states", "inputs"}) {
@@ -116,7 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"NaN", "steer: 12", "steer: .nan", "limits.steer"},
         BadCase{"negative size", "width: 18.5", "width: -1", "vehicle.width: must be > 0"},
         BadCase{"even M", "fourier_terms: 51", "fourier_terms: 50", "planner.fourier_terms"},
-        BadCase{"M below 1", "fourier_terms: 51", "fourier_terms: -1", "must be odd and >= 1"},
+        BadCase{"M below 1", "fourier_terms: 51", "fourier_terms: -1", "planner.fourier_terms: -1 must be odd and >= 3"},
+        BadCase{"M of 1", "fourier_terms: 51", "fourier_terms: 1", "planner.fourier_terms: 1 must be odd and >= 3"},
         BadCase{"headings count", "heading: [0, 0]}", "heading: [0]}", "start.heading: expected 2 headings"},
         BadCase{"jackknife count", "jackknife: [70]", "jackknife: [70, 60]", "one limit per trailer"},
         BadCase{"start in obstacle", "start: {x: -69, y: -12.875", "start: {x: -27, y: -52", "start: the car overlaps obstacle 'left'"},
@@ -126,6 +140,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"empty box", "box: {x: [-39.25, -15.25]", "box: {x: [-15.25, -39.25]", "low < high"},
         BadCase{"non-convex polygon", "box: {x: [-39.25, -15.25], y: [-64, -40]}",
                 "polygon: [[-39, -64], [-15, -64], [-27, -50], [-15, -40], [-39, -40]]", "not strictly convex"},
+        BadCase{"repeated vertex", "box: {x: [-39.25, -15.25], y: [-64, -40]}",
+                "polygon: [[-39, -64], [-15, -64], [-15, -64], [-15, -40], [-39, -40]]",
+                "vertices 1 and 2 coincide; remove the repeated point"},
+        BadCase{"vertex on an edge", "box: {x: [-39.25, -15.25], y: [-64, -40]}",
+                "polygon: [[-39, -64], [-27, -64], [-15, -64], [-15, -40], [-39, -40]]",
+                "vertex 1 lies on the straight line through its neighbours; remove it"},
         BadCase{"too few vertices", "box: {x: [-39.25, -15.25], y: [-64, -40]}", "polygon: [[0, 0], [1, 1]]", "at least 3 vertices"},
         BadCase{"unknown unit", "length: inch", "length: furlong", "unknown length unit 'furlong'"},
         BadCase{"unknown stage obstacle", "clearance_margin: 1.0}", "clearance_margin: 1.0, stages: [{obstacles: [roof]}]}", "no obstacle is named 'roof'"},

@@ -177,7 +177,7 @@ TEST(Geometry, RejectsDegenerateNonConvexAndNonFinitePolygonsNamingTheField) {
   EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}}, "obstacles[0]"); }).find("at least 3"), std::string::npos);
   EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {2, 0}, {1, 0.2}, {2, 2}, {0, 2}}, "obstacles[1]"); }).find("convex"),
             std::string::npos);
-  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}, {2, 0}}, "p"); }).find("convex"), std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}, {2, 0}}, "p"); }).find("lies on the straight line"), std::string::npos);
   EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, std::nan("")}, {0, 1}}, "p"); }).find("finite"), std::string::npos);
   EXPECT_NE(message([] { ConvexPolygon::Box(1, 0, 0, 1, "room"); }).find("room"), std::string::npos);
   // Clockwise input is accepted and reoriented.

@@ -33,7 +33,13 @@ class OutputSet {
   // (RENAME_EXCHANGE; where the file system lacks it, `dir` is renamed aside
   // first, so a reader sees the old folder, no folder, or the new one, never
   // a mix), fsyncs the parent and deletes the old folder. On failure `dir` is
-  // untouched and the temporary folder removed. Hold an OutputLock on `dir`.
+  // untouched and the temporary folder removed. An existing `dir` must be an
+  // earlier run's folder: throws Error, before writing anything, when it
+  // holds anything not named like a file a run writes (scenario.yaml,
+  // path.csv, coefficients.csv, plan.json, summary.json, trajectory.csv,
+  // gains.csv, log.csv, report.html, calibration.csv, calibration.json,
+  // fig_*.svg) or these files, naming them: a user's files or folders are
+  // never deleted. Hold an OutputLock on `dir`.
   void Publish(const std::string& dir) const;
 
  private:
