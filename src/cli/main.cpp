@@ -36,6 +36,7 @@ namespace {
 int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool json,
             const std::string& initial, double time_limit, std::size_t max_memory) {
   ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
+  ct::io::RequireRunFolder(out_dir);  // before the work, not after it
   // A path on the command line is the shell's, relative to the working
   // directory (the scenario's own initial_guess.coefficients is relative to
   // the scenario's folder).
@@ -119,6 +120,7 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   const auto t_all = std::chrono::steady_clock::now();
   const ct::FaultSpec fault = fault_text.empty() ? ct::FaultSpec{} : ct::ParseFaultSpec(fault_text);
   const ct::io::Scenario s = ct::io::LoadScenario(scenario_file);
+  ct::io::RequireRunFolder(out_dir);  // before the work, not after it
   ct::io::CheckPlanMemory(s, max_memory);
   const ct::SimProfile profile = ct::ProfileByName(profile_name);
   const std::string scenario_text = ct::io::ReadText(scenario_file);

@@ -92,7 +92,46 @@ bool IsRunFile(const std::string& name) {
          name.compare(name.size() - svg.size(), svg.size(), svg) == 0;
 }
 
+// A temporary file of OutputSet::Commit, left by a run that was killed:
+// ".<run file>.tmp.<pid>".
+bool IsRunTemporary(const std::string& name) {
+  if (name.empty() || name[0] != '.') return false;
+  const size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at <= 1 || at + 5 >= name.size()) return false;
+  for (size_t i = at + 5; i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return false;
+  }
+  return IsRunFile(name.substr(1, at - 1));
+}
+
 }  // namespace
+
+void RequireRunFolder(const std::string& dir, const std::vector<std::string>& also) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::path(dir);
+  if (!fs::is_directory(fs::symlink_status(target, ec))) return;  // nothing there (or not a folder: Publish says so)
+  // The folder is replaced as a whole: only an earlier run's folder (the
+  // names a run writes, or `also`) may go, never a user's files or folders.
+  std::vector<std::string> foreign;
+  fs::directory_iterator it(target, ec);
+  for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    const bool listed = std::find(also.begin(), also.end(), n) != also.end();
+    if (listed || IsRunFile(n) || IsRunTemporary(n)) continue;
+    std::error_code type_ec;
+    foreign.push_back(n + (fs::is_directory(fs::symlink_status(it->path(), type_ec)) ? "/" : ""));
+  }
+  if (ec) throw Error(dir + ": cannot read the folder to replace (" + ec.message() + ")");
+  if (!foreign.empty()) {
+    std::sort(foreign.begin(), foreign.end());
+    std::string list;
+    for (size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 5) list += ", ... (" + std::to_string(foreign.size()) + " in all)";
+    throw Error(dir + ": holds what no cartrailer run writes (" + list +
+                "); -o replaces the whole folder, so they would be lost. Give a new folder, or move them out");
+  }
+}
 
 void OutputSet::Add(const std::string& name, std::string contents) {
   files_.emplace_back(name, std::move(contents));
@@ -139,23 +178,9 @@ void OutputSet::Publish(const std::string& dir) const {
     throw Error(dir + ": exists and is not a directory; give a folder name for -o");
   }
   if (replace) {
-    // The folder is replaced as a whole: only an earlier run's folder (the
-    // names a run writes, or these) may go, never a user's files or folders.
-    std::vector<std::string> foreign;
-    for (const fs::directory_entry& e : fs::directory_iterator(target, ec)) {
-      const std::string n = e.path().filename().string();
-      const bool ours = std::any_of(files_.begin(), files_.end(), [&](const auto& f) { return f.first == n; });
-      if (!(ours || IsRunFile(n))) foreign.push_back(n + (e.is_directory(ec) && !e.is_symlink(ec) ? "/" : ""));
-    }
-    if (ec) throw Error(dir + ": cannot read the folder to replace (" + ec.message() + ")");
-    if (!foreign.empty()) {
-      std::sort(foreign.begin(), foreign.end());
-      std::string list;
-      for (size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
-      if (foreign.size() > 5) list += ", ... (" + std::to_string(foreign.size()) + " in all)";
-      throw Error(dir + ": holds what no cartrailer run writes (" + list +
-                  "); -o replaces the whole folder, so they would be lost. Give a new folder, or move them out");
-    }
+    std::vector<std::string> names;
+    for (const auto& f : files_) names.push_back(f.first);
+    RequireRunFolder(dir, names);
   }
   // Temporary folders of runs that were killed (the caller holds the lock,
   // so no other run is writing one now).

@@ -65,7 +65,10 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
   const Eigen::Vector2d origin = vertices[0];
   double area2 = 0;
   for (int i = 0; i < n; ++i) area2 += Cross(vertices[i] - origin, vertices[(i + 1) % n] - origin);
-  if (area2 < 0) std::reverse(vertices.begin(), vertices.end());
+  const bool reversed = area2 < 0;
+  if (reversed) std::reverse(vertices.begin(), vertices.end());
+  // Messages number the vertices as given.
+  auto given = [&](int i) { return reversed ? n - 1 - i : i; };
   double scale = 0;
   for (const auto& v : vertices) scale = std::max(scale, (v - origin).cwiseAbs().maxCoeff());
   const double eps = 1e-12 * std::max(1.0, scale * scale);
@@ -74,7 +77,8 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
   for (int i = 0; i < n; ++i) {
     if ((vertices[(i + 1) % n] - vertices[i]).norm() <= 1e-12 * std::max(1.0, scale)) {
       std::ostringstream m;
-      m << field << ": vertices " << i << " and " << (i + 1) % n
+      const int a = given(i), b = given((i + 1) % n);
+      m << field << ": vertices " << std::min(a, b) << " and " << std::max(a, b)
         << " coincide; remove the repeated point";
       throw Error(m.str());
     }
@@ -86,13 +90,13 @@ ConvexPolygon::ConvexPolygon(std::vector<Eigen::Vector2d> vertices, const std::s
     const double turn = Cross(b - a, c - b);
     if (std::abs(turn) <= eps) {
       std::ostringstream m;
-      m << field << ": vertex " << (i + 1) % n
+      m << field << ": vertex " << given((i + 1) % n)
         << " lies on the straight line through its neighbours; remove it (a vertex must turn the outline)";
       throw Error(m.str());
     }
     if (turn < 0) {
       std::ostringstream m;
-      m << field << ": the polygon is not strictly convex at vertex " << (i + 1) % n
+      m << field << ": the polygon is not strictly convex at vertex " << given((i + 1) % n)
         << " (or is self-intersecting); split it into convex pieces";
       throw Error(m.str());
     }

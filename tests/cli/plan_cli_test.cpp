@@ -66,7 +66,19 @@ TEST(PlanCli, AFolderWithTheUsersFilesIsNotReplaced) {
   fs::copy_file(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml", project / "park.yaml");
   std::ofstream(project / "notes.txt") << "mine";
   std::ofstream(project / "sub" / "other.yaml") << "name: other";
-  EXPECT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + project.string()), 2);
+  const fs::path err = project.parent_path() / ("cartrailer_cli_project_err" + std::to_string(::getpid()));
+  EXPECT_EQ(WEXITSTATUS(std::system((std::string(CT_CLI) + " plan " + (project / "park.yaml").string() + " -o " +
+                                     project.string() + " >/dev/null 2>" + err.string())
+                                        .c_str())),
+            2);
+  {
+    std::ifstream in(err);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("holds what no cartrailer run writes (notes.txt, park.yaml, sub/)"), std::string::npos)
+        << text.str();
+  }
+  fs::remove(err);
   EXPECT_TRUE(fs::is_regular_file(project / "park.yaml"));
   EXPECT_TRUE(fs::is_regular_file(project / "notes.txt"));
   EXPECT_TRUE(fs::is_regular_file(project / "sub" / "other.yaml"));
@@ -75,9 +87,13 @@ TEST(PlanCli, AFolderWithTheUsersFilesIsNotReplaced) {
   const fs::path run = project / "run";
   ASSERT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + run.string()), 0);
   ASSERT_EQ(RunCli("plan " + (project / "park.yaml").string() + " -o " + run.string()), 0);
-  // --initial is a path of the shell's, from the working directory.
-  const std::string cd = "cd " + project.string() + " && ";
-  EXPECT_EQ(std::system((cd + CT_CLI + " plan park.yaml --initial run/coefficients.csv -o again >/dev/null 2>&1").c_str()),
+  // --initial is a path of the shell's, from the working directory (here
+  // the project's parent, not the scenario's folder).
+  const std::string cd = "cd " + project.parent_path().string() + " && ";
+  const std::string name = project.filename().string();
+  EXPECT_EQ(std::system((cd + CT_CLI + " plan " + name + "/park.yaml --initial " + name + "/run/coefficients.csv -o " +
+                         name + "/again >/dev/null 2>&1")
+                            .c_str()),
             0);
   std::ifstream in(project / "again" / "plan.json");
   EXPECT_EQ(nlohmann::json::parse(in)["iterations"], 0);

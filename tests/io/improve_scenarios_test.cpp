@@ -18,11 +18,20 @@ namespace {
 
 class ImproveScenario : public ::testing::TestWithParam<const char*> {};
 
+Scenario Paper(const std::string& name) {
+  return LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+// The scenario's plan from its own initial guess and stages (the paper's).
+PlanResult PlanFromItsGuess(const Scenario& s) {
+  return Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+}
+
 }  // namespace
 
 TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
-  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
-  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  Scenario s = Paper(GetParam());
+  const PlanResult plan = PlanFromItsGuess(s);
   ASSERT_EQ(plan.status, PlanStatus::kConverged);
   // A budget by iterations, not time, so the test does not depend on the
   // machine's speed.
@@ -75,8 +84,8 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
 // most times (3) before its correction. Either way the plan stays converged,
 // exactly checked, and no worse.
 TEST(ImproveScenarioTrialResidual, TrialStepsAboveTheBoundAreShortenedBeforeTheirCorrection) {
-  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
-  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  Scenario s = Paper("parallel_park");
+  const PlanResult plan = PlanFromItsGuess(s);
   ASSERT_EQ(plan.status, PlanStatus::kConverged);
   s.improve.time_limit = 1e3;
   s.improve.iterations = 3;
@@ -98,8 +107,8 @@ TEST(ImproveScenarioCleanUp, ThePlannerHoldsTheMergedDirectionPattern) {
   // The paper's dock plan has a short run; corrected to the pattern with it
   // merged, the plan converges with every node of the pattern's sign, the
   // speed at rest at both ends, and exactly the pattern's direction changes.
-  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
-  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  Scenario s = Paper("dock_trailer");
+  const PlanResult plan = PlanFromItsGuess(s);
   ASSERT_EQ(plan.status, PlanStatus::kConverged);
   const double L0 = s.problem.vehicle.params().wheelbase;
   PlanStage clean = s.stages.back();
@@ -133,8 +142,8 @@ TEST(ImproveScenarioCleanUp, ThePlannerHoldsTheMergedDirectionPattern) {
 // describes the maneuver. Exactly checked, and with the merges off the
 // plan keeps its 3.
 TEST(ImproveScenarioMerges, TheDoubleTrailersLastShortRunIsMergedAlone) {
-  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/double_trailer_park.yaml");
-  const PlanResult plan = Plan(s.problem, s.stages, InitialCoefficients(s), s.planner);
+  Scenario s = Paper("double_trailer_park");
+  const PlanResult plan = PlanFromItsGuess(s);
   ASSERT_EQ(plan.status, PlanStatus::kConverged);
   s.improve.time_limit = 1e3;
   s.improve.merge_run = 0;

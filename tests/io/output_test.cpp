@@ -90,6 +90,12 @@ TEST(OutputSet, PublishRefusesAFolderWithFilesNoRunWrites) {
   // replaced.
   fs::remove_all(dir / "sub");
   fs::remove(dir / "my_lot.yaml");
+  std::ofstream(dir / ".report.html.tmp.4242") << "a killed report's temporary";
+  std::ofstream(dir / ".notes.txt.tmp.4242") << "not a run's";
+  EXPECT_THROW(RequireRunFolder(dir.string()), Error);
+  fs::remove(dir / ".notes.txt.tmp.4242");
+  EXPECT_NO_THROW(RequireRunFolder(dir.string()));
+  EXPECT_NO_THROW(RequireRunFolder((parent / "not_there").string()));
   set.Publish(dir.string());
   EXPECT_EQ(ReadText((dir / "plan.json").string()), "new");
   const fs::path empty = parent / "empty";

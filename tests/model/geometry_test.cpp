@@ -180,6 +180,16 @@ TEST(Geometry, RejectsDegenerateNonConvexAndNonFinitePolygonsNamingTheField) {
   EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}, {2, 0}}, "p"); }).find("lies on the straight line"), std::string::npos);
   EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, std::nan("")}, {0, 1}}, "p"); }).find("finite"), std::string::npos);
   EXPECT_NE(message([] { ConvexPolygon::Box(1, 0, 0, 1, "room"); }).find("room"), std::string::npos);
+  // Vertices are numbered as given, clockwise too: M (vertex 1) on the edge
+  // from A to B, and a repeated B (vertices 2 and 3).
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {0, 1}, {0, 2}, {2, 2}, {2, 0}}, "p"); }).find("vertex 1 lies"),
+            std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}, "p"); }).find("vertex 1 lies"),
+            std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {0, 2}, {2, 2}, {2, 2}, {2, 0}}, "p"); }).find("vertices 2 and 3 coincide"),
+            std::string::npos);
+  EXPECT_NE(message([] { ConvexPolygon({{0, 0}, {2, 0}, {1, 0.2}, {2, 2}, {0, 2}}, "p"); }).find("at vertex 2 "),
+            std::string::npos);
   // Clockwise input is accepted and reoriented.
   const ConvexPolygon cw({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, "cw");
   EXPECT_TRUE(cw.Contains({0.5, 0.5}));

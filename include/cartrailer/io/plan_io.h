@@ -15,6 +15,17 @@ struct Scenario;
 
 // Collects files in memory and writes them so that no reader ever sees a
 // half-written set.
+// Throws Error naming what `dir` holds, when it is a folder (a link to one is
+// not looked into) holding anything not named like a file a run writes
+// (scenario.yaml, path.csv, coefficients.csv, plan.json, summary.json,
+// trajectory.csv, gains.csv, log.csv, report.html, calibration.csv,
+// calibration.json, fig_*.svg, a killed run's ".<one of those>.tmp.<pid>")
+// or in `also`: OutputSet::Publish replaces such a folder whole, and a
+// user's files are not to go with it. (An entry is judged by its name: a
+// folder of the user's named plan.json would go.) Nothing when `dir` does
+// not exist. The commands call it before their work, Publish again.
+void RequireRunFolder(const std::string& dir, const std::vector<std::string>& also = {});
+
 class OutputSet {
  public:
   void Add(const std::string& name, std::string contents);
@@ -34,12 +45,8 @@ class OutputSet {
   // first, so a reader sees the old folder, no folder, or the new one, never
   // a mix), fsyncs the parent and deletes the old folder. On failure `dir` is
   // untouched and the temporary folder removed. An existing `dir` must be an
-  // earlier run's folder: throws Error, before writing anything, when it
-  // holds anything not named like a file a run writes (scenario.yaml,
-  // path.csv, coefficients.csv, plan.json, summary.json, trajectory.csv,
-  // gains.csv, log.csv, report.html, calibration.csv, calibration.json,
-  // fig_*.svg) or these files, naming them: a user's files or folders are
-  // never deleted. Hold an OutputLock on `dir`.
+  // earlier run's folder (RequireRunFolder with these files' names), checked
+  // before anything is written. Hold an OutputLock on `dir`.
   void Publish(const std::string& dir) const;
 
  private:

@@ -66,9 +66,11 @@ struct AutoPlanOptions {
   int race_slice = 2000;
   // A rough path whose polish did not converge, and which ended more than
   // this fraction of its goal region away from the goal (position, or a
-  // heading), has its search run once more (once per level and end) with
-  // the region's tolerances scaled by it and goal shots from the first
-  // expansion (FrontEndOptions::shots_after = 0). (0, 1); 0: no such retry.
+  // heading), has its search run once more (once per level and end) in the
+  // plain region (not widened by the goal's free space) with its
+  // tolerances, or the widened region's when smaller, scaled by this
+  // fraction, and goal shots from the first expansion
+  // (FrontEndOptions::shots_after = 0). [0, 1); 0: no such retry.
   double tight_region = 0.5;
   // Named guesses tried last.
   bool named_guesses = true;

@@ -14,8 +14,11 @@
 // corrected by the planner to its direction pattern with the short runs
 // merged (MergeShortRuns, PlanStage::direction), accepted when it converges
 // with fewer direction changes and J at most cusp_weight per change removed
-// above the input's. The best accepted iterate is kept; the input plan is
-// returned unchanged when nothing is accepted. Derivation:
+// above the input's; then merges of single short runs the same way
+// (ImproveOptions::merge_run). The last accepted iterate is kept (each
+// accepted trial lowers J; an accepted clean-up or merge has fewer
+// direction changes); the input plan is returned unchanged when nothing is
+// accepted. Derivation:
 // ../docs/planner.md, "Improvement" and "Clean-up of direction changes".
 #include <Eigen/Dense>
 #include <string>
@@ -75,7 +78,7 @@ struct ImproveOptions {
   // like the clean-up; a refused run is tried again only after a merge is
   // accepted, and three refusals in a row end the merges. >= 0; 0 turns
   // them off. Default 1: on 300 generated plans (seed 7) the direction
-  // changes fell from 734 to 532 (path length -0.4 %); 5 of the 126 runs
+  // changes fell from 734 to 535 (path length -0.3 %); 5 of the 126 runs
   // of 0.2-1 wheelbases tried were merged, among them the paper double
   // trailer's (3 direction changes -> 2).
   double merge_run = 1.0;
@@ -94,7 +97,7 @@ double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double
                 double cusp_scale, const Eigen::VectorXd& lambda, Eigen::VectorXd* gradient);
 
 enum class ImproveStatus {
-  kImproved,       // at least one trial was accepted
+  kImproved,       // at least one trial, clean-up or merge was accepted
   kNoImprovement,  // no trial lowered the cost with the plan converged
   kSkipped,        // objective none, or the input plan had not converged
 };
@@ -104,17 +107,19 @@ struct ImproveResult {
   ImproveStatus status = ImproveStatus::kSkipped;
   // The best converged plan (the input plan when nothing was accepted).
   PlanResult plan;
-  // Cost of the input plan, then of each accepted iterate (the clean-up's,
-  // when accepted, may be higher than the input's; every later one is lower
-  // than the one before).
+  // Cost of the input plan, then of each accepted iterate: first the
+  // clean-up's and the merges' (objective.size() - 1 - accepted of them;
+  // each may be higher than the one before, by at most cusp_weight per
+  // direction change it removed), then the trials' (each lower than the
+  // one before).
   std::vector<double> objective;
   int trials = 0;    // trial steps taken
   int accepted = 0;  // of which accepted
   // Times a trial step was shortened before its correction
   // (ImproveOptions::trial_residual), at most 3 per trial.
   int shortened = 0;
-  // The clean-up of direction changes: the plan's count before and after
-  // (equal when it was not tried or not accepted), and whether it was.
+  // The clean-up of direction changes and the merges: the plan's count
+  // before and after (equal when none was accepted), and whether one was.
   int cusps_before = 0;
   int cusps_after = 0;
   bool cleaned = false;
