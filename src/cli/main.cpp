@@ -45,6 +45,7 @@ int RunPlan(const std::string& scenario_file, const std::string& out_dir, bool j
   ct::io::PlanScenarioOptions options;
   options.time_limit = time_limit;
   const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s, options);
+  for (const std::string& w : sp.warnings) std::cerr << "warning: " << s.file << ": " << w << "\n";
   const ct::PlanResult& r = sp.result;
   const ct::PathCheck& c = sp.check;
   const nlohmann::json& j = sp.json;
@@ -111,7 +112,9 @@ ct::PlanResult PlanOrReuse(const ct::io::Scenario& s, const std::string& scenari
       return r;
     }
   }
-  return ct::io::PlanScenario(s).result;  // planned and improved
+  const ct::io::ScenarioPlan sp = ct::io::PlanScenario(s);  // planned and improved
+  for (const std::string& w : sp.warnings) std::cerr << "warning: " << s.file << ": " << w << "\n";
+  return sp.result;
 }
 
 int RunSimulate(const std::string& scenario_file, const std::string& out_dir, const std::string& profile_name,

@@ -1,5 +1,7 @@
 #include "cartrailer/io/pipeline.h"
 
+#include <sstream>
+
 #include <chrono>
 #include <cmath>
 
@@ -14,6 +16,26 @@ namespace {
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The path's integration error, estimated by step doubling: the same
+// inputs integrated with twice the steps (RK4's error falls 32-fold when
+// the step halves, so the difference is the coarse path's error within
+// 4 %), at the coarse nodes: the largest position difference of the rear
+// axle (problem units) and of an angle (steering, headings; rad).
+std::pair<double, double> IntegrationError(const Scenario& s, const PlanResult& r) {
+  if (r.nodes.cols() < 2 || r.coefficients.size() == 0) return {0.0, 0.0};
+  PlannerOptions fine = s.planner;
+  fine.num_steps = 2 * (static_cast<int>(r.nodes.cols()) - 1);
+  PlanResult f = r;
+  FillPathCentred(s.problem, fine, &f);
+  double position = 0, angle = 0;
+  for (int k = 0; k < r.nodes.cols(); ++k) {
+    const Eigen::VectorXd d = f.nodes.col(2 * k) - r.nodes.col(k);
+    position = std::max(position, d.head<2>().norm());
+    angle = std::max(angle, d.tail(d.size() - 2).cwiseAbs().maxCoeff());
+  }
+  return {position, angle};
 }
 
 }  // namespace
@@ -67,6 +89,24 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   FillPathCentred(s.problem, s.planner, &out.result);
   out.check = CheckPlan(s, out.result);
   out.json = PlanJson(s, out.result, out.check);
+  // The exact check holds at the nodes and half-way points of the
+  // integration the planner used; with too few steps (planner.steps) the
+  // vehicle driven by these inputs goes elsewhere. Warned when the error
+  // eats a quarter of the clearance margin (a thousandth of a wheelbase
+  // without one) or 0.5 degrees.
+  const auto [position, angle] = IntegrationError(s, out.result);
+  const double L0 = s.problem.vehicle.params().wheelbase;
+  out.json["integration_error"] = {{"position", position / s.units.length}, {"angle", angle / s.units.angle}};
+  const double position_bound = std::max(0.25 * s.problem.clearance_margin, 1e-3 * L0);
+  if (position > position_bound || angle > 0.5 * M_PI / 180) {
+    std::ostringstream w;
+    w << "planner.steps = " << out.result.nodes.cols() - 1 << " is too few for this path: integrated with twice the steps, "
+      << "the vehicle ends up to " << position / s.units.length << " " << s.units.length_name << " and "
+      << angle * 180 / M_PI << " degrees away from these nodes, so the path checked is not the one these inputs "
+      << "drive; raise planner.steps (400 is typical)";
+    out.warnings.push_back(w.str());
+  }
+  out.json["warnings"] = out.warnings;
   out.json["objective"] = ImproveJson(improved, s.improve);
   return out;
 }

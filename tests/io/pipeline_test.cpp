@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "cartrailer/control/tracking.h"
+#include "cartrailer/io/plan_io.h"
 #include "cartrailer/model/error.h"
 #include "cartrailer/sim/calibration_mode.h"
 
@@ -108,6 +111,41 @@ TEST(SimulateScenario, AnUnknownProfileIsBadInputNamingIt) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("bumpy"), std::string::npos) << e.what();
   }
+}
+
+// The exact check holds at the planner's own nodes; with too few steps the
+// inputs drive the vehicle elsewhere. The paper's dock with 400 steps: the
+// step-doubling estimate is far below the margin and nothing is said. With
+// 40 steps (from the 400-step plan's coefficients, the given start alone,
+// so it converges in a few iterations): the estimate is large, plan.json
+// carries it and a warning names planner.steps.
+TEST(PlanScenario, AnIntegrationTooCoarseForThePathIsWarnedAbout) {
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
+  const ScenarioPlan fine = PlanScenario(s);
+  ASSERT_TRUE(fine.converged());
+  EXPECT_TRUE(fine.warnings.empty());
+  EXPECT_LT(fine.json["integration_error"]["position"].get<double>(), 1e-3);  // inch
+  EXPECT_LT(fine.json["integration_error"]["angle"].get<double>(), 1e-2);     // degree
+  EXPECT_TRUE(fine.json["warnings"].empty());
+  const std::filesystem::path csv =
+      std::filesystem::temp_directory_path() / ("cartrailer_coarse_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(csv) << CoefficientsCsv(fine.result);
+  s.initial_guess.coefficients_file = csv.string();
+  s.planner.num_steps = 40;
+  s.fallback = false;  // the given start alone
+  s.improve.iterations = 0;
+  const ScenarioPlan coarse = PlanScenario(s);
+  std::filesystem::remove(csv);
+  ASSERT_TRUE(coarse.converged()) << coarse.result.message;
+  ASSERT_EQ(coarse.warnings.size(), 1u);
+  EXPECT_NE(coarse.warnings[0].find("planner.steps = 40 is too few for this path"), std::string::npos)
+      << coarse.warnings[0];
+  EXPECT_EQ(coarse.json["warnings"].size(), 1u);
+  // The estimate is that of its path: the same inputs with 80 steps,
+  // against its 40 (above the bounds: a quarter of the 1 in margin, 0.5 deg).
+  const double position = coarse.json["integration_error"]["position"].get<double>();
+  const double angle = coarse.json["integration_error"]["angle"].get<double>();
+  EXPECT_GT(std::max(position / 0.25, angle / 0.5), 1.0) << position << " in, " << angle << " deg";
 }
 
 TEST(MakeTrajectory, ATrajectoryBeyondTheMemoryBoundIsBadInput) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cartrailer/control/lqr.h"
 #include "cartrailer/io/calibration_file.h"
@@ -30,6 +31,9 @@ struct ScenarioPlan {
   PlanResult result;   // the plan (or the best iterate, when not converged)
   PathCheck check;     // the exact check at nodes and half-way points
   nlohmann::json json;  // plan.json
+  // Said on stderr by the commands, and in plan.json's "warnings": e.g. an
+  // integration too coarse for the path (plan.json "integration_error").
+  std::vector<std::string> warnings;
   bool converged() const { return result.status == PlanStatus::kConverged; }
 };
 
