@@ -307,30 +307,44 @@ class StageSolver {
       // rows that have a seed (the goal rows and the active penalty
       // pieces), not with the 2M coefficients.
       seeds_.Clear(n_);
-      integrator_.IntegrateForAdjoint(problem_.start, lambda,
-                                      [&](int k, const Eigen::VectorXd& x) { node(k, x, nullptr); });
+      nodes_.resize(n_, integrator_.num_steps() + 1);
+      integrator_.IntegrateForAdjoint(problem_.start, lambda, [&](int k, const Eigen::VectorXd& x) {
+        nodes_.col(k) = x;
+        node(k, x, nullptr);
+      });
       integrator_.Adjoint(seeds_, &J_rows_, &seed_rows_);
       for (int r = 0; r < static_cast<int>(seed_rows_.size()); ++r) G->row(seed_rows_[r]) += J_rows_.row(r);
     } else if (G) {
-      integrator_.IntegrateWithSensitivity(
-          problem_.start, lambda,
-          [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) { node(k, x, &S); });
+      nodes_.resize(n_, integrator_.num_steps() + 1);
+      integrator_.IntegrateWithSensitivity(problem_.start, lambda,
+                                           [&](int k, const Eigen::VectorXd& x, const SensitivityMatrix& S) {
+                                             nodes_.col(k) = x;
+                                             node(k, x, &S);
+                                           });
     } else {
       integrator_.Integrate(problem_.start, lambda, &nodes_);
       for (int k = 0; k <= integrator_.num_steps(); ++k) node(k, nodes_.col(k), nullptr);
     }
+    nodes_lambda_ = lambda;
     // The rows that depend on the states here (goal rows and the active
     // penalty pieces): the next Jacobian's, at this point or one close by.
     state_rows_ = n_;
     for (int i = n_; i < n_ + p_ * segments_; ++i) state_rows_ += (*psi)[i] != 0.0;
     *violation = p_ + d_ > 0 ? std::max(0.0, worst) : 0.0;
-    if (root_) {
-      for (int i = n_; i < n_ + p_ * segments_; ++i) {
-        if ((*psi)[i] <= 0) continue;
-        const double root = std::sqrt((*psi)[i]);
-        if (G) G->row(i) /= 2 * root;
-        (*psi)[i] = root;
-      }
+    if (root_) TakeRoots(psi, G);
+  }
+
+  // The root penalty (PlannerOptions::root_penalty) from the plain one:
+  // each active penalty piece psi_i > 0 becomes sqrt(psi_i), its row of G
+  // divided by 2 sqrt(psi_i). Evaluate applies it in root mode; the solver
+  // applies it to an evaluation of plain mode when it switches, rather than
+  // evaluating again (the same numbers).
+  void TakeRoots(Eigen::VectorXd* psi, Eigen::MatrixXd* G) const {
+    for (int i = n_; i < n_ + p_ * segments_; ++i) {
+      if ((*psi)[i] <= 0) continue;
+      const double root = std::sqrt((*psi)[i]);
+      if (G) G->row(i) /= 2 * root;
+      (*psi)[i] = root;
     }
   }
 
@@ -355,7 +369,12 @@ class StageSolver {
   bool ConstraintsSatisfied(const Eigen::VectorXd& lambda, double node_violation) {
     if (node_violation > 0) return false;
     if (p_ == 0) return true;  // (a direction pattern is checked at the nodes)
-    integrator_.Integrate(problem_.start, lambda, &nodes_);
+    // The nodes of the last evaluation when it was at lambda (the solver
+    // checks the point it has just evaluated): the same integration.
+    if (nodes_lambda_.size() != lambda.size() || nodes_lambda_ != lambda) {
+      integrator_.Integrate(problem_.start, lambda, &nodes_);
+      nodes_lambda_ = lambda;
+    }
     Eigen::MatrixXd all(n_, 2 * integrator_.num_steps() + 1);
     all.leftCols(integrator_.num_steps() + 1) = nodes_;
     for (int k = 0; k < integrator_.num_steps(); ++k) {
@@ -413,6 +432,7 @@ class StageSolver {
   Eigen::VectorXd c_, J_steer_mid_, sweep_, rho_, f1_;
   Eigen::RowVectorXd w_;
   Eigen::MatrixXd Jc_, nodes_, J_rows_;
+  Eigen::VectorXd nodes_lambda_;  // the coefficients nodes_ were integrated from
   StateSeeds seeds_;
   std::vector<int> seed_rows_;
   std::vector<Pose> poses_;
@@ -469,7 +489,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     if (options.root_penalty && !solver.root() && rec.goal_error < options.polish_threshold &&
         violation < options.polish_threshold) {
       solver.set_root(true);
-      solver.Evaluate(*lambda, &psi, &G, &violation);
+      solver.TakeRoots(&psi, &G);
       best_norm = psi.norm();
       best = *lambda;
       best_history.clear();
