@@ -386,6 +386,7 @@ int TrailerCount(Rng& rng, const std::string& family) {
   if (family == "dock") return rng.Int(1, 2);
   if (family == "corridor") return rng.Int(1, 3);
   if (family == "cluttered") return rng.Int(0, 2);
+  if (family == "open") return rng.Int(0, 3);
   return 0;  // parking_lot: the car alone
 }
 
@@ -686,6 +687,69 @@ void ClutteredScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
   scene->note = "cluttered";
 }
 
+// Long drives in an open yard: an L turn, a U turn or a lane change,
+// forward, each ending straight (every jackknife settled), with a chance of
+// a reverse leg after it (steered by the stabilizing cascade with
+// trailers). Paths of 3 to 10 vehicle lengths, where the short rooms of the
+// other families have 1 to 3.
+std::vector<Segment> OpenSegments(Rng& rng, const VehicleParams& p, std::string* kind) {
+  const double total = TotalLength(p);
+  std::vector<Segment> segs;
+  Segment forward{1.0, {}};
+  forward.pieces.push_back({0.0, rng.Uniform(0.5, 2.0) * total});
+  const double sign = rng.Sign();
+  const double r = rng.Uniform(0, 1);
+  if (r < 0.4) {
+    *kind = "L turn";
+    forward.pieces.push_back({sign * rng.Uniform(0.3, 1.0), 20 * total, rng.Uniform(60, 120) * kDeg});
+  } else if (r < 0.7) {
+    *kind = "U turn";
+    forward.pieces.push_back({sign * rng.Uniform(0.5, 1.0), 30 * total, rng.Uniform(150, 200) * kDeg});
+  } else {
+    *kind = "lane change";
+    const double kappa = rng.Uniform(0.2, 0.7), turn = rng.Uniform(15, 40) * kDeg;
+    forward.pieces.push_back({sign * kappa, 10 * total, turn});
+    forward.pieces.push_back({0.0, rng.Uniform(0.0, 1.0) * total});
+    forward.pieces.push_back({-sign * kappa, 10 * total, turn});
+  }
+  forward.pieces.push_back({0.0, rng.Uniform(1.0, 2.5) * total, 0.0, true});
+  segs.push_back(forward);
+  if (rng.Chance(0.3)) {
+    segs.push_back({-1.0, {{rng.Uniform(-0.5, 0.5), rng.Uniform(0.5, 1.5) * total}, {0.0, 0.5 * total, 0.0, true}}});
+  }
+  return segs;
+}
+
+// A yard with room to spare (half a vehicle length to three lengths beyond
+// the witness on each side) and one to four obstacles slid against it, the
+// first one tight.
+void OpenScene(Rng& rng, const Draw& d, const Swept& sw, const std::string& kind, Scene* scene) {
+  const double reach = 10 * TotalLength(d.params);
+  const double tol = 1e-4 * d.margin;
+  const double car = Length(d.params), total = TotalLength(d.params);
+  const Frame f = PoseFrame(sw.car_poses.front());
+  scene->room = RoomAround(sw, f, {rng.Uniform(0.5, 3.0) * total, rng.Uniform(0.5, 3.0) * total,
+                                   rng.Uniform(0.5, 3.0) * total, rng.Uniform(0.5, 3.0) * total});
+  const int count = rng.Int(1, 4);
+  const int samples = static_cast<int>(sw.car_poses.size());
+  for (int i = 0; i < count; ++i) {
+    const int k = rng.Int(0, samples - 1);
+    const Pose& p = rng.Chance(0.5) ? sw.car_poses[k] : sw.last_poses[k];
+    const double ang = p.heading + rng.Sign() * M_PI / 2 + rng.Uniform(-1, 1);
+    const Vec2 dir(std::cos(ang), std::sin(ang));
+    Named o = RandomObstacle(rng, rng.Uniform(0.5, 2.0) * car, p.position, i + 1);
+    o.name = "yard_" + std::to_string(i + 1);
+    const double c = i == 0 ? Tight(rng, d) : d.margin * rng.Uniform(1.25, 6.0);
+    if (Slide(sw, {&o}, dir, c, reach, tol) && !Outside(scene->room, o.pieces)) {
+      scene->obstacles.push_back(o);
+    } else if (i == 0) {
+      scene->room.clear();  // no tight obstacle: draw again
+      return;
+    }
+  }
+  scene->note = "open yard, " + kind;
+}
+
 // ---------------------------------------------------------------------------
 // Writing.
 
@@ -849,6 +913,7 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
   std::vector<Segment> segs;
   int lot_kind = 0;
   bool reverse_in = false, l_shaped = false;
+  std::string open_kind;
   if (family == "parallel_park") segs = ParallelSegments(rng, d);
   else if (family == "dock") segs = DockSegments(rng, d.params);
   else if (family == "corridor") segs = CorridorSegments(rng, d.params, l_shaped = variant < 0.5);
@@ -856,7 +921,8 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
     lot_kind = variant < 0.4 ? 0 : (variant < 0.7 ? 1 : 2);
     reverse_in = lot_kind == 0 && rng.Chance(0.5);
     segs = LotSegments(rng, d, lot_kind, reverse_in, rng.Sign());
-  } else segs = ClutteredSegments(rng, d.params);
+  } else if (family == "open") segs = OpenSegments(rng, d.params, &open_kind);
+  else segs = ClutteredSegments(rng, d.params);
 
   // Samples 1/25 of the margin apart, or closer until no footprint corner
   // moves more than a tenth of the margin between samples.
@@ -874,6 +940,7 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
   else if (family == "dock") DockScene(rng, d, sw, &a.scene);
   else if (family == "corridor") CorridorScene(rng, d, sw, l_shaped, &a.scene);
   else if (family == "parking_lot") LotScene(rng, d, sw, lot_kind, reverse_in, &a.scene);
+  else if (family == "open") OpenScene(rng, d, sw, open_kind, &a.scene);
   else ClutteredScene(rng, d, sw, &a.scene);
   if (a.scene.room.empty()) return std::nullopt;
   // An obstacle wholly outside the room is no obstacle at all.
@@ -889,8 +956,10 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
 }  // namespace
 
 const std::vector<std::string>& GeneratorFamilies() {
-  static const std::vector<std::string> families = {"parallel_park", "dock", "corridor",
-                                                    "parking_lot", "cluttered", "mixed"};
+  // (mixed draws from the first five: "open", added after it, leaves every
+  // mixed instance of a seed as it was)
+  static const std::vector<std::string> families = {"parallel_park", "dock", "corridor", "parking_lot",
+                                                    "cluttered", "mixed", "open"};
   return families;
 }
 
@@ -898,7 +967,7 @@ GeneratedScenario GenerateScenario(const std::string& family, int index, std::ui
   const auto& families = GeneratorFamilies();
   if (std::find(families.begin(), families.end(), family) == families.end()) {
     throw Error("generate: unknown family '" + family +
-                "'; use parallel_park, dock, corridor, parking_lot, cluttered or mixed");
+                "'; use parallel_park, dock, corridor, parking_lot, cluttered, mixed or open");
   }
   if (index < 0) throw Error("generate: index = " + std::to_string(index) + " must be >= 0");
   Rng rng(SplitMix(SplitMix(seed) ^ HashName(family) ^ SplitMix(static_cast<std::uint64_t>(index) + 1)));

@@ -979,14 +979,17 @@ class Search {
     for (int b = 0; b < nb_; ++b) {
       h = std::max(h, maps_[b][grid_.CellOf(poses_[b].position)]);
     }
-    const double turn = std::abs(WrapAngle(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]));
+    // Headings are continuous (a goal of 270 degrees from 0 is three
+    // quarters of a turn counter-clockwise, not a quarter clockwise): the
+    // turn still to make is the plain difference, not the wrapped one.
+    const double turn = std::abs(x[StateIndex::Heading(0)] - p_.goal[StateIndex::Heading(0)]);
     h = std::max(h, pose_h_(x[StateIndex::kX], x[StateIndex::kY], x[StateIndex::Heading(0)]));
     h = std::max(h, r_min_ * turn);
     // A trailer's heading turns by at most about its heading error per
     // hitch-to-axle length driven (d theta_i / ds = sin(beta_i) / L_i plus
     // the hitch offset's term): aligning a trailer takes distance.
     for (int t = 1; t < nb_ && o_.trailer_heading_weight > 0; ++t) {
-      const double error = std::abs(WrapAngle(x[StateIndex::Heading(t)] - p_.goal[StateIndex::Heading(t)]));
+      const double error = std::abs(x[StateIndex::Heading(t)] - p_.goal[StateIndex::Heading(t)]);
       h = std::max(h, o_.trailer_heading_weight * veh_.params().trailers[t - 1].hitch_to_axle * error);
     }
     return h;
@@ -1003,7 +1006,9 @@ class Search {
     *angle = 0;
     for (int b = 0; b < nb_; ++b) {
       *position = std::max(*position, (poses_[b].position - goal_poses_[b].position).norm());
-      *angle = std::max(*angle, std::abs(WrapAngle(poses_[b].heading - goal_poses_[b].heading)));
+      // (continuous headings: a path that turned the other way round ends a
+      // full turn away from the goal, not at it)
+      *angle = std::max(*angle, std::abs(poses_[b].heading - goal_poses_[b].heading));
     }
   }
 
@@ -1046,6 +1051,10 @@ class Search {
       key ^= key >> 29;
     };
     mix(ix | (iy << 16) | (ih << 32));
+    // The car's turns so far: a pose reached after a full turn more is
+    // another state of the continuous-heading problem (its goal is a full
+    // turn away), not a duplicate to prune.
+    mix(static_cast<uint64_t>(std::lround((x[StateIndex::Heading(0)] - WrapAngle(x[StateIndex::Heading(0)])) / (2 * M_PI)) + 1024));
     mix(static_cast<uint64_t>(tight));
     // In the open the steering level and direction stay out of the key
     // (as in Dolgov et al.): otherwise every basin of the heuristic is

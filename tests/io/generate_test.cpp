@@ -107,8 +107,10 @@ void WitnessesAreRealisticManeuvers(const Instance& in) {
   const std::vector<int> dirs = Directions(in.g.witness);
   int changes = 0;
   for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
-  EXPECT_GE(changes, 1) << in.g.name;
-  EXPECT_LE(changes, 4) << in.g.name;
+  // (open: long drives, forward with a reverse leg at times)
+  const bool open = in.g.drawn_family == "open";
+  EXPECT_GE(changes, open ? 0 : 1) << in.g.name;
+  EXPECT_LE(changes, open ? 1 : 4) << in.g.name;
   // A few car lengths, not a wander.
   double length = 0;
   for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
@@ -118,8 +120,8 @@ void WitnessesAreRealisticManeuvers(const Instance& in) {
   const double car = vp.wheelbase + vp.front_overhang + vp.rear_overhang;
   double vehicle = car;
   for (const TrailerParams& t : vp.trailers) vehicle += t.hitch_to_axle + t.rear_overhang;
-  EXPECT_GT(length, 1.0 * car) << in.g.name;
-  EXPECT_LT(length, 12.0 * vehicle) << in.g.name;
+  EXPECT_GT(length, (open ? 2.0 : 1.0) * car) << in.g.name;
+  EXPECT_LT(length, (open ? 25.0 : 12.0) * vehicle) << in.g.name;
   // Steering is continuous: no jump between samples beyond the rate bound.
   for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
     const double ds = (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
@@ -165,7 +167,7 @@ void VehiclesAndLimitsAreWithinTheStatedRanges(const Instance& i) {
   EXPECT_GE(i.s.problem.clearance_margin / in, 0.75 - 1e-12) << i.g.name;
   EXPECT_LE(i.s.problem.clearance_margin / in, 1.25 + 1e-12) << i.g.name;
   const int lo = f == "dock" || f == "corridor" ? 1 : 0;
-  const int hi = f == "corridor" ? 3 : 2;
+  const int hi = f == "corridor" || f == "open" ? 3 : 2;
   EXPECT_GE(n, lo) << i.g.name;
   EXPECT_LE(n, hi) << i.g.name;
 }
@@ -193,6 +195,9 @@ void SceneOfItsFamily(const Instance& in) {
   if (f == "parallel_park") {
     EXPECT_TRUE(HasObstacle(in.s, "front_car") && HasObstacle(in.s, "rear_car") && HasObstacle(in.s, "curb"))
         << in.g.name << "\n" << in.g.yaml;
+  }
+  if (f == "open") {
+    EXPECT_TRUE(HasObstacle(in.s, "yard_1")) << in.g.name << "\n" << in.g.yaml;  // the tight one
   }
   if (f == "dock") {
     EXPECT_TRUE(HasObstacle(in.s, "back_wall") && HasObstacle(in.s, "left_wall") && HasObstacle(in.s, "right_wall"))
@@ -235,6 +240,11 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
       }
     }
     if (family == "mixed") variants.insert(in.g.drawn_family);
+    if (family == "open") {
+      for (const char* kind : {"L turn", "U turn", "lane change"}) {
+        if (first.find(kind) != std::string::npos) variants.insert(kind);
+      }
+    }
   }
   EXPECT_TRUE(turned) << "scenes should be rotated";
   // Deterministic: the same arguments give the same bytes (scenario and
@@ -256,6 +266,9 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
   }
   if (family == "mixed") {
     EXPECT_GE(variants.size(), 3u);
+  }
+  if (family == "open") {
+    EXPECT_GE(variants.size(), 2u);
   }
 }
 

@@ -407,6 +407,31 @@ TEST(FrontEnd, AGoalShotEndsTheSearchWithAClosedLoopDriveOfTheModel) {
   EXPECT_THROW(bad.Validate(), Error);
 }
 
+// Headings are continuous: a goal heading of 270 degrees from 0 is three
+// quarters of a turn counter-clockwise, and -90 a quarter turn clockwise,
+// to the same pose. The search ends near the heading asked for (the goal
+// region's angle is a plain difference, and a pose a full turn further is
+// another state), not at the wrapped one a full turn away.
+TEST(FrontEnd, HeadingsAreContinuousAGoalThreeQuartersOfATurnAwayIsNotAQuarterTurnTheOtherWay) {
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by expansions
+  for (int trailers : {0, 1}) {
+    for (double heading : {-0.5 * M_PI, 1.5 * M_PI}) {
+      SCOPED_TRACE(testing::Message() << trailers << " trailers, goal heading " << heading);
+      PlanProblem p = OpenLot(trailers, Eigen::Vector2d(4.0, -4.0));
+      for (int b = 0; b <= trailers; ++b) p.goal[StateIndex::Heading(b)] = heading;
+      const FrontEndResult r = SearchPath(p, o);
+      ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+      const Eigen::VectorXd end = r.states.col(r.states.cols() - 1);
+      for (int b = 0; b <= trailers; ++b) {
+        EXPECT_LE(std::abs(end[StateIndex::Heading(b)] - heading), r.goal_region_angle) << "body " << b;
+      }
+      EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
+      ExpectEverySampleClear(p, r);
+    }
+  }
+}
+
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
@@ -778,6 +803,25 @@ TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
   EXPECT_LT((moved - near_result.nodes).cwiseAbs().maxCoeff(), 1e-5);
   // And a box that far away is accepted as convex.
   EXPECT_NO_THROW(ConvexPolygon::Box(4.5e9, 4.5e9 + 0.6, 1e9, 1e9 + 0.6, "box"));
+}
+
+// A goal three quarters of a turn counter-clockwise (270 degrees from 0)
+// with a trailer: the plan turns that way round and ends on the heading
+// asked for. (When the front end compared headings modulo a full turn, its
+// rough paths here turned a quarter clockwise and the polish had a full turn
+// to undo: this plan took 2 s instead of 0.06, and 3 of 40 generated open
+// yards with U turns failed.)
+TEST(AutoPlan, AGoalThreeQuartersOfATurnAwayIsReachedTurningThatWay) {
+  PlanProblem p = OpenLot(1, Eigen::Vector2d(4.0, -4.0));
+  p.goal[StateIndex::Heading(0)] = p.goal[StateIndex::Heading(1)] = 1.5 * M_PI;
+  PlannerOptions po;
+  const PlanResult r = PlanAuto(p, {PlanStage{}}, nullptr, po, AutoPlanOptions{});
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  const Eigen::VectorXd end = r.nodes.col(r.nodes.cols() - 1);
+  EXPECT_NEAR(end[StateIndex::Heading(0)], 1.5 * M_PI, po.goal_tolerance);
+  EXPECT_NEAR(end[StateIndex::Heading(1)], 1.5 * M_PI, po.goal_tolerance);
+  // It got there by turning: the heading passed through pi on the way.
+  EXPECT_GT(r.nodes.row(StateIndex::Heading(0)).maxCoeff(), M_PI);
 }
 
 TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {

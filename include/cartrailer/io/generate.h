@@ -14,7 +14,8 @@
 namespace cartrailer::io {
 
 // The family names: parallel_park, dock, corridor, parking_lot, cluttered,
-// mixed (a random one of the others per instance).
+// mixed (a random one of the five before it per instance), open (long
+// drives in a yard with room to spare, 0-3 trailers).
 const std::vector<std::string>& GeneratorFamilies();
 
 struct GeneratedScenario {
