@@ -508,9 +508,15 @@ std::string Summary(const Scenario& s, const PlanResult& r, const PathCheck& c) 
   std::ostringstream m;
   m << s.name << ": " << ToString(r.status) << (r.status == PlanStatus::kConverged ? "" : " (best iterate written)")
     << " in " << r.iterations << " iterations, " << Num(r.wall_time_ms) << " ms; goal error "
-    << Num(r.goal_error_position / s.units.length) << " " << s.units.length_name << ", min clearance "
-    << Num(c.min_clearance / s.units.length) << " " << s.units.length_name << ", " << CountCusps(r)
-    << " cusps";
+    << Num(r.goal_error_position / s.units.length) << " " << s.units.length_name << ", ";
+  // (without a room or obstacles there is nothing to clear: the check's
+  // clearance is its "infinite" 1e300)
+  if (s.problem.room || !s.problem.obstacles.empty()) {
+    m << "min clearance " << Num(c.min_clearance / s.units.length) << " " << s.units.length_name;
+  } else {
+    m << "no room or obstacles to clear";
+  }
+  m << ", " << CountCusps(r) << " cusps";
   if (r.status != PlanStatus::kConverged && !r.stages.empty() && !r.stages.back().history.empty()) {
     double best = 1e300;
     for (const IterationRecord& it : r.stages.back().history) best = std::min(best, it.residual_norm);

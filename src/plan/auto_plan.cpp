@@ -612,6 +612,19 @@ class Portfolio {
     return Record(std::move(r), n.shape, detail.str());
   }
 
+  // Start and goal the same state (within the goal tolerance, in
+  // wheelbases and radians): the path that stays where it is (every
+  // coefficient zero) is exact, and any search would drive a maneuver away
+  // and back (its goal region never holds the start). Tried when that
+  // holds; Plan's own exact check decides.
+  bool AtGoal() {
+    const PlanProblem normalized = local_.Scaled(1.0 / local_.vehicle.params().wheelbase);
+    if ((normalized.start - normalized.goal).cwiseAbs().maxCoeff() > options_.goal_tolerance) return false;
+    const std::vector<PlanStage> main(1);
+    PlanResult r = Run(local_, main, Eigen::VectorXd::Zero(2 * options_.num_terms), false, 1);
+    return Record(std::move(r), "at_goal", "start and goal are the same state: the path that stays where it is");
+  }
+
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
     if (auto_.given_origin == PathOrigin::kGoal) {
       PlanResult r = Run(local_.Reversed(), stages, ReverseCoefficients(lambda), false, 0);
@@ -722,6 +735,7 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   auto done = [&] { return run.Remaining() <= 0; };
   if (given && run.Given(stages, *given)) return run.Finish();
   if (given && !auto_options.fallback) return run.Finish();
+  if (run.AtGoal()) return run.Finish();
   // The tighter end first: the search and the polish start where there is
   // least room, and end in the open where the goal gap is easy to close.
   const PlanProblem& local = run.local();

@@ -188,5 +188,30 @@ TEST(ParseCalibrationFile, AnInsideTableThatIsNotABooleanIsNamed) {
   EXPECT_FALSE(ParseCalibrationFile(R"({"estimate_deg": 1.5, "true_deg": 1.0})", "c.json").inside_table);
 }
 
+// The one-line summary of a plan: without a room or obstacles it says there
+// is nothing to clear (the check's clearance is then its "infinite" 1e300,
+// which it printed); with a room, the clearance.
+TEST(PlanScenario, TheSummarySaysNothingIsToClearWithoutARoomOrObstacles) {
+  const std::string base = R"(name: here
+units: {length: meter, angle: degree}
+vehicle: {wheelbase: 2.9, length: 4.9, width: 1.9, rear_overhang: 1.0, trailers: []}
+start: {x: 0, y: 0, steer: 0, heading: [0]}
+goal: {x: 0, y: 0, steer: 0, heading: [0]}
+limits: {steer: 35}
+)";
+  const Scenario open = ParseScenario(base, "here.yaml");
+  const ScenarioPlan a = PlanScenario(open);
+  ASSERT_TRUE(a.converged());
+  const std::string sa = Summary(open, a.result, a.check);
+  EXPECT_NE(sa.find("no room or obstacles to clear"), std::string::npos) << sa;
+  EXPECT_EQ(sa.find("e+300"), std::string::npos) << sa;
+  const Scenario roomed = ParseScenario(base + "room: {box: {x: [-10, 10], y: [-10, 10]}}\n", "here.yaml");
+  const ScenarioPlan b = PlanScenario(roomed);
+  ASSERT_TRUE(b.converged());
+  const std::string sb = Summary(roomed, b.result, b.check);
+  // (the car's nose is 4.9 - 1.0 ahead of its rear axle, at x = 0: 10 - 3.9 from the wall)
+  EXPECT_NE(sb.find("min clearance 6.1 meter"), std::string::npos) << sb;
+}
+
 }  // namespace
 }  // namespace cartrailer::io::pipeline_test

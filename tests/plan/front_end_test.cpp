@@ -824,6 +824,29 @@ TEST(AutoPlan, AGoalThreeQuartersOfATurnAwayIsReachedTurningThatWay) {
   EXPECT_GT(r.nodes.row(StateIndex::Heading(0)).maxCoeff(), M_PI);
 }
 
+// Start and goal the same state: the plan is the path that stays where it
+// is (every coefficient zero), exact at once; before, the front end drove a
+// maneuver of about a wheelbase away and back (its goal region never holds
+// the start). A start off the goal by more than the goal tolerance is
+// planned as before.
+TEST(AutoPlan, AStartAtTheGoalIsThePathThatStays) {
+  PlanProblem p = OpenLot(2, Eigen::Vector2d(3.0, 1.0));
+  p.start = p.goal;
+  PlannerOptions po;
+  const PlanResult r = PlanAuto(p, {PlanStage{}}, nullptr, po, AutoPlanOptions{});
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_EQ(r.attempts[0].kind, "at_goal");
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.coefficients.cwiseAbs().maxCoeff(), 0.0);
+  for (int k = 0; k < r.nodes.cols(); ++k) EXPECT_EQ(r.nodes.col(k), p.goal) << "node " << k;
+  PlanProblem off = p;
+  off.start[StateIndex::kX] += 10 * po.goal_tolerance * p.vehicle.params().wheelbase;
+  const PlanResult q = PlanAuto(off, {PlanStage{}}, nullptr, po, AutoPlanOptions{});
+  ASSERT_FALSE(q.attempts.empty());
+  EXPECT_NE(q.attempts[0].kind, "at_goal");
+}
+
 TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
   const PlanProblem p = EnclosedGoal();
   AutoPlanOptions a;
