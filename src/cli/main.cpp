@@ -200,12 +200,19 @@ int RunSimulate(const std::string& scenario_file, const std::string& out_dir, co
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {
+    // (without a room or obstacles there is nothing to clear: the check's
+    // clearance is then its "infinite" 1e300)
+    char clearance[96] = "no room or obstacles to clear";
+    if (s.problem.room || !s.problem.obstacles.empty()) {
+      std::snprintf(clearance, sizeof clearance, "min clearance %.2f %s", summary.clearance.min_clearance / L,
+                    s.units.length_name.c_str());
+    }
     std::printf("%s (%s): %s; max position error %.3f %s, final %.3f %s, max heading error %.2f deg, "
-                "min clearance %.2f %s, %.1f s driven in %.0f ms\n",
+                "%s, %.1f s driven in %.0f ms\n",
                 s.name.c_str(), profile.name.c_str(), summary.clearance.collided ? "COLLIDED" : "no collision",
                 summary.max_position_error / L, s.units.length_name.c_str(), summary.final_position_error / L,
-                s.units.length_name.c_str(), summary.max_heading_error * 180 / M_PI,
-                summary.clearance.min_clearance / L, s.units.length_name.c_str(), trajectory.duration, simulate_ms);
+                s.units.length_name.c_str(), summary.max_heading_error * 180 / M_PI, clearance, trajectory.duration,
+                simulate_ms);
   }
   if (log.runtime.stop == ct::StopReason::kFault) {
     std::fprintf(stderr, "simulate: fault at t = %.3f s: %s; the car was brought to a controlled stop\n",

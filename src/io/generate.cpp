@@ -439,8 +439,12 @@ std::vector<Segment> DockSegments(Rng& rng, const VehicleParams& p) {
   std::vector<Segment> segs;
   if (rng.Chance(0.4)) segs.push_back({-1.0, {{rng.Uniform(-0.5, 0.5), rng.Uniform(0.3, 1.0) * car}}});
   segs.push_back({1.0, {{rng.Uniform(-0.8, 0.8), rng.Uniform(0.5, 1.5) * total}}});
+  // (one draw a statement where the order of evaluation is the compiler's:
+  // the same seed gives the same files with any compiler)
+  const double side = rng.Sign();
+  const double knob = rng.Uniform(0.5, 1.0);
   segs.push_back({-1.0,
-                  {{rng.Sign() * rng.Uniform(0.5, 1.0), 4 * total, rng.Uniform(45, 100) * kDeg},
+                  {{side * knob, 4 * total, rng.Uniform(45, 100) * kDeg},
                    {0.0, rng.Uniform(0.5, 1.0) * (total - car), 0.0, true}}});
   return segs;
 }
@@ -475,9 +479,12 @@ std::vector<Segment> CorridorSegments(Rng& rng, const VehicleParams& p, bool l_s
   // Pull forward first (at least one direction change), then reverse.
   segs.push_back({1.0, {{rng.Uniform(-0.3, 0.3), rng.Uniform(0.3, 1.0) * car}}});
   if (l_shaped) {
+    const double straight = rng.Uniform(0.5, 1.5) * total;
+    const double side = rng.Sign();
+    const double knob = rng.Uniform(0.6, 1.0);
     segs.push_back({-1.0,
-                    {{0.0, rng.Uniform(0.5, 1.5) * total},
-                     {rng.Sign() * rng.Uniform(0.6, 1.0), 6 * total, rng.Uniform(75, 100) * kDeg},
+                    {{0.0, straight},
+                     {side * knob, 6 * total, rng.Uniform(75, 100) * kDeg},
                      {0.0, rng.Uniform(0.5, 1.5) * total, 0.0, true}}});
   } else {
     segs.push_back({-1.0, {{rng.Uniform(-0.3, 0.3), rng.Uniform(1, 2) * total},
@@ -690,8 +697,9 @@ void ClutteredScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
 // Long drives in an open yard: an L turn, a U turn or a lane change,
 // forward, each ending straight (every jackknife settled), with a chance of
 // a reverse leg after it (steered by the stabilizing cascade with
-// trailers). Paths of 3 to 10 vehicle lengths, where the short rooms of the
-// other families have 1 to 3.
+// trailers). Paths of 3 to 15 vehicle lengths (9 to 52 wheelbases, median
+// 22, on 40 instances of seed 2026; a turn at a small steering limit is a
+// wide arc), where the rooms of the other families hold 1 to 3.
 std::vector<Segment> OpenSegments(Rng& rng, const VehicleParams& p, std::string* kind) {
   const double total = TotalLength(p);
   std::vector<Segment> segs;
@@ -735,7 +743,8 @@ void OpenScene(Rng& rng, const Draw& d, const Swept& sw, const std::string& kind
   for (int i = 0; i < count; ++i) {
     const int k = rng.Int(0, samples - 1);
     const Pose& p = rng.Chance(0.5) ? sw.car_poses[k] : sw.last_poses[k];
-    const double ang = p.heading + rng.Sign() * M_PI / 2 + rng.Uniform(-1, 1);
+    const double side = rng.Sign();
+    const double ang = p.heading + side * M_PI / 2 + rng.Uniform(-1, 1);
     const Vec2 dir(std::cos(ang), std::sin(ang));
     Named o = RandomObstacle(rng, rng.Uniform(0.5, 2.0) * car, p.position, i + 1);
     o.name = "yard_" + std::to_string(i + 1);

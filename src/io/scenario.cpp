@@ -168,6 +168,13 @@ std::vector<PlanStage> ReadStages(const Field& f, const std::vector<Obstacle>& o
   return stages;
 }
 
+// The clearance margin when the scenario gives none: a hundredth of the
+// wheelbase, relative to the vehicle like the planner's other tolerances
+// (the CATmobile's 0.265 in, a full-size car's 2.9 cm). It was a quarter
+// inch in any unit: 6 mm for a truck, a tenth of the wheelbase for a
+// 6-cm model car.
+double DefaultClearanceMargin(const Vehicle& vehicle) { return 0.01 * vehicle.params().wheelbase; }
+
 // The planner section's improvement keys (issue 9, part 2).
 void ReadImprove(const Field& f, ImproveOptions* m) {
   if (f.Has("objective")) {
@@ -238,7 +245,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   }
   s->problem.clearance_margin = f.Has("clearance_margin")
                                     ? NonNegative(f["clearance_margin"], u.length)
-                                    : 0.25 * 0.0254;
+                                    : DefaultClearanceMargin(s->problem.vehicle);
   if (f.Has("time_limit")) {
     s->time_limit = f["time_limit"].Number();
     if (!(s->time_limit > 0) || !std::isfinite(s->time_limit) || s->time_limit > 86400) {
@@ -396,7 +403,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   if (planner.defined()) {
     ReadPlanner(planner, u, &s);
   } else {
-    s.problem.clearance_margin = 0.25 * 0.0254;
+    s.problem.clearance_margin = DefaultClearanceMargin(s.problem.vehicle);
     s.stages.push_back(PlanStage{});
   }
   const Field traj = top["trajectory"];

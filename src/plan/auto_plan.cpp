@@ -614,9 +614,9 @@ class Portfolio {
 
   // Start and goal the same state (within the goal tolerance, in
   // wheelbases and radians): the path that stays where it is (every
-  // coefficient zero) is exact, and any search would drive a maneuver away
-  // and back (its goal region never holds the start). Tried when that
-  // holds; Plan's own exact check decides.
+  // coefficient zero) is exact, and a search would drive a maneuver away
+  // and back (it tests the successors of a node for the goal, never the
+  // start itself). Tried when that holds; Plan's own exact check decides.
   bool AtGoal() {
     const PlanProblem normalized = local_.Scaled(1.0 / local_.vehicle.params().wheelbase);
     if ((normalized.start - normalized.goal).cwiseAbs().maxCoeff() > options_.goal_tolerance) return false;

@@ -1051,7 +1051,8 @@ class Search {
       key ^= key >> 29;
     };
     mix(ix | (iy << 16) | (ih << 32));
-    // The car's turns so far: a pose reached after a full turn more is
+    // The car heading's number of full turns (its winding, which steps at
+    // +-pi like the heading cell): a pose reached a full turn further is
     // another state of the continuous-heading problem (its goal is a full
     // turn away), not a duplicate to prune.
     mix(static_cast<uint64_t>(std::lround((x[StateIndex::Heading(0)] - WrapAngle(x[StateIndex::Heading(0)])) / (2 * M_PI)) + 1024));

@@ -187,6 +187,7 @@ class StageSolver {
                 double* violation) {
     psi->setZero(rows());
     if (G) G->setZero(rows(), integrator_.num_coefficients());
+    nodes_lambda_.resize(0);  // (set again once nodes_ holds this lambda's nodes)
     double worst = -1e300;
     const int M = basis_.num_terms();
     const double half_step = 0.5 / integrator_.num_steps();

@@ -109,7 +109,9 @@ void WitnessesAreRealisticManeuvers(const Instance& in) {
   for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
   // (open: long drives, forward with a reverse leg at times)
   const bool open = in.g.drawn_family == "open";
-  EXPECT_GE(changes, open ? 0 : 1) << in.g.name;
+  if (!open) {
+    EXPECT_GE(changes, 1) << in.g.name;
+  }
   EXPECT_LE(changes, open ? 1 : 4) << in.g.name;
   // A few car lengths, not a wander.
   double length = 0;

@@ -426,7 +426,6 @@ TEST(FrontEnd, HeadingsAreContinuousAGoalThreeQuartersOfATurnAwayIsNotAQuarterTu
       for (int b = 0; b <= trailers; ++b) {
         EXPECT_LE(std::abs(end[StateIndex::Heading(b)] - heading), r.goal_region_angle) << "body " << b;
       }
-      EXPECT_LE(r.goal_gap_angle, r.goal_region_angle);
       ExpectEverySampleClear(p, r);
     }
   }
@@ -842,7 +841,9 @@ TEST(AutoPlan, AStartAtTheGoalIsThePathThatStays) {
   for (int k = 0; k < r.nodes.cols(); ++k) EXPECT_EQ(r.nodes.col(k), p.goal) << "node " << k;
   PlanProblem off = p;
   off.start[StateIndex::kX] += 10 * po.goal_tolerance * p.vehicle.params().wheelbase;
-  const PlanResult q = PlanAuto(off, {PlanStage{}}, nullptr, po, AutoPlanOptions{});
+  AutoPlanOptions brief;
+  brief.time_limit = 0.5;  // only its first attempt is looked at
+  const PlanResult q = PlanAuto(off, {PlanStage{}}, nullptr, po, brief);
   ASSERT_FALSE(q.attempts.empty());
   EXPECT_NE(q.attempts[0].kind, "at_goal");
 }

@@ -9,8 +9,9 @@
 // small grid of steering angles to a neighbouring one, so that every path of
 // the search has continuous steering and is an exact solution of the model
 // (integrated with RK4 sub-steps). States keep their continuous values; the
-// closed set is a grid over (x, y, heading, steering level, jackknife angles,
-// direction). Every sample along a primitive is checked against the limits
+// closed set is a grid over (x, y, heading and its number of full turns,
+// steering level, jackknife angles, direction); headings are continuous (the
+// goal region and the heuristic compare them without wrapping). Every sample along a primitive is checked against the limits
 // and, with the separating-axis measure of model/geometry.h, against the room
 // and the obstacles with the clearance margin (plus a little extra room for
 // the polish). The heuristic is, per body, an obstacle-aware shortest
