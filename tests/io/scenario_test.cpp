@@ -29,6 +29,22 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text.replace(at, from.size(), to);
 }
 
+// Without a clearance_margin (no planner section, or one without the key),
+// the margin is a hundredth of the wheelbase, in any unit: the same
+// vehicle in inches and in metres keeps the same margin.
+TEST(Scenario, TheDefaultClearanceMarginIsAHundredthOfTheWheelbase) {
+  const double wheelbase = 26.5 * 0.0254;
+  const Scenario none = ParseScenario(Replace(kValid, "planner: {fourier_terms: 51, steps: 400, clearance_margin: 1.0}\n", ""), "t.yaml");
+  EXPECT_DOUBLE_EQ(none.problem.clearance_margin, 0.01 * wheelbase);
+  const Scenario without = ParseScenario(Replace(kValid, ", clearance_margin: 1.0}", "}"), "t.yaml");
+  EXPECT_DOUBLE_EQ(without.problem.clearance_margin, 0.01 * wheelbase);
+  std::string metric = Replace(kValid, "length: inch", "length: meter");
+  metric = Replace(metric, ", clearance_margin: 1.0}", "}");
+  const Scenario in_metres = ParseScenario(metric, "t.yaml");
+  EXPECT_DOUBLE_EQ(in_metres.problem.clearance_margin, 0.01 * 26.5);
+  EXPECT_DOUBLE_EQ(ParseScenario(kValid, "t.yaml").problem.clearance_margin, 1.0 * 0.0254);
+}
+
 // The loader's message for `text`, or "" when it loads.
 std::string Message(const std::string& text) {
   try {
