@@ -524,14 +524,26 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     const double phi0 = psi.squaredNorm();
     const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
     double t = 1.0;
-    bool accepted = false;
+    bool accepted = false, out_of_time = false;
     for (; t >= options.min_step; t *= 0.5) {
+      // The clock at every trial too: with large settings (2001 terms,
+      // 20000 steps) one evaluation takes a third of a second and a line
+      // search twenty of them, so checking between iterations alone let a
+      // 10 s limit run to 16 s.
+      if (t < 1.0 && options.time_limit > 0 && Clock::now() > deadline) {
+        out_of_time = true;
+        break;
+      }
       solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
       const double phi = trial_psi.squaredNorm();
       if (std::isfinite(phi) && phi <= phi0 + 1e-4 * t * std::min(slope, 0.0) && phi < phi0) {
         accepted = true;
         break;
       }
+    }
+    if (out_of_time) {
+      result.status = PlanStatus::kTimeLimit;
+      break;
     }
     if (!accepted) {
       result.status = PlanStatus::kStepTooSmall;

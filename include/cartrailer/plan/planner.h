@@ -105,7 +105,9 @@ struct PlannerOptions {
   // Give up with kStalled when the best ||psi|| of a stage fell by less than
   // 10 % over this many iterations. 0 = never (the paper's behaviour).
   int stall_window = 0;
-  // Wall-clock bound on Plan in seconds (kTimeLimit when reached). 0 = none.
+  // Wall-clock bound on Plan in seconds (kTimeLimit when reached), checked
+  // before every iteration and every cut of the line search: Plan overruns
+  // it by at most an evaluation with its Jacobian and one without. 0 = none.
   double time_limit = 0.0;
   // G by the adjoint (reverse) pass over the RK4 stages
   // (PathIntegrator::Adjoint), whose cost grows with the rows that depend
