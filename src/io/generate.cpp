@@ -668,16 +668,16 @@ bool Outside(const Poly& room, const std::vector<Poly>& pieces) {
   return true;
 }
 
-// Random convex and non-convex obstacles slid against a random witness, in a
-// room with space for them.
-void ClutteredScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
+// `count` random obstacles (RandomObstacle, of size_lo to size_hi car lengths) slid
+// against the witness from beside a random sample of the car or the last
+// body: the first to a tight clearance, the others to 1.25 to `loose`
+// margins. One outside the room is no obstacle at all: left out. Named
+// `prefix`<i> when a prefix is given. False when `first_required` and the
+// first could not be placed (then nothing more is drawn).
+bool ScatterObstacles(Rng& rng, const Draw& d, const Swept& sw, int count, double size_lo, double size_hi,
+                      double loose, const std::string& prefix, bool first_required, Scene* scene) {
   const double reach = 10 * TotalLength(d.params);
   const double tol = 1e-4 * d.margin;
-  const double car = Length(d.params);
-  const Frame f = PoseFrame(sw.car_poses.front());
-  scene->room = RoomAround(sw, f, {rng.Uniform(0.3, 1.0) * car, rng.Uniform(0.3, 1.0) * car,
-                                   rng.Uniform(0.3, 1.0) * car, rng.Uniform(0.3, 1.0) * car});
-  const int count = rng.Int(6, 12);
   const int samples = static_cast<int>(sw.car_poses.size());
   for (int i = 0; i < count; ++i) {
     const int k = rng.Int(0, samples - 1);
@@ -685,11 +685,26 @@ void ClutteredScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
     const double side = rng.Sign();
     const double ang = p.heading + side * M_PI / 2 + rng.Uniform(-1, 1);
     const Vec2 dir(std::cos(ang), std::sin(ang));
-    Named o = RandomObstacle(rng, rng.Uniform(0.5, 1.5) * car, p.position, i + 1);
-    const double c = i == 0 ? Tight(rng, d) : d.margin * rng.Uniform(1.25, 4.0);
-    // One outside the room is no obstacle at all: left out.
-    if (Slide(sw, {&o}, dir, c, reach, tol) && !Outside(scene->room, o.pieces)) scene->obstacles.push_back(o);
+    Named o = RandomObstacle(rng, rng.Uniform(size_lo, size_hi) * Length(d.params), p.position, i + 1);
+    if (!prefix.empty()) o.name = prefix + std::to_string(i + 1);
+    const double c = i == 0 ? Tight(rng, d) : d.margin * rng.Uniform(1.25, loose);
+    if (Slide(sw, {&o}, dir, c, reach, tol) && !Outside(scene->room, o.pieces)) {
+      scene->obstacles.push_back(o);
+    } else if (i == 0 && first_required) {
+      return false;
+    }
   }
+  return true;
+}
+
+// Random convex and non-convex obstacles slid against a random witness, in a
+// room with space for them.
+void ClutteredScene(Rng& rng, const Draw& d, const Swept& sw, Scene* scene) {
+  const double car = Length(d.params);
+  const Frame f = PoseFrame(sw.car_poses.front());
+  scene->room = RoomAround(sw, f, {rng.Uniform(0.3, 1.0) * car, rng.Uniform(0.3, 1.0) * car,
+                                   rng.Uniform(0.3, 1.0) * car, rng.Uniform(0.3, 1.0) * car});
+  ScatterObstacles(rng, d, sw, rng.Int(6, 12), 0.5, 1.5, 4.0, "", false, scene);
   if (scene->obstacles.empty()) scene->room.clear();
   scene->note = "cluttered";
 }
@@ -732,29 +747,13 @@ std::vector<Segment> OpenSegments(Rng& rng, const VehicleParams& p, std::string*
 // the witness on each side) and one to four obstacles slid against it, the
 // first one tight.
 void OpenScene(Rng& rng, const Draw& d, const Swept& sw, const std::string& kind, Scene* scene) {
-  const double reach = 10 * TotalLength(d.params);
-  const double tol = 1e-4 * d.margin;
-  const double car = Length(d.params), total = TotalLength(d.params);
+  const double total = TotalLength(d.params);
   const Frame f = PoseFrame(sw.car_poses.front());
   scene->room = RoomAround(sw, f, {rng.Uniform(0.5, 3.0) * total, rng.Uniform(0.5, 3.0) * total,
                                    rng.Uniform(0.5, 3.0) * total, rng.Uniform(0.5, 3.0) * total});
-  const int count = rng.Int(1, 4);
-  const int samples = static_cast<int>(sw.car_poses.size());
-  for (int i = 0; i < count; ++i) {
-    const int k = rng.Int(0, samples - 1);
-    const Pose& p = rng.Chance(0.5) ? sw.car_poses[k] : sw.last_poses[k];
-    const double side = rng.Sign();
-    const double ang = p.heading + side * M_PI / 2 + rng.Uniform(-1, 1);
-    const Vec2 dir(std::cos(ang), std::sin(ang));
-    Named o = RandomObstacle(rng, rng.Uniform(0.5, 2.0) * car, p.position, i + 1);
-    o.name = "yard_" + std::to_string(i + 1);
-    const double c = i == 0 ? Tight(rng, d) : d.margin * rng.Uniform(1.25, 6.0);
-    if (Slide(sw, {&o}, dir, c, reach, tol) && !Outside(scene->room, o.pieces)) {
-      scene->obstacles.push_back(o);
-    } else if (i == 0) {
-      scene->room.clear();  // no tight obstacle: draw again
-      return;
-    }
+  if (!ScatterObstacles(rng, d, sw, rng.Int(1, 4), 0.5, 2.0, 6.0, "yard_", true, scene)) {
+    scene->room.clear();  // no tight obstacle: draw again
+    return;
   }
   scene->note = "open yard, " + kind;
 }
