@@ -74,6 +74,13 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   a.fallback = s.fallback;
   if (!s.fit_states) a.track_fit.max_iterations = 0;
   PlanResult planned;
+  // The scenario's stages go with its own guess; the automatic planner's
+  // starts use their own (one stage, or an obstacle-free one first).
+  if (!HasGivenGuess(s) && s.stages.size() > 1) {
+    out.warnings.push_back("planner.stages: " + std::to_string(s.stages.size()) +
+                           " stages are planned only from a named initial_guess (shape or coefficients); with "
+                           "initial_guess auto they are not used");
+  }
   if (HasGivenGuess(s)) {
     const Eigen::VectorXd given = InitialCoefficients(s);
     planned = PlanAuto(s.problem, s.stages, &given, s.planner, a);
@@ -98,7 +105,9 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   const double L0 = s.problem.vehicle.params().wheelbase;
   out.json["integration_error"] = {{"position", position / s.units.length}, {"angle", angle / s.units.angle}};
   const double position_bound = std::max(0.25 * s.problem.clearance_margin, 1e-3 * L0);
-  if (position > position_bound || angle > 0.5 * M_PI / 180) {
+  // (of a converged path only: a best iterate that ended far from the goal
+  // drifts under any step count, and "raise planner.steps" would mislead)
+  if (out.converged() && (position > position_bound || angle > 0.5 * M_PI / 180)) {
     std::ostringstream w;
     w << "planner.steps = " << out.result.nodes.cols() - 1 << " is too few for this path: integrated with twice the steps, "
       << "the vehicle ends up to " << position / s.units.length << " " << s.units.length_name << " and "

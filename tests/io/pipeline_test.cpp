@@ -213,5 +213,33 @@ limits: {steer: 35}
   EXPECT_NE(sb.find("min clearance 6.1 meter"), std::string::npos) << sb;
 }
 
+// A scenario's stages are planned from its own named guess; with the
+// automatic planner (no initial_guess) they are not used, and the plan says
+// so rather than dropping them silently.
+TEST(PlanScenario, StagesWithoutANamedGuessAreWarnedAboutAsUnused) {
+  const std::string base = R"(name: staged
+units: {length: meter, angle: degree}
+vehicle: {wheelbase: 2.9, length: 4.9, width: 1.9, rear_overhang: 1.0, trailers: []}
+start: {x: 0, y: 0, steer: 0, heading: [0]}
+goal: {x: 0, y: 0, steer: 0, heading: [0]}
+limits: {steer: 35}
+room: {box: {x: [-10, 10], y: [-10, 10]}}
+obstacles: [{name: pillar, box: {x: [5, 6], y: [5, 6]}}]
+)";
+  const std::string stages = "  stages: [{name: a, obstacles: []}, {name: b, obstacles: all}]\n";
+  auto warned = [](const ScenarioPlan& p) {
+    for (const std::string& w : p.warnings) {
+      if (w.find("planner.stages") != std::string::npos) return true;
+    }
+    return false;
+  };
+  const ScenarioPlan automatic = PlanScenario(ParseScenario(base + "planner:\n" + stages, "staged.yaml"));
+  EXPECT_TRUE(warned(automatic));
+  const ScenarioPlan named = PlanScenario(
+      ParseScenario(base + "planner:\n  initial_guess: {shape: zero}\n" + stages, "staged.yaml"));
+  EXPECT_FALSE(warned(named));
+  EXPECT_FALSE(warned(PlanScenario(ParseScenario(base, "staged.yaml"))));
+}
+
 }  // namespace
 }  // namespace cartrailer::io::pipeline_test
