@@ -188,17 +188,23 @@ TEST(ParseCalibrationFile, AnInsideTableThatIsNotABooleanIsNamed) {
   EXPECT_FALSE(ParseCalibrationFile(R"({"estimate_deg": 1.5, "true_deg": 1.0})", "c.json").inside_table);
 }
 
-// The one-line summary of a plan: without a room or obstacles it says there
-// is nothing to clear (the check's clearance is then its "infinite" 1e300,
-// which it printed); with a room, the clearance.
-TEST(PlanScenario, TheSummarySaysNothingIsToClearWithoutARoomOrObstacles) {
-  const std::string base = R"(name: here
+// A car (metres) whose start is its goal, without room, obstacles or a
+// planner section: planned at once (the path that stays, plan/auto_plan.h).
+std::string CarAtItsGoal(const std::string& name) {
+  return "name: " + name + R"(
 units: {length: meter, angle: degree}
 vehicle: {wheelbase: 2.9, length: 4.9, width: 1.9, rear_overhang: 1.0, trailers: []}
 start: {x: 0, y: 0, steer: 0, heading: [0]}
 goal: {x: 0, y: 0, steer: 0, heading: [0]}
 limits: {steer: 35}
 )";
+}
+
+// The one-line summary of a plan: without a room or obstacles it says there
+// is nothing to clear (the check's clearance is then its "infinite" 1e300,
+// which it printed); with a room, the clearance.
+TEST(PlanScenario, TheSummarySaysNothingIsToClearWithoutARoomOrObstacles) {
+  const std::string base = CarAtItsGoal("here");
   const Scenario open = ParseScenario(base, "here.yaml");
   const ScenarioPlan a = PlanScenario(open);
   ASSERT_TRUE(a.converged());
@@ -217,15 +223,9 @@ limits: {steer: 35}
 // automatic planner (no initial_guess) they are not used, and the plan says
 // so rather than dropping them silently.
 TEST(PlanScenario, StagesWithoutANamedGuessAreWarnedAboutAsUnused) {
-  const std::string base = R"(name: staged
-units: {length: meter, angle: degree}
-vehicle: {wheelbase: 2.9, length: 4.9, width: 1.9, rear_overhang: 1.0, trailers: []}
-start: {x: 0, y: 0, steer: 0, heading: [0]}
-goal: {x: 0, y: 0, steer: 0, heading: [0]}
-limits: {steer: 35}
-room: {box: {x: [-10, 10], y: [-10, 10]}}
-obstacles: [{name: pillar, box: {x: [5, 6], y: [5, 6]}}]
-)";
+  const std::string base = CarAtItsGoal("staged") +
+                           "room: {box: {x: [-10, 10], y: [-10, 10]}}\n"
+                           "obstacles: [{name: pillar, box: {x: [5, 6], y: [5, 6]}}]\n";
   const std::string stages = "  stages: [{name: a, obstacles: []}, {name: b, obstacles: all}]\n";
   auto warned = [](const ScenarioPlan& p) {
     for (const std::string& w : p.warnings) {
