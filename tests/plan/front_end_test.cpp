@@ -808,8 +808,8 @@ TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
 // with a trailer: the plan turns that way round and ends on the heading
 // asked for. (When the front end compared headings modulo a full turn, its
 // rough paths here turned a quarter clockwise and the polish had a full turn
-// to undo: this plan took 2 s instead of 0.06, and 3 of 40 generated open
-// yards with U turns failed.)
+// to undo: this plan took 2 s instead of 0.06, and a generated open yard
+// with a U turn failed.)
 TEST(AutoPlan, AGoalThreeQuartersOfATurnAwayIsReachedTurningThatWay) {
   PlanProblem p = OpenLot(1, Eigen::Vector2d(4.0, -4.0));
   p.goal[StateIndex::Heading(0)] = p.goal[StateIndex::Heading(1)] = 1.5 * M_PI;
