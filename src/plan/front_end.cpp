@@ -1040,7 +1040,8 @@ class Search {
     const int bins = heading_bins_ * kHeadingFactor[tight];
     const uint64_t ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
     const uint64_t iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
-    const double th = WrapAngle(x[StateIndex::Heading(0)]) + M_PI;
+    const double wrapped = WrapAngle(x[StateIndex::Heading(0)]);
+    const double th = wrapped + M_PI;
     const uint64_t ih = static_cast<uint64_t>(std::floor(th / (2 * M_PI) * bins)) % bins;
     // Each field mixed in by a bijective step (odd multiply, xor-shift):
     // unlike packing into bit fields, nothing overflows with three
@@ -1055,7 +1056,7 @@ class Search {
     // +-pi like the heading cell): a pose reached a full turn further is
     // another state of the continuous-heading problem (its goal is a full
     // turn away), not a duplicate to prune.
-    mix(static_cast<uint64_t>(std::lround((x[StateIndex::Heading(0)] - WrapAngle(x[StateIndex::Heading(0)])) / (2 * M_PI)) + 1024));
+    mix(static_cast<uint64_t>(std::lround((x[StateIndex::Heading(0)] - wrapped) / (2 * M_PI)) + 1024));
     mix(static_cast<uint64_t>(tight));
     // In the open the steering level and direction stay out of the key
     // (as in Dolgov et al.): otherwise every basin of the heuristic is
