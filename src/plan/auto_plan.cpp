@@ -512,7 +512,10 @@ class Portfolio {
                  fe.goal_region_angle};
     if (widened) *widened = into_widened;
     detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
-    if (fe.shots_succeeded > 0) detail << ", ends with a goal shot (" << fe.shots_failed << " failed before)";
+    if (fe.shots_succeeded > 0) {
+      detail << ", ends with a goal shot" << (fe.dubins_shot ? " along a Dubins path" : "") << " (" << fe.shots_failed
+             << " failed before)";
+    }
     if (!level.goal_region_by_clearance) detail << ", plain goal region";
     // A towed trailer is unstable in reverse: inputs that follow the rough
     // path closely still let the hitch angles run away when integrated

@@ -8,6 +8,9 @@
 #include <memory>
 #include <queue>
 #include <sstream>
+#include <unordered_set>
+#include <cstdio>
+#include <cstdlib>
 
 #include "cartrailer/model/error.h"
 #include "cartrailer/model/geometry.h"
@@ -46,6 +49,10 @@ void FrontEndOptions::Validate() const {
   if (shot_interval < 1) bad("shot_interval", shot_interval, "must be >= 1");
   if (shots_after < 0) bad("shots_after", shots_after, "must be >= 0");
   if (!(shot_radius >= 0) || !std::isfinite(shot_radius)) bad("shot_radius", shot_radius, "must be finite and >= 0");
+  if (dubins_shot_cells < 0) bad("dubins_shot_cells", dubins_shot_cells, "must be >= 0");
+  if (!(dubins_shot_cell > 0) || !std::isfinite(dubins_shot_cell)) {
+    bad("dubins_shot_cell", dubins_shot_cell, "must be finite and > 0; try 0.5");
+  }
   if (!(trailer_heading_weight >= 0) || !std::isfinite(trailer_heading_weight)) {
     bad("trailer_heading_weight", trailer_heading_weight, "must be a finite number >= 0");
   }
@@ -124,11 +131,136 @@ double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double
   return 0.0;  // not reached: i == 1 returns
 }
 
+double TrainSteerLimit(const Vehicle& vehicle, double steer_limit, const std::vector<double>& jackknife_limits,
+                       double fraction) {
+  const int n = vehicle.num_trailers();
+  Require(static_cast<int>(jackknife_limits.size()) >= n, "TrainSteerLimit: jackknife_limits needs one entry per trailer");
+  Require(steer_limit > 0 && steer_limit < M_PI / 2, "TrainSteerLimit: steer_limit must be in (0, pi/2)");
+  Require(fraction > 0 && fraction <= 1, "TrainSteerLimit: fraction must be in (0, 1]");
+  if (n == 0) return steer_limit;
+  const double wb = vehicle.params().wheelbase;
+  // Body i - 1's axle turning with curvature k, trailer i settles at the
+  // hitch angle r with sin r - k M cos r = k L, and its axle turns with
+  // radius sqrt(1 / k^2 + M^2 - L^2) (M: hitch offset, L: hitch to axle).
+  auto steady = [&](double kappa) {
+    double k = kappa;
+    for (int t = 1; t <= n; ++t) {
+      const TrailerParams& tp = vehicle.params().trailers[t - 1];
+      const double L = tp.hitch_to_axle, M = tp.hitch_offset;
+      const double s = k * L / std::hypot(1.0, k * M);
+      if (s >= 1) return false;
+      const double r = std::atan2(k * M, 1.0) + std::asin(s);
+      if (std::abs(r) > fraction * jackknife_limits[t - 1]) return false;
+      const double r2 = 1.0 / (k * k) + M * M - L * L;
+      if (r2 <= 0) return false;
+      k = 1.0 / std::sqrt(r2);
+    }
+    return true;
+  };
+  double lo = 0, hi = std::tan(steer_limit) / wb;
+  if (steady(hi)) return steer_limit;
+  // (steady holds at 0 and, the angles growing with the curvature, up to
+  // one curvature: bisection)
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (steady(mid) ? lo : hi) = mid;
+  }
+  return std::atan(wb * lo);
+}
+
+double DubinsPath::total() const { return length[0] + length[1] + length[2]; }
+
+std::vector<DubinsPath> DubinsPaths(const Pose& from, const Pose& to, double R) {
+  Require(R > 0 && std::isfinite(R), "DubinsPaths: radius must be finite and > 0");
+  Require(from.position.allFinite() && to.position.allFinite() && std::isfinite(from.heading) &&
+              std::isfinite(to.heading),
+          "DubinsPaths: poses must be finite");
+  auto left = [](double th) { return Eigen::Vector2d(-std::sin(th), std::cos(th)); };
+  auto mod2pi = [](double a) {
+    a = std::fmod(a, 2 * M_PI);
+    return a < 0 ? a + 2 * M_PI : a;
+  };
+  auto angle = [](const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); };
+  std::vector<DubinsPath> paths;
+  for (int s1 : {1, -1}) {
+    for (int s2 : {1, -1}) {
+      // The circles of the first and last turn.
+      const Eigen::Vector2d c1 = from.position + s1 * R * left(from.heading);
+      const Eigen::Vector2d c2 = to.position + s2 * R * left(to.heading);
+      const Eigen::Vector2d v = c2 - c1;
+      const double D = v.norm();
+      // C S C: the tangent's heading phi and length l. Turning s about a
+      // centre c at heading phi, the point is c - s R left(phi); the two
+      // points differ by l (cos phi, sin phi).
+      double phi = 0, l = 0;
+      bool csc = true;
+      if (s1 == s2) {
+        csc = D > 1e-12 * R;
+        phi = angle(v);
+        l = D;
+      } else if (D < 2 * R) {
+        csc = false;
+      } else {
+        l = std::sqrt(D * D - 4 * R * R);
+        phi = angle(v) + s1 * std::atan2(2 * R, l);
+      }
+      if (csc) {
+        paths.push_back({R, {s1, 0, s2}, {R * mod2pi(s1 * (phi - from.heading)), l, R * mod2pi(s2 * (to.heading - phi))}});
+      }
+      // C C C (s1 == s2): a middle circle of the other turn touching both,
+      // on either side.
+      if (s1 == s2 && D < 4 * R && D > 1e-12 * R) {
+        const Eigen::Vector2d mid = 0.5 * (c1 + c2);
+        const Eigen::Vector2d normal = Eigen::Vector2d(-v.y(), v.x()) / D;
+        const double h = std::sqrt(4 * R * R - 0.25 * D * D);
+        // The heading where a circle of turn s about `centre` passes `point`.
+        auto heading_at = [&](const Eigen::Vector2d& centre, const Eigen::Vector2d& point, int s) {
+          const Eigen::Vector2d u = (centre - point) / (s * R);  // = left(heading)
+          return std::atan2(-u.x(), u.y());
+        };
+        for (double side : {1.0, -1.0}) {
+          const Eigen::Vector2d c3 = mid + side * h * normal;
+          const double phi1 = heading_at(c1, 0.5 * (c1 + c3), s1);
+          const double phi2 = heading_at(c3, 0.5 * (c3 + c2), -s1);
+          paths.push_back({R,
+                           {s1, -s1, s1},
+                           {R * mod2pi(s1 * (phi1 - from.heading)), R * mod2pi(-s1 * (phi2 - phi1)),
+                            R * mod2pi(s1 * (to.heading - phi2))}});
+        }
+      }
+    }
+  }
+  std::stable_sort(paths.begin(), paths.end(),
+                   [](const DubinsPath& a, const DubinsPath& b) { return a.total() < b.total(); });
+  return paths;
+}
+
+Pose DubinsPose(const Pose& from, const DubinsPath& path, double s) {
+  Pose q = from;
+  double left_to_drive = std::clamp(s, 0.0, path.total());
+  for (int k = 0; k < 3 && left_to_drive > 0; ++k) {
+    const double d = std::min(left_to_drive, path.length[k]);
+    left_to_drive -= d;
+    if (path.turn[k] == 0) {
+      q.position += d * Eigen::Vector2d(std::cos(q.heading), std::sin(q.heading));
+    } else {
+      const double dth = path.turn[k] * d / path.radius;
+      // About the centre q + turn R left(heading).
+      const Eigen::Vector2d l0(-std::sin(q.heading), std::cos(q.heading));
+      const Eigen::Vector2d l1(-std::sin(q.heading + dth), std::cos(q.heading + dth));
+      q.position += path.turn[k] * path.radius * (l0 - l1);
+      q.heading += dth;
+    }
+  }
+  return q;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
 
 // A distance field and per-body heuristic maps on one grid over the region
 // the vehicle can reach.
@@ -470,6 +602,12 @@ class Search {
       jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
     }
     r_min_ = wb_ / std::tan(limit);
+    // Forward shots with trailers: no tighter than the train's steady
+    // turns allow (TrainSteerLimit), and from as far as the train is long.
+    fwd_shot_steer_ = TrainSteerLimit(p.vehicle, limit, jk_limit_, 0.8);
+    dubins_shots_ = o.dubins_shots && nb_ > 1;
+    train_length_ = 0;
+    for (const TrailerParams& t : p.vehicle.params().trailers) train_length_ += t.hitch_offset + t.hitch_to_axle;
     // Stabilized reverse primitives (trailers only): references for the
     // last jackknife angle up to 90 % of its limit (reversing, it sets how
     // tight the last trailer turns), caps for the ones before it (80 % of
@@ -616,8 +754,21 @@ class Search {
     if (id != 0 && cell.closed) return;
     cell.closed = true;
     ++out_.nodes_expanded;
-    if (o_.goal_shots && out_.nodes_expanded > o_.shots_after &&
-        (out_.nodes_expanded - o_.shots_after - 1) % o_.shot_interval == 0 && Shot(id)) {
+    const bool line_shot = out_.nodes_expanded > o_.shots_after &&
+                           (out_.nodes_expanded - o_.shots_after - 1) % o_.shot_interval == 0;
+    // A Dubins shot once per coarse cell of the car's pose (the shots of
+    // neighbouring poses fail alike; the first of each is the one worth
+    // its cost).
+    bool dubins_shot = false;
+    if (o_.goal_shots && dubins_shots_ && static_cast<int>(dubins_tried_.size()) < o_.dubins_shot_cells) {
+      const Eigen::VectorXd& x = nodes_[id].x;
+      const double cell = o_.dubins_shot_cell * wb_;
+      const auto ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
+      const auto iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
+      const auto ih = static_cast<uint64_t>(std::floor(x[StateIndex::Heading(0)] / (M_PI / 6)) + 32768) & 0xFFFF;
+      dubins_shot = dubins_tried_.insert(ix | (iy << 16) | (ih << 32)).second;
+    }
+    if (o_.goal_shots && (line_shot || dubins_shot) && Shot(id, line_shot, dubins_shot)) {
       return;
     }
     // (nodes_ grows below: the current node's fields are copied.)
@@ -720,14 +871,34 @@ class Search {
   // point, and the trailers follow. Each sub-step steers linearly, at most
   // at the primitives' steering rate: the shot is a path of the model like
   // any primitive. On success the goal node holds the shot's segments.
-  bool Shot(int id) {
+  bool Shot(int id, bool line_shot, bool dubins_shot) {
     const Eigen::VectorXd x0 = nodes_[id].x;
     veh_.BodyPoses(x0, &poses_, nullptr);
     const double dist = (poses_[0].position - goal_poses_[0].position).norm();
-    if (dist > o_.shot_radius * wb_) return false;
-    const double budget = 1.5 * dist + wb_;
-    for (int dir : {-1, 1}) {
-      if (dir < 0 && !stabilized_) continue;  // reversing without trailers: the search's own primitives
+    if (dist > o_.shot_radius * wb_ + (dubins_shot ? 2.0 * train_length_ : 0.0)) return false;
+    // 0: reversing onto the last trailer's goal line; 1: forward onto the
+    // car's goal line; 2: forward along a Dubins path to the car's goal line
+    // a train's length before the goal.
+    dubins_paths_.clear();
+    const double lead = train_length_ + wb_;
+    Pose pre = goal_poses_[0];
+    pre.position -= lead * Eigen::Vector2d(std::cos(pre.heading), std::sin(pre.heading));
+    if (dubins_shot) {
+      // Every word at 1.2 and 1.6 times the train's turning radius, shortest
+      // first (the shortest often clips an obstacle its neighbour misses).
+      for (double factor : {1.2, 1.6}) {
+        for (const DubinsPath& path : DubinsPaths(poses_[0], pre, factor * wb_ / std::tan(fwd_shot_steer_))) {
+          dubins_paths_.push_back(path);
+        }
+      }
+    }
+    const int num_attempts = 2 + static_cast<int>(dubins_paths_.size());
+    for (int attempt = 0; attempt < num_attempts; ++attempt) {
+      const int mode = std::min(attempt, 2);
+      const int dir = mode == 0 ? -1 : 1;
+      if (mode == 0 && !stabilized_) continue;  // reversing without trailers: the search's own primitives
+      if (mode < 2 && !line_shot) continue;
+      if (mode == 1 && dist > o_.shot_radius * wb_) continue;
       const int body = dir < 0 ? nb_ - 1 : 0;
       const Pose& goal = goal_poses_[body];
       const Eigen::Vector2d eg(std::cos(goal.heading), std::sin(goal.heading));
@@ -735,6 +906,11 @@ class Search {
       if (dir < 0) {
         const TrailerParams& t = veh_.params().trailers.back();
         lookahead = 1.5 * (t.hitch_to_axle + t.hitch_offset);
+      }
+      double budget = 1.5 * dist + wb_;
+      if (mode == 2) {
+        if (!DubinsReference(poses_[0], dubins_paths_[attempt - 2], lead + pos_tol_ + 2.0 * wb_, lead)) continue;
+        budget = ref_length_ - 1.5 * wb_;
       }
       Eigen::VectorXd x = x0, next;
       shot_segs_.clear();
@@ -745,6 +921,7 @@ class Search {
       double best_gap = std::numeric_limits<double>::infinity(), best_driven = 0;
       Eigen::VectorXd best_x;
       size_t best_count = 0;
+      int near = 0;  // mode 2: the reference point nearest the car (searched forward)
       // poses_ holds x's body poses at the top of every step (GoalGap below
       // places next's, which becomes x).
       veh_.BodyPoses(x, &poses_, nullptr);
@@ -753,21 +930,36 @@ class Search {
         // Along the line: reversing, the goal is behind the last trailer
         // (a > 0 ahead of it); forward, ahead of the car.
         const double a = dir < 0 ? (p - goal.position).dot(eg) : (goal.position - p).dot(eg);
-        if (a < -pos_tol_) break;  // past the goal
-        const Eigen::Vector2d target = goal.position + (dir < 0 ? 1.0 : -1.0) * (a - lookahead) * eg;
-        const Eigen::Vector2d to = target - p;
+        // (past the goal; a Dubins shot may pass the goal's line before
+        // its path ends there)
+        if (a < -pos_tol_ && (mode != 2 || near >= ref_goal_index_)) break;
         const double heading = poses_[body].heading;
         double steer;
-        if (dir < 0) {
+        if (mode == 0) {
+          const Eigen::Vector2d target = goal.position + (a - lookahead) * eg;
+          const Eigen::Vector2d to = target - p;
           // The heading that moves the axle (backwards) toward the target.
           const double wanted = to.norm() > 1e-9 * wb_ ? std::atan2(-to.y(), -to.x()) : goal.heading;
           const double error = WrapAngle(wanted - heading);
           const double reference = std::clamp(-2.0 * error, references_.front(), references_.back());
           steer = StabilizingSteer(veh_, x, reference, levels_.back(), jk_caps_);
         } else {
+          Eigen::Vector2d target;
+          if (mode == 1) {
+            target = goal.position - (a - lookahead) * eg;
+          } else {
+            const int last = static_cast<int>(reference_.size()) - 1;
+            const int window = std::min(last, near + 40);
+            for (int k = near + 1; k <= window; ++k) {
+              if ((reference_[k] - p).squaredNorm() < (reference_[near] - p).squaredNorm()) near = k;
+            }
+            target = reference_[std::min(last, near + static_cast<int>(std::lround(lookahead / ref_spacing_)))];
+          }
+          const Eigen::Vector2d to = target - p;
           const double alpha = WrapAngle(std::atan2(to.y(), to.x()) - heading);
           const double ld = std::max(to.norm(), 0.25 * wb_);
           steer = std::atan(2.0 * wb_ * std::sin(alpha) / ld);
+          if (mode == 2) steer = std::clamp(steer, -fwd_shot_steer_, fwd_shot_steer_);
         }
         const double now = x[StateIndex::kSteer];
         const double target_steer =
@@ -808,10 +1000,65 @@ class Search {
       nodes_.push_back(std::move(goal_node));
       goal_node_ = static_cast<int>(nodes_.size()) - 1;
       ++out_.shots_succeeded;
+      out_.dubins_shot = mode == 2;
       return true;
     }
     ++out_.shots_failed;
     return false;
+  }
+
+  // The shortest forward path of curvature at most 1 / radius from `from`
+  // to `to` (Dubins 1957; the six words LSL, RSR, LSR, RSL, LRL, RLR, each
+  // a circle of `radius` or a tangent line), then a straight of `extend`
+  // beyond `to`, sampled every ref_spacing_ into `points`; ref_length_ is
+  // its length. False when the ends coincide (nothing to follow).
+  // A Dubins shot's reference: `path` from `from`, then a straight of
+  // `extend` along the goal's line, sampled every ref_spacing_ (about a
+  // tenth of a wheelbase) into reference_; ref_length_ is its length and
+  // ref_goal_index_ the sample where `path` ends. False, as soon as it is
+  // known, where a cheap necessary test fails before anything is driven:
+  // the car's centre on the reference keeps half the car's width (less a
+  // tenth of a wheelbase for the tracking) from every obstacle and inside
+  // the room, and on the last wheelbase before the goal (`lead`, a train's
+  // length plus a wheelbase, after `path` ends) the trailers straight
+  // behind the car keep half their widths. (A body's rectangle holds the
+  // disc of half its width about its centre.)
+  bool DubinsReference(const Pose& from, const DubinsPath& path, double extend, double lead) {
+    const double total = path.total();
+    const int n = std::max(1, static_cast<int>(std::ceil(total / (0.1 * wb_))));
+    ref_spacing_ = total > 0 ? total / n : 0.1 * wb_;
+    ref_length_ = total + extend;
+    reference_.clear();
+    auto car_clear = [&](const Eigen::Vector2d& axle, double heading) {
+      const Eigen::Vector2d c = axle + offset_[0] * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      return !(p_.room && !grid_.Inside(c)) && grid_.Clearance(c) >= 0.5 * fp_[0].width - 0.1 * wb_;
+    };
+    for (int k = 0; k <= n; ++k) {
+      const Pose q = DubinsPose(from, path, k * ref_spacing_);
+      if (!car_clear(q.position, q.heading)) return false;
+      reference_.push_back(q.position);
+    }
+    ref_goal_index_ = n;
+    const Pose end = DubinsPose(from, path, total);
+    const Eigen::Vector2d e(std::cos(end.heading), std::sin(end.heading));
+    const int m = static_cast<int>(std::ceil(extend / ref_spacing_));
+    const int settled = static_cast<int>(std::ceil(train_length_ / ref_spacing_));
+    const int at_goal = static_cast<int>(std::floor(lead / ref_spacing_));
+    for (int k = 1; k <= m; ++k) {
+      const Eigen::Vector2d q = end.position + k * ref_spacing_ * e;
+      if (!car_clear(q, end.heading)) return false;
+      if (k >= settled && k <= at_goal) {
+        Eigen::Vector2d axle = q;
+        for (int b = 1; b < nb_; ++b) {
+          const TrailerParams& t = veh_.params().trailers[b - 1];
+          axle -= (t.hitch_offset + t.hitch_to_axle) * e;
+          const Eigen::Vector2d cb = axle + offset_[b] * e;
+          if ((p_.room && !grid_.Inside(cb)) || grid_.Clearance(cb) < 0.5 * fp_[b].width) return false;
+        }
+      }
+      reference_.push_back(q);
+    }
+    return true;
   }
 
   // The path of a search that found one: the chain of primitives to the
@@ -1082,6 +1329,13 @@ class Search {
   double pos_tol_ = 0, ang_tol_ = 0;
   double margin_ = 0;
   double r_min_ = 1;
+  double fwd_shot_steer_ = 1, train_length_ = 0;
+  std::vector<Eigen::Vector2d> reference_;
+  double ref_spacing_ = 1, ref_length_ = 0;
+  int ref_goal_index_ = 0;
+  bool dubins_shots_ = false;
+  std::vector<DubinsPath> dubins_paths_;
+  std::unordered_set<uint64_t> dubins_tried_;
   bool stabilized_ = false;
   std::vector<double> references_, jk_caps_;
   double max_rate_ = 1;

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <tuple>
@@ -404,6 +406,154 @@ TEST(FrontEnd, AGoalShotEndsTheSearchWithAClosedLoopDriveOfTheModel) {
   EXPECT_THROW(bad.Validate(), Error);
   bad = o;
   bad.shot_radius = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
+// Dubins paths against an independent integration: every word found ends
+// at the goal pose when its pieces are driven by many midpoint steps of the
+// unicycle (x' = cos th, y' = sin th, th' = turn / R), and DubinsPose agrees
+// with the integration along the way; known shortest paths: straight ahead,
+// and a half circle to the pose beside.
+TEST(FrontEnd, DubinsPathsEndAtTheGoalPoseAndTheShortestIsKnownWhereItIsKnown) {
+  auto drive = [](Pose q, const DubinsPath& path, double upto) {
+    double done = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int steps = 4000;
+      const double piece = std::min(path.length[k], std::max(0.0, upto - done));
+      const double h = piece / steps;
+      for (int i = 0; i < steps; ++i) {
+        const double w = path.turn[k] / path.radius;
+        const double mid = q.heading + 0.5 * h * w;
+        q.position += h * Eigen::Vector2d(std::cos(mid), std::sin(mid));
+        q.heading += h * w;
+      }
+      done += piece;
+    }
+    return q;
+  };
+  std::mt19937 rng(7);
+  auto uniform = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  int words = 0;
+  for (int trial = 0; trial < 25; ++trial) {
+    Pose from, to;
+    from.position = Eigen::Vector2d(uniform(-3, 3), uniform(-3, 3));
+    from.heading = uniform(-M_PI, M_PI);
+    to.position = Eigen::Vector2d(uniform(-3, 3), uniform(-3, 3));
+    to.heading = uniform(-M_PI, M_PI);
+    const double R = uniform(0.5, 2.0);
+    const std::vector<DubinsPath> paths = DubinsPaths(from, to, R);
+    ASSERT_GE(paths.size(), 4u) << "the four C S C words exist at least when the circles are apart, "
+                                   "and some always do";
+    EXPECT_GE(paths.front().total(), (to.position - from.position).norm() - 1e-12);
+    for (size_t i = 0; i < paths.size(); ++i) {
+      const DubinsPath& p = paths[i];
+      if (i > 0) {
+        EXPECT_LE(paths[i - 1].total(), p.total());
+      }
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(p.length[k], 0.0);
+        if (p.turn[k] != 0) {
+          EXPECT_LT(p.length[k], 2 * M_PI * R + 1e-12);
+        }
+      }
+      const Pose end = drive(from, p, p.total());
+      EXPECT_NEAR((end.position - to.position).norm(), 0.0, 1e-6 * R) << "word " << i;
+      EXPECT_NEAR(std::remainder(end.heading - to.heading, 2 * M_PI), 0.0, 1e-6) << "word " << i;
+      const Pose halfway = DubinsPose(from, p, 0.5 * p.total());
+      const Pose driven = drive(from, p, 0.5 * p.total());
+      EXPECT_NEAR((halfway.position - driven.position).norm(), 0.0, 1e-6 * R);
+      ++words;
+    }
+  }
+  EXPECT_GT(words, 25 * 4);
+  const double R = 1.5;
+  Pose origin;
+  origin.position = Eigen::Vector2d::Zero();
+  origin.heading = 0;
+  Pose ahead = origin;
+  ahead.position = Eigen::Vector2d(5.0, 0.0);
+  EXPECT_NEAR(DubinsPaths(origin, ahead, R).front().total(), 5.0, 1e-12);
+  Pose beside;
+  beside.position = Eigen::Vector2d(0.0, 2 * R);
+  beside.heading = M_PI;
+  const DubinsPath half = DubinsPaths(origin, beside, R).front();
+  EXPECT_NEAR(half.total(), M_PI * R, 1e-9);
+  double turned_left = 0;  // (the word may hold pieces of length 0)
+  for (int k = 0; k < 3; ++k) turned_left += half.turn[k] == 1 ? half.length[k] : 0.0;
+  EXPECT_NEAR(turned_left, M_PI * R, 1e-9) << "a left turn";
+  EXPECT_THROW(DubinsPaths(origin, ahead, 0.0), Error);
+  EXPECT_THROW(DubinsPaths(origin, ahead, std::numeric_limits<double>::infinity()), Error);
+}
+
+// The train's steering limit against the model: driven forward at the
+// returned angle for long, the trailers settle with the largest hitch angle
+// at 80 % of its limit (and within it for each).
+TEST(FrontEnd, TrainSteerLimitHoldsTheSteadyHitchAnglesAtTheFractionOfTheirLimits) {
+  for (int trailers : {1, 2, 3}) {
+    SCOPED_TRACE(trailers);
+    const Vehicle v = Catmobile(trailers);
+    const std::vector<double> limits = [&] {
+      std::vector<double> l;
+      for (int t = 0; t < trailers; ++t) l.push_back(Deg(t == 1 ? 35 : 50));
+      return l;
+    }();
+    const double steer = TrainSteerLimit(v, Deg(30), limits, 0.8);
+    ASSERT_LT(steer, Deg(30));
+    ASSERT_GT(steer, 0.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+    x[StateIndex::kSteer] = steer;
+    const double L = v.params().wheelbase;
+    x = DriveSegment(v, x, FrontEndSegment{1, 60 * L, steer, steer}, 6000);
+    double largest = 0;
+    for (int t = 1; t <= trailers; ++t) {
+      const double ratio = std::abs(Vehicle::Jackknife(x, t)) / limits[t - 1];
+      EXPECT_LE(ratio, 0.8 + 1e-6) << "trailer " << t;
+      largest = std::max(largest, ratio);
+    }
+    EXPECT_NEAR(largest, 0.8, 1e-4);
+    // Generous limits: the car's own where the train has a steady turn at
+    // it (with three trailers, the third's axle would turn about a point
+    // ahead of it: no steady turn at 30 degrees whatever the limits).
+    const double generous = TrainSteerLimit(v, Deg(30), std::vector<double>(trailers, Deg(179)), 0.8);
+    if (trailers < 3) {
+      EXPECT_EQ(generous, Deg(30));
+    } else {
+      EXPECT_LT(generous, Deg(30));
+    }
+    EXPECT_THROW(TrainSteerLimit(v, Deg(30), std::vector<double>(trailers - 1, Deg(50)), 0.8), Error);
+  }
+  EXPECT_EQ(TrainSteerLimit(Catmobile(0), Deg(30), {}, 0.8), Deg(30));
+}
+
+// A U turn with two trailers in an open room: the search alone fills the
+// basin around the car's goal with bent trains; the Dubins shot drives the
+// train around onto the goal's line a train's length out and straight in.
+TEST(FrontEnd, ADubinsShotDrivesATrainThroughAUTurnOntoTheGoalsLine) {
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by expansions
+  o.max_expansions = 3000;
+  PlanProblem p = OpenLot(2, Eigen::Vector2d(0.0, 5.0));
+  p.room = ConvexPolygon::Box(-14, 14, -10, 10, "room");
+  for (int b = 0; b <= 2; ++b) p.goal[StateIndex::Heading(b)] = M_PI;
+  const FrontEndResult r = SearchPath(p, o);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+  EXPECT_EQ(r.shots_succeeded, 1);
+  EXPECT_LT(r.nodes_expanded, 100);
+  for (const FrontEndSegment& sg : r.segments) EXPECT_EQ(sg.direction, 1);
+  ExpectEverySampleClear(p, r);
+  FrontEndOptions without = o;
+  without.dubins_shots = false;
+  const FrontEndResult q = SearchPath(p, without);
+  EXPECT_GT(q.nodes_expanded, 10 * r.nodes_expanded) << ToString(q.status);
+  // No cells, no Dubins shot.
+  FrontEndOptions none = o;
+  none.dubins_shot_cells = 0;
+  EXPECT_EQ(SearchPath(p, none).nodes_expanded, q.nodes_expanded);
+  FrontEndOptions bad = o;
+  bad.dubins_shot_cell = 0;
+  EXPECT_THROW(bad.Validate(), Error);
+  bad = o;
+  bad.dubins_shot_cells = -1;
   EXPECT_THROW(bad.Validate(), Error);
 }
 

@@ -27,6 +27,7 @@
 // expansion: the vehicle driven onto the goal's line by a controller, see
 // FrontEndOptions::goal_shots) can end the search early.
 #include <Eigen/Dense>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -116,6 +117,24 @@ struct FrontEndOptions {
   int shots_after = 2000;  // expansions before the first shot
   int shot_interval = 5;
   double shot_radius = 6.0;
+  // With trailers, also forward shots along Dubins paths (DubinsPaths:
+  // every word, at 1.2 and 1.6 times the train's turning radius of
+  // TrainSteerLimit with 80 % of the jackknife limits, shortest first) to
+  // the car's goal line a train's length plus a wheelbase before the goal,
+  // then along the line: pure pursuit of the path, the trailers settling
+  // behind. A word is driven only when a cheap necessary test of its
+  // reference passes (the car's centre clear by half its width, the
+  // straight train on the goal's line by half theirs). Tried from the first
+  // node expanded in each cell of dubins_shot_cell wheelbases and 30
+  // degrees of the car's pose, for the first dubins_shot_cells cells, from
+  // the first expansion on, within shot_radius wheelbases plus twice the
+  // train's length of the goal. They find a train's long forward drives in
+  // a yard (a U turn onto a goal line between obstacles), where the search
+  // fills the basin around the car's goal with bent trains
+  // (docs/planner.md). false: none.
+  bool dubins_shots = true;
+  double dubins_shot_cell = 0.5;  // wheelbases
+  int dubins_shot_cells = 500;
   // Search budget.
   int max_expansions = 200000;
   double time_limit = 5.0;  // seconds
@@ -151,6 +170,9 @@ struct FrontEndResult {
   // Goal shots tried that failed, and that reached the goal (0 or 1).
   int shots_failed = 0;
   int shots_succeeded = 0;
+  // Whether the shot that reached the goal followed a Dubins path
+  // (FrontEndOptions::dubins_shots).
+  bool dubins_shot = false;
   double wall_time_ms = 0.0;
   // Largest distance of an axle from its goal position at the path's end
   // (problem unit), and the largest heading error (rad).
@@ -252,6 +274,36 @@ Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x,
 // n - 1 entries.
 double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double reference, double steer_cap,
                         const std::vector<double>& jackknife_caps);
+
+// The tightest steering angle, at most steer_limit (rad, in (0, pi/2)),
+// whose steady forward turn keeps every hitch angle within `fraction` of
+// its limit (jackknife_limits[t - 1], rad, one per trailer): driving
+// forward at a constant steering angle, each trailer settles onto its
+// steady angle. steer_limit itself without trailers. Throws Error when
+// jackknife_limits is short or an argument is out of range.
+double TrainSteerLimit(const Vehicle& vehicle, double steer_limit, const std::vector<double>& jackknife_limits,
+                       double fraction);
+
+// A forward path of curvature at most 1 / radius: three pieces, each an arc
+// of `radius` (turn +1 left, -1 right) or a straight (turn 0), of the given
+// lengths (>= 0).
+struct DubinsPath {
+  double radius = 1.0;
+  std::array<int, 3> turn{};
+  std::array<double, 3> length{};
+  double total() const;
+};
+
+// The paths of Dubins' (1957) six words from `from` to `to` (LSL, RSR, LSR,
+// RSL, LRL, RLR: each that exists for these poses, one LRL and one RLR per
+// side of the middle circle), shortest first; the shortest forward path of
+// curvature at most 1 / radius is the first. Throws Error when radius is
+// not finite and > 0 or a pose is not finite.
+std::vector<DubinsPath> DubinsPaths(const Pose& from, const Pose& to, double radius);
+
+// The pose after driving `path` from `from` a distance s (clamped to
+// [0, path.total()]); headings continuous (not wrapped).
+Pose DubinsPose(const Pose& from, const DubinsPath& path, double s);
 
 // Normalized Fourier coefficients (FourierBasis order, 2 * num_terms) whose
 // inputs follow `segments` on s in [0, 1]: each run of one direction gets a
