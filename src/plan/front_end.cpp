@@ -9,8 +9,6 @@
 #include <queue>
 #include <sstream>
 #include <unordered_set>
-#include <cstdio>
-#include <cstdlib>
 
 #include "cartrailer/model/error.h"
 #include "cartrailer/model/geometry.h"
@@ -176,9 +174,12 @@ std::vector<DubinsPath> DubinsPaths(const Pose& from, const Pose& to, double R) 
               std::isfinite(to.heading),
           "DubinsPaths: poses must be finite");
   auto left = [](double th) { return Eigen::Vector2d(-std::sin(th), std::cos(th)); };
+  // In [0, 2 pi), and 0 for what rounding left within 1e-9 of a full turn
+  // (an arc of length 0 is not a loop).
   auto mod2pi = [](double a) {
     a = std::fmod(a, 2 * M_PI);
-    return a < 0 ? a + 2 * M_PI : a;
+    if (a < 0) a += 2 * M_PI;
+    return a > 2 * M_PI - 1e-9 ? 0.0 : a;
   };
   auto angle = [](const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); };
   std::vector<DubinsPath> paths;
@@ -195,13 +196,14 @@ std::vector<DubinsPath> DubinsPaths(const Pose& from, const Pose& to, double R) 
       double phi = 0, l = 0;
       bool csc = true;
       if (s1 == s2) {
-        csc = D > 1e-12 * R;
-        phi = angle(v);
-        l = D;
-      } else if (D < 2 * R) {
+        // (one circle: the tangent has length 0 anywhere on it)
+        phi = D > 1e-12 * R ? angle(v) : from.heading;
+        l = D > 1e-12 * R ? D : 0.0;
+      } else if (D < 2 * R * (1 - 1e-12)) {
         csc = false;
       } else {
-        l = std::sqrt(D * D - 4 * R * R);
+        // (circles that touch, up to rounding: a tangent of length 0)
+        l = std::sqrt(std::max(0.0, D * D - 4 * R * R));
         phi = angle(v) + s1 * std::atan2(2 * R, l);
       }
       if (csc) {
@@ -260,7 +262,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
 
 // A distance field and per-body heuristic maps on one grid over the region
 // the vehicle can reach.
@@ -336,6 +337,8 @@ class Grid {
   }
   // A lower bound on the distance from q to every obstacle and wall.
   double Clearance(const Eigen::Vector2d& q) const { return field_[CellOf(q)] - 0.7072 * res_; }
+  // An upper bound on it.
+  double ClearanceAbove(const Eigen::Vector2d& q) const { return field_[CellOf(q)] + 0.7072 * res_; }
 
   // Shortest 8-connected grid distance to `target` over cells whose
   // clearance is at least `radius` (blocked cells cost 10x, so that the map
@@ -602,10 +605,15 @@ class Search {
       jk_limit_.push_back(std::isfinite(lim) ? lim - o.tighten_angle : M_PI - o.tighten_angle);
     }
     r_min_ = wb_ / std::tan(limit);
-    // Forward shots with trailers: no tighter than the train's steady
-    // turns allow (TrainSteerLimit), and from as far as the train is long.
-    fwd_shot_steer_ = TrainSteerLimit(p.vehicle, limit, jk_limit_, 0.8);
-    dubins_shots_ = o.dubins_shots && nb_ > 1;
+    // Dubins shots (trailers only): no tighter than the train's steady
+    // turns allow (TrainSteerLimit), within the steering's range, and only
+    // where the train has a steady turn at all (a jackknife limit within
+    // tighten_angle of zero leaves it none).
+    dubins_shots_ = o.dubins_shots && nb_ > 1 && limit < 0.5 * M_PI;
+    if (dubins_shots_) {
+      fwd_shot_steer_ = TrainSteerLimit(p.vehicle, limit, jk_limit_, 0.8);
+      dubins_shots_ = fwd_shot_steer_ > 1e-6;
+    }
     train_length_ = 0;
     for (const TrailerParams& t : p.vehicle.params().trailers) train_length_ += t.hitch_offset + t.hitch_to_axle;
     // Stabilized reverse primitives (trailers only): references for the
@@ -760,7 +768,8 @@ class Search {
     // neighbouring poses fail alike; the first of each is the one worth
     // its cost).
     bool dubins_shot = false;
-    if (o_.goal_shots && dubins_shots_ && static_cast<int>(dubins_tried_.size()) < o_.dubins_shot_cells) {
+    if (o_.goal_shots && dubins_shots_ && static_cast<int>(dubins_tried_.size()) < o_.dubins_shot_cells &&
+        (nodes_[id].x.head<2>() - goal_poses_[0].position).norm() <= o_.shot_radius * wb_ + 2.0 * train_length_) {
       const Eigen::VectorXd& x = nodes_[id].x;
       const double cell = o_.dubins_shot_cell * wb_;
       const auto ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
@@ -874,7 +883,9 @@ class Search {
   bool Shot(int id, bool line_shot, bool dubins_shot) {
     const Eigen::VectorXd x0 = nodes_[id].x;
     veh_.BodyPoses(x0, &poses_, nullptr);
-    const double dist = (poses_[0].position - goal_poses_[0].position).norm();
+    // (poses_ is overwritten by every shot driven below)
+    const Pose car = poses_[0];
+    const double dist = (car.position - goal_poses_[0].position).norm();
     if (dist > o_.shot_radius * wb_ + (dubins_shot ? 2.0 * train_length_ : 0.0)) return false;
     // 0: reversing onto the last trailer's goal line; 1: forward onto the
     // car's goal line; 2: forward along a Dubins path to the car's goal line
@@ -885,10 +896,15 @@ class Search {
     pre.position -= lead * Eigen::Vector2d(std::cos(pre.heading), std::sin(pre.heading));
     if (dubins_shot) {
       // Every word at 1.2 and 1.6 times the train's turning radius, shortest
-      // first (the shortest often clips an obstacle its neighbour misses).
+      // first (the shortest often clips an obstacle its neighbour misses),
+      // but those whose net turn ends a full turn (or more) from the goal's
+      // heading: headings are continuous, and such a shot cannot end in the
+      // goal region.
       for (double factor : {1.2, 1.6}) {
-        for (const DubinsPath& path : DubinsPaths(poses_[0], pre, factor * wb_ / std::tan(fwd_shot_steer_))) {
-          dubins_paths_.push_back(path);
+        for (const DubinsPath& path : DubinsPaths(car, pre, factor * wb_ / std::tan(fwd_shot_steer_))) {
+          double turned = 0;
+          for (int k = 0; k < 3; ++k) turned += path.turn[k] * path.length[k] / path.radius;
+          if (std::abs(car.heading + turned - pre.heading) < M_PI) dubins_paths_.push_back(path);
         }
       }
     }
@@ -897,8 +913,7 @@ class Search {
       const int mode = std::min(attempt, 2);
       const int dir = mode == 0 ? -1 : 1;
       if (mode == 0 && !stabilized_) continue;  // reversing without trailers: the search's own primitives
-      if (mode < 2 && !line_shot) continue;
-      if (mode == 1 && dist > o_.shot_radius * wb_) continue;
+      if (mode < 2 && (!line_shot || dist > o_.shot_radius * wb_)) continue;
       const int body = dir < 0 ? nb_ - 1 : 0;
       const Pose& goal = goal_poses_[body];
       const Eigen::Vector2d eg(std::cos(goal.heading), std::sin(goal.heading));
@@ -909,7 +924,7 @@ class Search {
       }
       double budget = 1.5 * dist + wb_;
       if (mode == 2) {
-        if (!DubinsReference(poses_[0], dubins_paths_[attempt - 2], lead + pos_tol_ + 2.0 * wb_, lead)) continue;
+        if (!DubinsReference(car, dubins_paths_[attempt - 2], lead + pos_tol_ + 2.0 * wb_, lead)) continue;
         budget = ref_length_ - 1.5 * wb_;
       }
       Eigen::VectorXd x = x0, next;
@@ -1007,56 +1022,52 @@ class Search {
     return false;
   }
 
-  // The shortest forward path of curvature at most 1 / radius from `from`
-  // to `to` (Dubins 1957; the six words LSL, RSR, LSR, RSL, LRL, RLR, each
-  // a circle of `radius` or a tangent line), then a straight of `extend`
-  // beyond `to`, sampled every ref_spacing_ into `points`; ref_length_ is
-  // its length. False when the ends coincide (nothing to follow).
   // A Dubins shot's reference: `path` from `from`, then a straight of
-  // `extend` along the goal's line, sampled every ref_spacing_ (about a
-  // tenth of a wheelbase) into reference_; ref_length_ is its length and
+  // `extend` along the goal's line, sampled every ref_spacing_ (0.05-0.15
+  // wheelbases) into reference_; ref_length_ is its length and
   // ref_goal_index_ the sample where `path` ends. False, as soon as it is
-  // known, where a cheap necessary test fails before anything is driven:
-  // the car's centre on the reference keeps half the car's width (less a
-  // tenth of a wheelbase for the tracking) from every obstacle and inside
-  // the room, and on the last wheelbase before the goal (`lead`, a train's
-  // length plus a wheelbase, after `path` ends) the trailers straight
-  // behind the car keep half their widths. (A body's rectangle holds the
-  // disc of half its width about its centre.)
+  // known, where a cheap filter rejects it before anything is driven: a
+  // vehicle exactly on the reference would collide. Up to the goal (`lead`,
+  // a train's length plus a wheelbase, after `path` ends, and the goal
+  // region's radius), the car's centre must keep half the car's width from
+  // every obstacle and stay inside the room, and on the last wheelbase
+  // before the goal the trailers straight behind the car half theirs (a
+  // body's rectangle holds the disc of half its width about its centre;
+  // the distances are the field's upper bounds), less a tenth of a
+  // wheelbase for the tracking, which cuts corners.
   bool DubinsReference(const Pose& from, const DubinsPath& path, double extend, double lead) {
     const double total = path.total();
-    const int n = std::max(1, static_cast<int>(std::ceil(total / (0.1 * wb_))));
-    ref_spacing_ = total > 0 ? total / n : 0.1 * wb_;
+    const int n = std::max(1, static_cast<int>(std::lround(total / (0.1 * wb_))));
+    ref_spacing_ = std::max(total / n, 0.05 * wb_);
     ref_length_ = total + extend;
     reference_.clear();
-    auto car_clear = [&](const Eigen::Vector2d& axle, double heading) {
-      const Eigen::Vector2d c = axle + offset_[0] * Eigen::Vector2d(std::cos(heading), std::sin(heading));
-      return !(p_.room && !grid_.Inside(c)) && grid_.Clearance(c) >= 0.5 * fp_[0].width - 0.1 * wb_;
+    const double slack = 0.1 * wb_;
+    auto clear = [&](const Eigen::Vector2d& c, int body) {
+      return (!p_.room || grid_.Inside(c)) && grid_.ClearanceAbove(c) >= 0.5 * fp_[body].width - slack;
     };
+    auto heading_axis = [](double th) { return Eigen::Vector2d(std::cos(th), std::sin(th)); };
     for (int k = 0; k <= n; ++k) {
       const Pose q = DubinsPose(from, path, k * ref_spacing_);
-      if (!car_clear(q.position, q.heading)) return false;
+      if (!clear(q.position + offset_[0] * heading_axis(q.heading), 0)) return false;
       reference_.push_back(q.position);
     }
     ref_goal_index_ = n;
     const Pose end = DubinsPose(from, path, total);
-    const Eigen::Vector2d e(std::cos(end.heading), std::sin(end.heading));
+    const Eigen::Vector2d e = heading_axis(end.heading);
     const int m = static_cast<int>(std::ceil(extend / ref_spacing_));
-    const int settled = static_cast<int>(std::ceil(train_length_ / ref_spacing_));
-    const int at_goal = static_cast<int>(std::floor(lead / ref_spacing_));
     for (int k = 1; k <= m; ++k) {
-      const Eigen::Vector2d q = end.position + k * ref_spacing_ * e;
-      if (!car_clear(q, end.heading)) return false;
-      if (k >= settled && k <= at_goal) {
-        Eigen::Vector2d axle = q;
-        for (int b = 1; b < nb_; ++b) {
-          const TrailerParams& t = veh_.params().trailers[b - 1];
-          axle -= (t.hitch_offset + t.hitch_to_axle) * e;
-          const Eigen::Vector2d cb = axle + offset_[b] * e;
-          if ((p_.room && !grid_.Inside(cb)) || grid_.Clearance(cb) < 0.5 * fp_[b].width) return false;
-        }
-      }
+      const double along = k * ref_spacing_;
+      const Eigen::Vector2d q = end.position + along * e;
       reference_.push_back(q);
+      if (along > lead + pos_tol_) continue;  // past the goal: driven only while it gets closer
+      if (!clear(q + offset_[0] * e, 0)) return false;
+      if (along < train_length_) continue;
+      Eigen::Vector2d axle = q;
+      for (int b = 1; b < nb_; ++b) {
+        const TrailerParams& t = veh_.params().trailers[b - 1];
+        axle -= (t.hitch_offset + t.hitch_to_axle) * e;
+        if (!clear(axle + offset_[b] * e, b)) return false;
+      }
     }
     return true;
   }

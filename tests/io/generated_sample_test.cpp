@@ -109,6 +109,27 @@ TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
   EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
 }
 
+// tests/data/generated/open_19.yaml (instance 19 of `cartrailer generate
+// open --count 200 --seed 2026`): three trailers, a U turn onto a goal line
+// that passes between an obstacle and the yard; beside it a gap the car
+// fits and the train does not. Before the Dubins shots
+// (FrontEndOptions::dubins_shots) no search found a path in 150000
+// expansions and the plan ended at the time limit; now the first search's
+// shot along a Dubins path is polished to convergence.
+TEST(GeneratedSampleOpen, AUTurnOfThreeTrailersBetweenObstaclesConvergesFromADubinsShot) {
+  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/open_19.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 900;  // bounded by expansions
+  const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+  const std::string& detail = plan.attempts.back().detail;
+  EXPECT_NE(detail.find("ends with a goal shot along a Dubins path"), std::string::npos) << detail;
+  const PathCheck check = CheckPlan(s, plan);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(check.jackknife_excess, 0.0);
+}
+
 // A search that found its path, repeated with a larger budget, finds the
 // same path to the last bit (the skip in auto_plan.cpp rests on this), and
 // the automatic planner does not run it again when the polish failed.

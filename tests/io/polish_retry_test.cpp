@@ -33,13 +33,17 @@ const Scenario& Dock() {
 // fit by its states, plan/track_fit.h, starts corridor_3's polish clear of
 // the walls, and it converges without the retries) and polished first with
 // the paper's penalty (with the non-saturating one from the start, the
-// retry that switches to it has nothing left to do).
+// retry that switches to it has nothing left to do), and without the Dubins
+// shots of session 15 (FrontEndOptions::dubins_shots: with them
+// corridor_3's first search ends in another rough path, whose polish
+// converges with the first retry).
 AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = true) {
   AutoPlanOptions a;
   a.quadratic_polish = false;
   a.track_fit.max_iterations = 0;
   a.front_end_levels.resize(1);
   a.front_end_levels[0].steer_to_goal = false;
+  a.front_end_levels[0].dubins_shots = false;
   a.named_guesses = false;
   a.time_limit = 900;  // bounded by expansions and iterations
   a.exact_check_aim = exact_check_aim;

@@ -472,15 +472,31 @@ TEST(FrontEnd, DubinsPathsEndAtTheGoalPoseAndTheShortestIsKnownWhereItIsKnown) {
   origin.heading = 0;
   Pose ahead = origin;
   ahead.position = Eigen::Vector2d(5.0, 0.0);
+  ASSERT_FALSE(DubinsPaths(origin, ahead, R).empty());
   EXPECT_NEAR(DubinsPaths(origin, ahead, R).front().total(), 5.0, 1e-12);
   Pose beside;
   beside.position = Eigen::Vector2d(0.0, 2 * R);
   beside.heading = M_PI;
+  ASSERT_FALSE(DubinsPaths(origin, beside, R).empty());
   const DubinsPath half = DubinsPaths(origin, beside, R).front();
   EXPECT_NEAR(half.total(), M_PI * R, 1e-9);
   double turned_left = 0;  // (the word may hold pieces of length 0)
   for (int k = 0; k < 3; ++k) turned_left += half.turn[k] == 1 ? half.length[k] : 0.0;
   EXPECT_NEAR(turned_left, M_PI * R, 1e-9) << "a left turn";
+  // Collinear ends in rotated frames: the straight, not a loop that
+  // rounding left at a full turn; the same pose: the path of length 0.
+  for (double th : {0.3, 1.1, 2.0, -2.7, 3.0}) {
+    Pose a, b;
+    a.position = Eigen::Vector2d(1.7, -0.4);
+    a.heading = b.heading = th;
+    b.position = a.position + 7.3 * Eigen::Vector2d(std::cos(th), std::sin(th));
+    const std::vector<DubinsPath> straight = DubinsPaths(a, b, 0.9), stay = DubinsPaths(a, a, 0.9);
+    ASSERT_FALSE(straight.empty());
+    ASSERT_FALSE(stay.empty());
+    EXPECT_NEAR(straight.front().total(), 7.3, 1e-9) << th;
+    EXPECT_NEAR(stay.front().total(), 0.0, 1e-9) << th;
+    EXPECT_NEAR((DubinsPose(a, stay.front(), 1.0).position - a.position).norm(), 0.0, 1e-9);
+  }
   EXPECT_THROW(DubinsPaths(origin, ahead, 0.0), Error);
   EXPECT_THROW(DubinsPaths(origin, ahead, std::numeric_limits<double>::infinity()), Error);
 }
@@ -538,9 +554,22 @@ TEST(FrontEnd, ADubinsShotDrivesATrainThroughAUTurnOntoTheGoalsLine) {
   const FrontEndResult r = SearchPath(p, o);
   ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
   EXPECT_EQ(r.shots_succeeded, 1);
+  EXPECT_TRUE(r.dubins_shot);
   EXPECT_LT(r.nodes_expanded, 100);
   for (const FrontEndSegment& sg : r.segments) EXPECT_EQ(sg.direction, 1);
   ExpectEverySampleClear(p, r);
+  // Mirrored, turning right to -pi (headings are continuous: the words
+  // that turn left end a full turn away and are not driven).
+  PlanProblem mirrored = p;
+  mirrored.goal[StateIndex::kY] = -5.0;
+  for (int b = 0; b <= 2; ++b) mirrored.goal[StateIndex::Heading(b)] = -M_PI;
+  const FrontEndResult m = SearchPath(mirrored, o);
+  ASSERT_EQ(m.status, FrontEndStatus::kFound) << m.nodes_expanded << " nodes";
+  EXPECT_TRUE(m.dubins_shot);
+  EXPECT_EQ(m.nodes_expanded, r.nodes_expanded);
+  const Eigen::VectorXd end = m.states.col(m.states.cols() - 1);
+  for (int b = 0; b <= 2; ++b) EXPECT_LE(std::abs(end[StateIndex::Heading(b)] + M_PI), m.goal_region_angle);
+  ExpectEverySampleClear(mirrored, m);
   FrontEndOptions without = o;
   without.dubins_shots = false;
   const FrontEndResult q = SearchPath(p, without);

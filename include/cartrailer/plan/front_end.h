@@ -119,19 +119,22 @@ struct FrontEndOptions {
   double shot_radius = 6.0;
   // With trailers, also forward shots along Dubins paths (DubinsPaths:
   // every word, at 1.2 and 1.6 times the train's turning radius of
-  // TrainSteerLimit with 80 % of the jackknife limits, shortest first) to
-  // the car's goal line a train's length plus a wheelbase before the goal,
+  // TrainSteerLimit with 80 % of the jackknife limits less tighten_angle,
+  // shortest first) to the car's goal line a train's length plus a
+  // wheelbase before the goal,
   // then along the line: pure pursuit of the path, the trailers settling
-  // behind. A word is driven only when a cheap necessary test of its
-  // reference passes (the car's centre clear by half its width, the
-  // straight train on the goal's line by half theirs). Tried from the first
-  // node expanded in each cell of dubins_shot_cell wheelbases and 30
-  // degrees of the car's pose, for the first dubins_shot_cells cells, from
-  // the first expansion on, within shot_radius wheelbases plus twice the
-  // train's length of the goal. They find a train's long forward drives in
-  // a yard (a U turn onto a goal line between obstacles), where the search
-  // fills the basin around the car's goal with bent trains
-  // (docs/planner.md). false: none.
+  // behind. Words whose net turn ends a full turn from the goal's heading
+  // are skipped, and a word is driven only when a cheap filter of its
+  // reference passes (a vehicle exactly on it would be clear: the car's
+  // centre by half its width, the straight train on the goal's line by
+  // half theirs, less a tenth of a wheelbase for the tracking). Tried from
+  // the first node expanded in each cell of dubins_shot_cell wheelbases and
+  // 30 degrees of the car's pose, for the first dubins_shot_cells such
+  // cells within shot_radius wheelbases plus twice the train's length of
+  // the goal, from the first expansion on. They find a train's long
+  // forward drives in a yard (a U turn onto a goal line between
+  // obstacles), where the search fills the basin around the car's goal
+  // with bent trains (docs/planner.md). false: none.
   bool dubins_shots = true;
   double dubins_shot_cell = 0.5;  // wheelbases
   int dubins_shot_cells = 500;
