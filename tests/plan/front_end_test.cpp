@@ -359,6 +359,14 @@ TEST(FrontEnd, BacksATrailerWithStabilizedPrimitivesExactly) {
 // one closed-loop drive that ends the search at its first expansion, every
 // sample of it a clear state of the model; without shots the search needs
 // more.
+// Validate throws for `o` with a field set by `set`.
+template <class Set>
+void ExpectRejected(const FrontEndOptions& o, Set set) {
+  FrontEndOptions bad = o;
+  set(bad);
+  EXPECT_THROW(bad.Validate(), Error);
+}
+
 PlanProblem OpenLot(int trailers, const Eigen::Vector2d& goal) {
   PlanProblem p;
   p.vehicle = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
@@ -398,15 +406,9 @@ TEST(FrontEnd, AGoalShotEndsTheSearchWithAClosedLoopDriveOfTheModel) {
   late.shots_after = 1000;
   const FrontEndResult r = SearchPath(OpenLot(0, Eigen::Vector2d(4.0, 0.5)), late);
   EXPECT_EQ(r.shots_succeeded + r.shots_failed, 0);
-  FrontEndOptions bad = o;
-  bad.shot_interval = 0;
-  EXPECT_THROW(bad.Validate(), Error);
-  bad = o;
-  bad.shots_after = -1;
-  EXPECT_THROW(bad.Validate(), Error);
-  bad = o;
-  bad.shot_radius = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(bad.Validate(), Error);
+  ExpectRejected(o, [](FrontEndOptions& b) { b.shot_interval = 0; });
+  ExpectRejected(o, [](FrontEndOptions& b) { b.shots_after = -1; });
+  ExpectRejected(o, [](FrontEndOptions& b) { b.shot_radius = std::numeric_limits<double>::infinity(); });
 }
 
 // Dubins paths against an independent integration: every word found ends
@@ -578,12 +580,8 @@ TEST(FrontEnd, ADubinsShotDrivesATrainThroughAUTurnOntoTheGoalsLine) {
   FrontEndOptions none = o;
   none.dubins_shot_cells = 0;
   EXPECT_EQ(SearchPath(p, none).nodes_expanded, q.nodes_expanded);
-  FrontEndOptions bad = o;
-  bad.dubins_shot_cell = 0;
-  EXPECT_THROW(bad.Validate(), Error);
-  bad = o;
-  bad.dubins_shot_cells = -1;
-  EXPECT_THROW(bad.Validate(), Error);
+  ExpectRejected(o, [](FrontEndOptions& b) { b.dubins_shot_cell = 0; });
+  ExpectRejected(o, [](FrontEndOptions& b) { b.dubins_shot_cells = -1; });
 }
 
 // Headings are continuous: a goal heading of 270 degrees from 0 is three
