@@ -318,6 +318,24 @@ void CheckTrackingWeights(const Field& tr, const Units& u, const TrackingSpec& k
 }
 
 void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) {
+  // Far from the origin a double's spacing outgrows the goal tolerance: the
+  // plan converges in its frame centred on the start, but the path written
+  // in these coordinates cannot end within the tolerance of the goal.
+  const double tolerance = s.planner.goal_tolerance * s.problem.vehicle.params().wheelbase;
+  for (int i = 0; i < 2; ++i) {
+    const double c = std::abs(x[i]);
+    const double spacing = std::nextafter(c, std::numeric_limits<double>::infinity()) - c;
+    if (spacing > 0.5 * tolerance) {
+      std::ostringstream m;
+      m.precision(3);
+      m << (i == 0 ? "x" : "y") << " = " << x[i] / s.units.length
+        << " is too far from the origin: doubles there are " << spacing / s.units.length
+        << " apart, coarser than the goal tolerance (planner.goal_tolerance " << s.planner.goal_tolerance
+        << " wheelbases = " << tolerance / s.units.length
+        << "); subtract a reference point (e.g. the start's position) from every coordinate";
+      f.Fail(m.str());
+    }
+  }
   const PlanProblem in_units = s.problem.Scaled(1.0 / s.units.length);
   Eigen::VectorXd xu = x;
   xu.head(2) /= s.units.length;

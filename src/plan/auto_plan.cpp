@@ -318,6 +318,16 @@ class Portfolio {
     return FrontEndOnce(from_goal, tight, level_index, Remaining(), nullptr, " (tight goal region)");
   }
 
+  // A level's options for a search from one end. From the goal (the
+  // reversed problem) no Dubins shots: driven forward there, they are the
+  // train backed all the way in the problem itself (a U turn of three
+  // trailers in reverse for 900 inches, where the forward drive is 740).
+  static FrontEndOptions ForEnd(const FrontEndOptions& level, bool from_goal) {
+    FrontEndOptions fo = level;
+    if (from_goal) fo.dubins_shots = false;
+    return fo;
+  }
+
   // The problem a search runs on: centred, from the goal or the start, in
   // wheelbases.
   PlanProblem SearchProblem(bool from_goal) const {
@@ -377,7 +387,7 @@ class Portfolio {
         if (Remaining() <= 0) return false;
         RacedSearch& r = raced_[entries[e]];
         if (!r.search) {  // its first turn
-          FrontEndOptions fo = levels[r.level];
+          FrontEndOptions fo = ForEnd(levels[r.level], r.from_goal);
           fo.time_limit = std::max(1e-3, std::min(levels[r.level].time_limit, Remaining()));
           r.search = std::make_unique<FrontEndSearch>(Context(r.from_goal), fo);
           front_end_.runs += 1;
@@ -422,7 +432,7 @@ class Portfolio {
   // null, says whether the search found a path into a widened goal region.
   bool FrontEndOnce(bool from_goal, const FrontEndOptions& level, int level_index, double budget,
                     bool* widened, const std::string& retry_note = "") {
-    FrontEndOptions fo = level;
+    FrontEndOptions fo = ForEnd(level, from_goal);
     fo.time_limit = std::max(1e-3, std::min({level.time_limit, budget, Remaining()}));
     const std::string kind = from_goal ? "front_end_reversed" : "front_end";
     // The same search with a budget no smaller than a run that found its

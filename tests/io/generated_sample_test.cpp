@@ -114,8 +114,8 @@ TEST(GeneratedSampleDock, TheTrailersHeadingTermFindsItsPathAtTheFirstLevel) {
 // that passes between an obstacle and the yard; beside it a gap the car
 // fits and the train does not. Before the Dubins shots
 // (FrontEndOptions::dubins_shots) no search found a path in 150000
-// expansions and the plan ended at the time limit; now the first search's
-// shot along a Dubins path is polished to convergence.
+// expansions and the plan ended at the time limit; now a search's shot
+// along a Dubins path, forward from the start, is polished to convergence.
 TEST(GeneratedSampleOpen, AUTurnOfThreeTrailersBetweenObstaclesConvergesFromADubinsShot) {
   const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/open_19.yaml");
   AutoPlanOptions a;
@@ -123,6 +123,9 @@ TEST(GeneratedSampleOpen, AUTurnOfThreeTrailersBetweenObstaclesConvergesFromADub
   const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
   const std::string& detail = plan.attempts.back().detail;
+  // From the start (the search from the goal shoots no Dubins paths:
+  // there they would back the train all the way).
+  EXPECT_EQ(plan.attempts.back().kind, "front_end") << detail;
   EXPECT_NE(detail.find("ends with a goal shot along a Dubins path"), std::string::npos) << detail;
   const PathCheck check = CheckPlan(s, plan);
   EXPECT_FALSE(check.collided);

@@ -55,6 +55,20 @@ std::string Message(const std::string& text) {
   return "";
 }
 
+// Coordinates so far from the origin that doubles there are coarser than
+// the goal tolerance are refused, naming the field; 1e9 m (a geodetic
+// frame's) are not (the scenario then fails for its room, not for this).
+TEST(Scenario, CoordinatesTooFarFromTheOriginForTheGoalToleranceAreRefused) {
+  const std::string far = Message(Replace(kValid, "start: {x: -69,", "start: {x: 4e13,"));
+  EXPECT_NE(far.find("too far from the origin"), std::string::npos) << far;
+  EXPECT_NE(far.find("start"), std::string::npos) << far;
+  EXPECT_NE(far.find("subtract a reference point"), std::string::npos) << far;
+  const std::string goal = Message(Replace(kValid, "goal:  {x: 0, y: -12.875,", "goal:  {x: 0, y: -4e13,"));
+  EXPECT_NE(goal.find("too far from the origin"), std::string::npos) << goal;
+  const std::string geodetic = Message(Replace(kValid, "start: {x: -69,", "start: {x: 3.937e10,"));
+  EXPECT_EQ(geodetic.find("too far from the origin"), std::string::npos) << geodetic;
+}
+
 TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {
   const Scenario s = ParseScenario(kValid, "t.yaml");
   EXPECT_NEAR(s.problem.vehicle.params().wheelbase, 26.5 * 0.0254, 1e-12);
