@@ -562,7 +562,9 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   std::string text = Slurp(fs::path(CT_SOURCE_DIR) / "tests/data/generated/corridor_116.yaml");
   const std::string margin = "  clearance_margin: 1.23\n";
   ASSERT_NE(text.find(margin), std::string::npos);
-  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n");
+  // (and a time limit the sanitized build cannot reach: the searches are
+  // bounded by expansions, so the plan is the same)
+  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n  time_limit: 900\n");
   const fs::path scenario = dir / "corridor_116_inputs_fit.yaml";
   std::ofstream(scenario) << text;
   const nlohmann::json a = ExpectReusedPlanGivesTheSameRun(scenario.string(), "--profile nominal", dir);
