@@ -559,22 +559,22 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   // Its rough path fitted by the projection of its inputs alone: the fit by
   // its states plans this corridor from the start.
   const fs::path dir = TempDir("reuse_goal");
-  std::string text = Slurp(fs::path(CT_SOURCE_DIR) / "tests/data/generated/corridor_116.yaml");
-  const std::string margin = "  clearance_margin: 1.23\n";
+  std::string text = Slurp(fs::path(CT_SOURCE_DIR) / "tests/data/generated/corridor_128.yaml");
+  const std::string margin = "  clearance_margin: 1.11\n";
   ASSERT_NE(text.find(margin), std::string::npos);
-  // (and a time limit the sanitized build cannot reach: the searches are
-  // bounded by expansions, so the plan is the same)
-  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n  time_limit: 900\n");
-  const fs::path scenario = dir / "corridor_116_inputs_fit.yaml";
+  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n");
+  const fs::path scenario = dir / "corridor_128_inputs_fit.yaml";
   std::ofstream(scenario) << text;
   const nlohmann::json a = ExpectReusedPlanGivesTheSameRun(scenario.string(), "--profile nominal", dir);
   EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "fresh" / "plan.json"))["integrated_from"], "goal");
-  // The simulated car backs the three trailers down the corridor without
-  // touching it. The plan keeps this vehicle's steering limit (32.35 deg);
-  // the tracker's corrections stay within the 2 degrees beyond it (the
-  // simulated hard stops), never onto the stops.
+  // This vehicle's steering limit is 21.93 deg: the simulated car steers
+  // past the CATmobile's +-15 deg hard stops (its own are 2 deg beyond the
+  // limit), and backs the three trailers down the corridor without touching
+  // it. The plan keeps the limit; the tracker's corrections reach past it
+  // (1.3 deg on this run), never onto the stops.
   EXPECT_EQ(a["collided"], false);
-  EXPECT_LE(nlohmann::json::parse(Slurp(dir / "fresh" / "plan.json"))["max_steer"].get<double>(), 32.35);
+  EXPECT_LE(nlohmann::json::parse(Slurp(dir / "fresh" / "plan.json"))["max_steer"].get<double>(), 21.93);
+  EXPECT_GT(21.93 + a["max_steer_excess_deg"].get<double>(), 16.0);
   EXPECT_LT(a["max_steer_excess_deg"].get<double>(), 2.0 - 1e-6);
   fs::remove_all(dir);
 }
