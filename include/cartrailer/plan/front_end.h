@@ -134,7 +134,9 @@ struct FrontEndOptions {
   // the goal, from the first expansion on. They find a train's long
   // forward drives in a yard (a U turn onto a goal line between
   // obstacles), where the search fills the basin around the car's goal
-  // with bent trains (docs/planner.md). false: none.
+  // with bent trains (docs/planner.md). false: none. (PlanAuto turns them
+  // off in its searches from the goal: there a forward drive is the train
+  // backed all the way.)
   bool dubins_shots = true;
   double dubins_shot_cell = 0.5;  // wheelbases
   int dubins_shot_cells = 500;
