@@ -772,9 +772,9 @@ class Search {
         (nodes_[id].x.head<2>() - goal_poses_[0].position).norm() <= o_.shot_radius * wb_ + 2.0 * train_length_) {
       const Eigen::VectorXd& x = nodes_[id].x;
       const double cell = o_.dubins_shot_cell * wb_;
-      const auto ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
-      const auto iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
-      const auto ih = static_cast<uint64_t>(std::floor(x[StateIndex::Heading(0)] / (M_PI / 6)) + 32768) & 0xFFFF;
+      const uint64_t ix = CellIndex(x[StateIndex::kX] - p_.start[StateIndex::kX], cell);
+      const uint64_t iy = CellIndex(x[StateIndex::kY] - p_.start[StateIndex::kY], cell);
+      const uint64_t ih = CellIndex(x[StateIndex::Heading(0)], M_PI / 6);
       dubins_shot = dubins_tried_.insert(ix | (iy << 16) | (ih << 32)).second;
     }
     if (o_.goal_shots && (line_shot || dubins_shot) && Shot(id, line_shot, dubins_shot)) {
@@ -902,9 +902,9 @@ class Search {
       // goal region.
       for (double factor : {1.2, 1.6}) {
         for (const DubinsPath& path : DubinsPaths(car, pre, factor * wb_ / std::tan(fwd_shot_steer_))) {
-          double turned = 0;
-          for (int k = 0; k < 3; ++k) turned += path.turn[k] * path.length[k] / path.radius;
-          if (std::abs(car.heading + turned - pre.heading) < M_PI) dubins_paths_.push_back(path);
+          if (std::abs(DubinsPose(car, path, path.total()).heading - pre.heading) < M_PI) {
+            dubins_paths_.push_back(path);
+          }
         }
       }
     }
@@ -1289,6 +1289,12 @@ class Search {
     return slack < 0 ? 2 : (slack < 0.3 * wb_ ? 1 : 0);
   }
 
+  // The 16-bit cell of `value` on a grid of `cell`, offset so that small
+  // negative values stay distinct.
+  static uint64_t CellIndex(double value, double cell) {
+    return static_cast<uint64_t>(std::floor(value / cell) + 32768) & 0xFFFF;
+  }
+
   uint64_t Key(const Node& n) const {
     const Eigen::VectorXd& x = n.x;
     const int tight = Tightness(x);
@@ -1296,8 +1302,8 @@ class Search {
     static constexpr int kHeadingFactor[3] = {1, 2, 6};
     const double cell = o_.cell_size * wb_ * kCellFactor[tight];
     const int bins = heading_bins_ * kHeadingFactor[tight];
-    const uint64_t ix = static_cast<uint64_t>(std::floor((x[StateIndex::kX] - p_.start[StateIndex::kX]) / cell) + 32768) & 0xFFFF;
-    const uint64_t iy = static_cast<uint64_t>(std::floor((x[StateIndex::kY] - p_.start[StateIndex::kY]) / cell) + 32768) & 0xFFFF;
+    const uint64_t ix = CellIndex(x[StateIndex::kX] - p_.start[StateIndex::kX], cell);
+    const uint64_t iy = CellIndex(x[StateIndex::kY] - p_.start[StateIndex::kY], cell);
     const double wrapped = WrapAngle(x[StateIndex::Heading(0)]);
     const double th = wrapped + M_PI;
     const uint64_t ih = static_cast<uint64_t>(std::floor(th / (2 * M_PI) * bins)) % bins;
