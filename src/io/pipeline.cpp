@@ -18,10 +18,10 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The path's integration error, estimated by step doubling: the same
-// inputs integrated with twice the steps (RK4's error falls 32-fold when
-// the step halves, so the difference is the coarse path's error within
-// 4 %), at the coarse nodes: the largest position difference of the rear
+// The whole path's integration error, estimated by step doubling: the same
+// inputs integrated with twice the steps (RK4's global error falls 16-fold
+// when the step halves, so the difference is the coarse path's error within
+// 7 %), at the coarse nodes: the largest position difference of the rear
 // axle (problem units) and of an angle (steering, headings; rad).
 std::pair<double, double> IntegrationError(const Scenario& s, const PlanResult& r) {
   if (r.nodes.cols() < 2 || r.coefficients.size() == 0) return {0.0, 0.0};
@@ -97,22 +97,35 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   out.check = CheckPlan(s, out.result);
   out.json = PlanJson(s, out.result, out.check);
   // The exact check holds at the nodes and half-way points of the
-  // integration the planner used; with too few steps (planner.steps) the
-  // vehicle driven by these inputs goes elsewhere. Warned when the error
+  // integration the planner used. With too few steps (planner.steps) the
+  // nodes are not a motion of the vehicle: warned when the integration's
+  // own error (each step against two half steps, summed along the path)
   // eats a quarter of the clearance margin (a thousandth of a wheelbase
-  // without one) or 0.5 degrees.
+  // without one) or 0.5 degrees. The whole path integrated again with twice
+  // the steps is reported too; where it differs much more, the dynamics
+  // grow the error (trailers in reverse), as they grow any deviation of a
+  // real vehicle driven open loop, and no step count removes that.
   const auto [position, angle] = IntegrationError(s, out.result);
+  const IntegrationErrorEstimate local = LocalIntegrationError(s.problem, s.planner, out.result);
   const double L0 = s.problem.vehicle.params().wheelbase;
-  out.json["integration_error"] = {{"position", position / s.units.length}, {"angle", angle / s.units.angle}};
+  out.json["integration_error"] = {{"position", position / s.units.length},
+                                   {"angle", angle / s.units.angle},
+                                   {"local_position", local.position / s.units.length},
+                                   {"local_angle", local.angle / s.units.angle}};
   const double position_bound = std::max(0.25 * s.problem.clearance_margin, 1e-3 * L0);
+  const double angle_bound = 0.5 * M_PI / 180;
   // (of a converged path only: a best iterate that ended far from the goal
-  // drifts under any step count, and "raise planner.steps" would mislead)
-  if (out.converged() && (position > position_bound || angle > 0.5 * M_PI / 180)) {
+  // is not worth refining)
+  if (out.converged() && (local.position > position_bound || local.angle > angle_bound)) {
+    // RK4: the summed local error falls as N^-4.
+    const int steps = static_cast<int>(out.result.nodes.cols()) - 1;
+    const double excess = std::max(local.position / position_bound, local.angle / angle_bound);
+    const int suggested = 100 * static_cast<int>(std::ceil(1.2 * steps * std::pow(excess, 0.25) / 100));
     std::ostringstream w;
-    w << "planner.steps = " << out.result.nodes.cols() - 1 << " is too few for this path: integrated with twice the steps, "
-      << "the vehicle ends up to " << position / s.units.length << " " << s.units.length_name << " and "
-      << angle * 180 / M_PI << " degrees away from these nodes, so the path checked is not the one these inputs "
-      << "drive; raise planner.steps (400 is typical)";
+    w << "planner.steps = " << steps << " is too few for this path: each step against two half steps, the "
+      << "integration's errors add up to " << local.position / s.units.length << " " << s.units.length_name
+      << " and " << local.angle * 180 / M_PI << " degrees along it, so the path checked is not quite a motion of "
+      << "the vehicle; raise planner.steps to about " << suggested;
     out.warnings.push_back(w.str());
   }
   out.json["warnings"] = out.warnings;

@@ -656,6 +656,38 @@ void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanRes
   result->goal_error_angle = err.tail(err.size() - 2).cwiseAbs().maxCoeff();
 }
 
+IntegrationErrorEstimate LocalIntegrationError(const PlanProblem& problem, const PlannerOptions& options,
+                                               const PlanResult& result) {
+  IntegrationErrorEstimate out;
+  const int N = static_cast<int>(result.nodes.cols()) - 1;
+  if (N < 1 || result.coefficients.size() != 2 * options.num_terms) return out;
+  // In the direction of integration: the reversed problem's path for a
+  // path integrated from the goal.
+  const bool from_goal = result.origin == PathOrigin::kGoal;
+  const PlanResult r = from_goal ? ReversedPlan(result) : result;
+  const PlanProblem p = from_goal ? problem.Reversed() : problem;
+  const double L0 = p.vehicle.params().wheelbase;
+  const PlanProblem normalized = p.Scaled(1.0 / L0);
+  // Nodes relative to the start, in wheelbases (as FillPathCentred has them).
+  Eigen::MatrixXd nodes = r.nodes;
+  nodes.row(StateIndex::kX).array() -= p.start[StateIndex::kX];
+  nodes.row(StateIndex::kY).array() -= p.start[StateIndex::kY];
+  nodes.topRows(2) /= L0;
+  FourierBasis basis(options.num_terms);
+  PathIntegrator fine(normalized.vehicle, basis, 2 * N);
+  const int n = static_cast<int>(nodes.rows());
+  Eigen::VectorXd angle_sums = Eigen::VectorXd::Zero(n - 2);
+  for (int k = 0; k < N; ++k) {
+    const Eigen::VectorXd two_halves =
+        fine.Step(fine.Step(nodes.col(k), r.coefficients, 2 * k), r.coefficients, 2 * k + 1);
+    const Eigen::VectorXd d = two_halves - nodes.col(k + 1);
+    out.position += d.head<2>().norm() * L0;
+    angle_sums += d.tail(n - 2).cwiseAbs();
+  }
+  out.angle = angle_sums.size() > 0 ? angle_sums.maxCoeff() : 0.0;
+  return out;
+}
+
 PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                 const Eigen::VectorXd& initial_coefficients, const PlannerOptions& options) {
   const auto t0 = Clock::now();

@@ -113,12 +113,13 @@ TEST(SimulateScenario, AnUnknownProfileIsBadInputNamingIt) {
   }
 }
 
-// The exact check holds at the planner's own nodes; with too few steps the
-// inputs drive the vehicle elsewhere. The paper's dock with 400 steps: the
-// step-doubling estimate is far below the margin and nothing is said. With
-// 40 steps (from the 400-step plan's coefficients, the given start alone,
-// so it converges in a few iterations): the estimate is large, plan.json
-// carries it and a warning names planner.steps.
+// The exact check holds at the planner's own nodes; with too few steps they
+// are not a motion of the vehicle. The paper's dock with 400 steps: the
+// integration's errors (each step against two half steps) are far below
+// the margin and nothing is said. With 40 steps (from the 400-step plan's
+// coefficients, the given start alone, so it converges in a few
+// iterations): they are large, plan.json carries them and a warning names
+// planner.steps and a count that would do.
 TEST(PlanScenario, AnIntegrationTooCoarseForThePathIsWarnedAbout) {
   Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml");
   const ScenarioPlan fine = PlanScenario(s);
@@ -126,6 +127,8 @@ TEST(PlanScenario, AnIntegrationTooCoarseForThePathIsWarnedAbout) {
   EXPECT_TRUE(fine.warnings.empty());
   EXPECT_LT(fine.json["integration_error"]["position"].get<double>(), 1e-3);  // inch
   EXPECT_LT(fine.json["integration_error"]["angle"].get<double>(), 1e-2);     // degree
+  EXPECT_LT(fine.json["integration_error"]["local_position"].get<double>(), 1e-2);  // inch
+  EXPECT_LT(fine.json["integration_error"]["local_angle"].get<double>(), 1e-2);     // degree
   EXPECT_TRUE(fine.json["warnings"].empty());
   const std::filesystem::path csv =
       std::filesystem::temp_directory_path() / ("cartrailer_coarse_" + std::to_string(::getpid()) + ".csv");
@@ -141,11 +144,26 @@ TEST(PlanScenario, AnIntegrationTooCoarseForThePathIsWarnedAbout) {
   EXPECT_NE(coarse.warnings[0].find("planner.steps = 40 is too few for this path"), std::string::npos)
       << coarse.warnings[0];
   EXPECT_EQ(coarse.json["warnings"].size(), 1u);
-  // The estimate is that of its path: the same inputs with 80 steps,
-  // against its 40 (above the bounds: a quarter of the 1 in margin, 0.5 deg).
-  const double position = coarse.json["integration_error"]["position"].get<double>();
-  const double angle = coarse.json["integration_error"]["angle"].get<double>();
-  EXPECT_GT(std::max(position / 0.25, angle / 0.5), 1.0) << position << " in, " << angle << " deg";
+  // The estimate is that of its path (above the bounds: a quarter of the
+  // 1 in margin, 0.5 deg). The count suggested brings the summed error,
+  // which falls as N^-4, below them.
+  const double position = coarse.json["integration_error"]["local_position"].get<double>();
+  const double angle = coarse.json["integration_error"]["local_angle"].get<double>();
+  const double excess = std::max(position / 0.25, angle / 0.5);
+  EXPECT_GT(excess, 1.0) << position << " in, " << angle << " deg";
+  const std::string& w = coarse.warnings[0];
+  const std::size_t at = w.find("raise planner.steps to about ");
+  ASSERT_NE(at, std::string::npos) << w;
+  const int suggested = std::stoi(w.substr(at + std::string("raise planner.steps to about ").size()));
+  EXPECT_GE(suggested, 40 * std::pow(excess, 0.25));
+  EXPECT_EQ(suggested % 100, 0);
+  // With the count suggested the same start converges with no warning.
+  s.planner.num_steps = suggested;
+  std::ofstream(csv) << CoefficientsCsv(coarse.result);
+  const ScenarioPlan refined = PlanScenario(s);
+  std::filesystem::remove(csv);
+  ASSERT_TRUE(refined.converged()) << refined.result.message;
+  EXPECT_TRUE(refined.warnings.empty()) << refined.warnings[0];
 }
 
 TEST(MakeTrajectory, ATrajectoryBeyondTheMemoryBoundIsBadInput) {

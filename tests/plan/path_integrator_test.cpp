@@ -166,6 +166,26 @@ TEST(PathIntegrator, SteerHalfStepAgreesWithTheRk4HalfStepAndItsGradient) {
   }
 }
 
+TEST(PathIntegrator, StepIsIntegratesOwnStepFromAnyState) {
+  std::mt19937 rng(9);
+  const Vehicle v = Catmobile(2).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  const FourierBasis basis(7);
+  PathIntegrator integ(v, basis, 40);
+  const Eigen::VectorXd lambda = RandomCoefficients(7, &rng, 1.0);
+  Eigen::MatrixXd nodes;
+  integ.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
+  for (int k : {0, 13, 39}) {
+    EXPECT_LT((integ.Step(nodes.col(k), lambda, k) - nodes.col(k + 1)).cwiseAbs().maxCoeff(), 1e-14) << k;
+  }
+  // From another state: the step of a path that passes through it at s_k.
+  Eigen::VectorXd other = nodes.col(13);
+  other[StateIndex::kSteer] += 0.1;
+  const Eigen::VectorXd stepped = integ.Step(other, lambda, 13);
+  EXPECT_GT((stepped - nodes.col(14)).norm(), 1e-4);
+  EXPECT_THROW(integ.Step(other, lambda, 40), Error);
+  EXPECT_THROW(integ.Step(other, lambda, -1), Error);
+}
+
 TEST(FourierBasis, RejectsEvenOrNonPositiveTermCounts) {
   EXPECT_THROW(FourierBasis(50), Error);
   EXPECT_THROW(FourierBasis(0), Error);

@@ -15,6 +15,7 @@
 #include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/plan/path_check.h"
+#include "cartrailer/plan/path_integrator.h"
 
 namespace cartrailer::planner_test {
 namespace {
@@ -47,6 +48,94 @@ struct InfeasibleDock {
   }();
   Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
 };
+
+// A trailer driven eight wheelbases with the steering weaving. Each step's
+// own error (LocalIntegrationError) against an independent answer (every
+// step again with 64 sub-steps from the same node), its RK4 order, and the
+// path seen from the other end. The same inputs integrated whole with
+// twice the steps: driven forward the errors are damped (the difference
+// is below their sum); backed, they grow (a deviation of the trailer grows
+// about e-fold per trailer length), by a factor of more than 10 against
+// forward.
+TEST(Planner, LocalIntegrationErrorIsEachStepsOwnErrorNotItsGrowthByTheDynamics) {
+  const PlanProblem p = FreeSpaceProblem();
+  const double L = p.vehicle.params().wheelbase;
+  const int M = 7;
+  auto Weave = [&](double speed) {
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * M);
+    lambda[0] = speed;     // wheelbases per unit s
+    lambda[M + 3] = 0.2;   // steering rate: cos(4 pi s)
+    lambda[M + 2] = -0.1;  //   and sin(2 pi s)
+    return lambda;
+  };
+  auto Filled = [&](const Eigen::VectorXd& lambda, int N) {
+    PlannerOptions o;
+    o.num_terms = M;
+    o.num_steps = N;
+    PlanResult r;
+    r.coefficients = lambda;
+    FillPath(p, o, &r);
+    return std::pair{o, r};
+  };
+  // The whole path with twice the steps against these nodes: largest angle.
+  auto OpenLoop = [&](const Eigen::VectorXd& lambda, const PlanResult& r) {
+    const PlanResult r2 = Filled(lambda, 2 * (static_cast<int>(r.nodes.cols()) - 1)).second;
+    double worst = 0;
+    for (int k = 0; k < r.nodes.cols(); ++k) {
+      worst = std::max(worst, (r2.nodes.col(2 * k) - r.nodes.col(k)).tail<3>().cwiseAbs().maxCoeff());
+    }
+    return worst;
+  };
+  const Eigen::VectorXd backed = Weave(-8.0);
+  const auto [o100, r100] = Filled(backed, 100);
+  const IntegrationErrorEstimate e100 = LocalIntegrationError(p, o100, r100);
+  const PlanProblem normalized = p.Scaled(1.0 / L);
+  const FourierBasis basis(M);
+  PathIntegrator reference(normalized.vehicle, basis, 64 * 100);
+  double position = 0;
+  Eigen::VectorXd angles = Eigen::VectorXd::Zero(3);
+  for (int k = 0; k < 100; ++k) {
+    Eigen::VectorXd x = r100.nodes.col(k);
+    x.head<2>() /= L;
+    for (int j = 0; j < 64; ++j) x = reference.Step(x, backed, 64 * k + j);
+    x.head<2>() *= L;
+    const Eigen::VectorXd d = x - r100.nodes.col(k + 1);
+    position += d.head<2>().norm();
+    angles += d.tail<3>().cwiseAbs();
+  }
+  EXPECT_GT(e100.position, 0.85 * position);
+  EXPECT_LT(e100.position, 1.0 * position);
+  EXPECT_GT(e100.angle, 0.85 * angles.maxCoeff());
+  EXPECT_LT(e100.angle, 1.0 * angles.maxCoeff());
+  // Fourth order: the steps' errors (h^5 each, N of them) fall 16-fold.
+  const auto [o200, r200] = Filled(backed, 200);
+  const IntegrationErrorEstimate e200 = LocalIntegrationError(p, o200, r200);
+  EXPECT_GT(e100.position / e200.position, 12.0);
+  EXPECT_LT(e100.position / e200.position, 20.0);
+  EXPECT_GT(e100.angle / e200.angle, 12.0);
+  EXPECT_LT(e100.angle / e200.angle, 20.0);
+  // Forward, damped; backed, grown.
+  const Eigen::VectorXd ahead = Weave(8.0);
+  const auto [of, rf] = Filled(ahead, 100);
+  const double forward = OpenLoop(ahead, rf) / LocalIntegrationError(p, of, rf).angle;
+  const double reverse = OpenLoop(backed, r100) / e100.angle;
+  EXPECT_LT(forward, 1.0);
+  EXPECT_GT(reverse, 10 * forward) << reverse << " against " << forward;
+  // The same path integrated from its other end is measured in that
+  // direction: as the reversed problem's path from its start.
+  PlanProblem reversed = p;
+  reversed.goal = r100.nodes.col(100);
+  PlanResult backwards;
+  backwards.coefficients = ReverseCoefficients(backed);
+  FillPath(reversed.Reversed(), o100, &backwards);  // from reversed's goal
+  const PlanResult seen = ReversedPlan(backwards);  // reversed's plan, origin goal
+  ASSERT_EQ(seen.origin, PathOrigin::kGoal);
+  const IntegrationErrorEstimate eg = LocalIntegrationError(reversed, o100, seen);
+  EXPECT_EQ(eg.position, LocalIntegrationError(reversed.Reversed(), o100, backwards).position);
+  EXPECT_GT(eg.position, 0.0);
+  // Nothing to measure without coefficients of the options' size.
+  EXPECT_EQ(LocalIntegrationError(p, o100, PlanResult{}).position, 0.0);
+}
 
 TEST(Planner, ResidualJacobianIsExactForTheDiscreteProblem) {
   InfeasibleDock d;

@@ -82,6 +82,10 @@ class PathIntegrator {
   void IntegrateForAdjoint(const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda, Visitor&& visit);
   void Adjoint(const StateSeeds& seeds, Eigen::MatrixXd* J, std::vector<int>* rows);
 
+  // The state one step after node k (k < N) from any state xk, by the same
+  // RK4 step as Integrate's: used to measure the integration's local error.
+  Eigen::VectorXd Step(const Eigen::VectorXd& xk, const Eigen::VectorXd& lambda, int k) const;
+
   // The state half a step after node k (k < N), by one RK4 step of length
   // 1/(2N) from x_k: used to check the path between nodes.
   Eigen::VectorXd HalfStep(const Eigen::VectorXd& xk, const Eigen::VectorXd& lambda, int k) const;

@@ -268,6 +268,24 @@ int CountCusps(const PlanResult& result);
 // from the end that result->origin names.
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
 
+// The integration's own error along a filled path (FillPath's nodes):
+// each of its N RK4 steps against two half steps from the same node with
+// the same inputs (by Richardson, within 7 % of that step's error), summed
+// over the steps in the direction the path was integrated. `position`:
+// the rear axle's, in problem units; `angle`: the largest sum of one angle
+// (steering or a heading), rad. It is how far the nodes are from a motion
+// of the vehicle under these inputs, with the errors added but not grown
+// by the dynamics. The whole path integrated again with twice the steps
+// differs by much more where the dynamics are unstable (trailers in
+// reverse: a deviation grows about e-fold per trailer length driven), as a
+// real vehicle does open loop; a tracker's feedback holds it to the nodes.
+struct IntegrationErrorEstimate {
+  double position = 0.0;
+  double angle = 0.0;
+};
+IntegrationErrorEstimate LocalIntegrationError(const PlanProblem& problem, const PlannerOptions& options,
+                                               const PlanResult& result);
+
 // Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
 Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
 
