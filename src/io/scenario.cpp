@@ -336,6 +336,22 @@ void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) 
       f.Fail(m.str());
     }
   }
+  // The same for a heading (the tolerance is in rad; the steering is bounded
+  // by its limit).
+  for (int i = StateIndex::Heading(0); i < x.size(); ++i) {
+    const double c = std::abs(x[i]);
+    const double spacing = std::nextafter(c, std::numeric_limits<double>::infinity()) - c;
+    if (spacing > 0.5 * s.planner.goal_tolerance) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "heading[" << i - StateIndex::Heading(0) << "] = "
+        << x[i] / s.units.angle << " " << s.units.angle_name << " is " << c / (2 * M_PI)
+        << " turns: doubles there are " << spacing / s.units.angle << " " << s.units.angle_name
+        << " apart, coarser than the goal tolerance (planner.goal_tolerance " << s.planner.goal_tolerance
+        << " rad); give the heading within a few turns of the start's";
+      f.Fail(m.str());
+    }
+  }
   const PlanProblem in_units = s.problem.Scaled(1.0 / s.units.length);
   Eigen::VectorXd xu = x;
   xu.head(2) /= s.units.length;

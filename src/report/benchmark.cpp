@@ -67,13 +67,7 @@ double Quantile(std::vector<double> values, double p) {
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-double PathLength(const PlanResult& r, double unit_length) {
-  double length = 0;
-  for (int k = 0; k + 1 < r.nodes.cols(); ++k) {
-    length += (r.nodes.col(k + 1).head<2>() - r.nodes.col(k).head<2>()).norm();
-  }
-  return length / unit_length;
-}
+double PathLength(const PlanResult& r, double unit_length) { return io::PathLength(r) / unit_length; }
 
 BenchmarkStats Summarize(const std::vector<BenchmarkRun>& runs) {
   BenchmarkStats s;

@@ -67,6 +67,13 @@ TEST(Scenario, CoordinatesTooFarFromTheOriginForTheGoalToleranceAreRefused) {
   EXPECT_NE(goal.find("too far from the origin"), std::string::npos) << goal;
   const std::string geodetic = Message(Replace(kValid, "start: {x: -69,", "start: {x: 3.937e10,"));
   EXPECT_EQ(geodetic.find("too far from the origin"), std::string::npos) << geodetic;
+  // A heading: 1e13 degrees (4.8e8 turns), doubles 2.9e-5 rad apart.
+  const std::string turns = Message(Replace(kValid, "heading: [90, 90]}", "heading: [90, 1e13]}"));
+  EXPECT_NE(turns.find("goal"), std::string::npos) << turns;
+  EXPECT_NE(turns.find("heading[1]"), std::string::npos) << turns;
+  EXPECT_NE(turns.find("coarser than the goal tolerance"), std::string::npos) << turns;
+  const std::string many = Message(Replace(kValid, "heading: [90, 90]}", "heading: [3690, 3690]}"));
+  EXPECT_EQ(many.find("coarser than the goal tolerance"), std::string::npos) << many;
 }
 
 TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cartrailer/io/plan_io.h"
 #include "cartrailer/model/error.h"
 
 namespace cartrailer::report::benchmark_test {
@@ -116,6 +117,14 @@ TEST(Benchmark, PathLengthIsTheRearAxleArcLengthInScenarioUnits) {
   r.nodes.col(3).head(2) << 0.0, 0.0;  // 0.5 m back
   EXPECT_NEAR(PathLength(r, 0.0254), 1.0 / 0.0254, 1e-9);
   EXPECT_NEAR(PathLength(r, 1.0), 1.0, 1e-15);
+  // Through the half-way points too, as plan.json's path_length: a node
+  // pair 0.6 m apart with its half-way point 0.4 m to the side.
+  r.nodes = Eigen::MatrixXd::Zero(4, 2);
+  r.nodes(StateIndex::kX, 1) = 0.6;
+  r.midpoints = Eigen::MatrixXd::Zero(4, 1);
+  r.midpoints.col(0).head(2) << 0.3, 0.4;
+  EXPECT_NEAR(PathLength(r, 1.0), 1.0, 1e-15);
+  EXPECT_EQ(PathLength(r, 1.0), io::PathLength(r));
 }
 
 TEST(Benchmark, AScenarioThatDoesNotLoadIsABadInputRunWithItsMessage) {

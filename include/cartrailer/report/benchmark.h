@@ -51,8 +51,9 @@ std::string FamilyOfFile(const std::string& file);
 // ranks of the sorted values (p = 0.5 is the median). NaN for no values.
 double Quantile(std::vector<double> values, double p);
 
-// Arc length of the car's rear axle along a plan (sum of |dx/ds| ds, from
-// the nodes), divided by `unit_length` (metres per scenario unit).
+// Arc length of the car's rear axle along a plan (io::PathLength: through
+// the nodes and half-way points, plan.json's path_length), divided by
+// `unit_length` (metres per scenario unit).
 double PathLength(const PlanResult& result, double unit_length);
 
 BenchmarkStats Summarize(const std::vector<BenchmarkRun>& runs);
