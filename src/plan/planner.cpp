@@ -185,9 +185,26 @@ class StageSolver {
   // psi, and G when not null. Also the largest true violation at the nodes.
   void Evaluate(const Eigen::VectorXd& lambda, Eigen::VectorXd* psi, Eigen::MatrixXd* G,
                 double* violation) {
+    if (EvaluateDeferred(lambda, psi, G, violation, false) == Jacobian::kPending) FinishJacobian(psi, G);
+  }
+
+  enum class Jacobian { kComplete, kPending, kStale };
+  // As Evaluate, but when G is not null and taken by the adjoint pass, the
+  // pass itself (about a third of an evaluation with G) is left to
+  // FinishJacobian (kPending), which completes G with the same numbers
+  // Evaluate gives: for a line-search trial, whose Jacobian is needed only
+  // if the trial is accepted. psi is complete either way. For a `trial`,
+  // kStale when an evaluation with G at this point, choosing by its own
+  // rows, would take the forward sensitivities instead: evaluate again
+  // then, so the iterates stay those of evaluating every accepted point
+  // afresh, to the last bit. Another evaluation in between discards a
+  // pending pass.
+  Jacobian EvaluateDeferred(const Eigen::VectorXd& lambda, Eigen::VectorXd* psi, Eigen::MatrixXd* G,
+                            double* violation, bool trial) {
     psi->setZero(rows());
     if (G) G->setZero(rows(), integrator_.num_coefficients());
     nodes_lambda_.resize(0);  // (set again once nodes_ holds this lambda's nodes)
+    pending_ = false;
     double worst = -1e300;
     const int M = basis_.num_terms();
     const double half_step = 0.5 / integrator_.num_steps();
@@ -301,8 +318,7 @@ class StageSolver {
     // (plan_bench Iteration) they cost the same at about 2M / 4 such rows.
     // The count is the last evaluation's, almost always the line search's
     // at this same point.
-    const bool adjoint =
-        options_.reverse_jacobian && (state_rows_ < 0 || 4 * state_rows_ <= integrator_.num_coefficients());
+    const bool adjoint = AdjointNext();
     if (G && adjoint) {
       // The rows' gradients by the adjoint pass: its cost grows with the
       // rows that have a seed (the goal rows and the active penalty
@@ -313,8 +329,6 @@ class StageSolver {
         nodes_.col(k) = x;
         node(k, x, nullptr);
       });
-      integrator_.Adjoint(seeds_, &J_rows_, &seed_rows_);
-      for (int r = 0; r < static_cast<int>(seed_rows_.size()); ++r) G->row(seed_rows_[r]) += J_rows_.row(r);
     } else if (G) {
       nodes_.resize(n_, integrator_.num_steps() + 1);
       integrator_.IntegrateWithSensitivity(problem_.start, lambda,
@@ -332,7 +346,34 @@ class StageSolver {
     state_rows_ = n_;
     for (int i = n_; i < n_ + p_ * segments_; ++i) state_rows_ += (*psi)[i] != 0.0;
     *violation = p_ + d_ > 0 ? std::max(0.0, worst) : 0.0;
+    pending_ = G && adjoint;
+    if (pending_) {
+      // G's rows without a state term are complete; the rest waits for the
+      // adjoint pass, and so do the root rows' scaling of G.
+      if (root_) TakeRoots(psi, nullptr);
+      if (trial && !AdjointNext()) {
+        pending_ = false;
+        return Jacobian::kStale;
+      }
+      return Jacobian::kPending;
+    }
     if (root_) TakeRoots(psi, G);
+    return Jacobian::kComplete;
+  }
+
+  // The adjoint pass of the last EvaluateDeferred, which returned true,
+  // with psi and G as it left them.
+  void FinishJacobian(const Eigen::VectorXd* psi, Eigen::MatrixXd* G) {
+    Require(pending_, "StageSolver: no Jacobian pending");
+    pending_ = false;
+    integrator_.Adjoint(seeds_, &J_rows_, &seed_rows_);
+    for (int r = 0; r < static_cast<int>(seed_rows_.size()); ++r) G->row(seed_rows_[r]) += J_rows_.row(r);
+    if (root_) {
+      // TakeRoots's scaling, by the roots psi already holds.
+      for (int i = n_; i < n_ + p_ * segments_; ++i) {
+        if ((*psi)[i] > 0) G->row(i) /= 2 * (*psi)[i];
+      }
+    }
   }
 
   // The root penalty (PlannerOptions::root_penalty) from the plain one:
@@ -387,6 +428,12 @@ class StageSolver {
            (!geometry_ || check.min_clearance >= problem_.clearance_margin);
   }
 
+  // Whether an evaluation with G now takes the adjoint pass (the rows
+  // with a state term at the last evaluation are few; Evaluate).
+  bool AdjointNext() const {
+    return options_.reverse_jacobian && (state_rows_ < 0 || 4 * state_rows_ <= integrator_.num_coefficients());
+  }
+
   bool root() const { return root_; }
   void set_root(bool root) { root_ = root; }
 
@@ -428,6 +475,7 @@ class StageSolver {
   double weight_ = 0;
   bool root_ = false;
   int state_rows_ = -1;  // at the last evaluation; -1 before the first
+  bool pending_ = false;  // the last evaluation's adjoint pass is due (FinishJacobian)
   std::vector<double> tightening_;  // c_true = c_tight - tightening, row by row
   std::vector<bool> geometric_;
   Eigen::VectorXd c_, J_steer_mid_, sweep_, rho_, f1_;
@@ -449,9 +497,13 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
   const int max_iterations = stage.max_iterations > 0 ? stage.max_iterations : options.max_iterations;
   StageSolver solver(problem, options, stage, *lambda);
   Eigen::VectorXd psi, trial_psi;
-  Eigen::MatrixXd G;
+  Eigen::MatrixXd G, trial_G;
   double violation = 0, trial_violation = 0;
   solver.Evaluate(*lambda, &psi, &G, &violation);
+  // Whether the last accepted step was a full one: the next full step is
+  // then evaluated with its Jacobian's forward half (EvaluateDeferred), so
+  // that an accepted full step costs no second integration.
+  bool last_full = true;
   Eigen::VectorXd best = *lambda;
   double best_norm = psi.norm();
   std::vector<int> active;
@@ -525,6 +577,9 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
     double t = 1.0;
     bool accepted = false, out_of_time = false;
+    // trial_G: the full step's Jacobian, its adjoint pass pending.
+    bool full_with_jacobian = false;
+    auto trial_jacobian = StageSolver::Jacobian::kStale;
     for (; t >= options.min_step; t *= 0.5) {
       // The clock at every trial too: with large settings (2001 terms,
       // 20000 steps) one evaluation takes a third of a second and a line
@@ -534,7 +589,12 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
         out_of_time = true;
         break;
       }
-      solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
+      full_with_jacobian = t == 1.0 && last_full && solver.AdjointNext();
+      if (full_with_jacobian) {
+        trial_jacobian = solver.EvaluateDeferred(*lambda - t * delta, &trial_psi, &trial_G, &trial_violation, true);
+      } else {
+        solver.Evaluate(*lambda - t * delta, &trial_psi, nullptr, &trial_violation);
+      }
       const double phi = trial_psi.squaredNorm();
       if (std::isfinite(phi) && phi <= phi0 + 1e-4 * t * std::min(slope, 0.0) && phi < phi0) {
         accepted = true;
@@ -551,7 +611,16 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     }
     result.history.back().step = t;
     *lambda -= t * delta;
-    solver.Evaluate(*lambda, &psi, &G, &violation);
+    if (t == 1.0 && full_with_jacobian && trial_jacobian == StageSolver::Jacobian::kPending) {
+      // (the same numbers as evaluating again at the new lambda)
+      solver.FinishJacobian(&trial_psi, &trial_G);
+      psi.swap(trial_psi);
+      G.swap(trial_G);
+      violation = trial_violation;
+    } else {
+      solver.Evaluate(*lambda, &psi, &G, &violation);
+    }
+    last_full = t == 1.0;
     if (psi.norm() < best_norm) {
       best_norm = psi.norm();
       best = *lambda;
