@@ -128,6 +128,21 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
       << "the vehicle; raise planner.steps to about " << suggested;
     out.warnings.push_back(w.str());
   }
+  // Headings are continuous: a goal heading a turn or more from the
+  // start's is a maneuver of that many turns, which a user who means the
+  // same heading (360 for 0) does not want.
+  const int h0 = StateIndex::Heading(0);
+  const double turns = (s.problem.goal[h0] - s.problem.start[h0]) / (2 * M_PI);
+  if (std::abs(turns) >= 1.0 - 1e-9) {
+    std::ostringstream w;
+    w.precision(4);
+    w << "goal.heading[0] is " << std::abs(turns) << " turns " << (turns > 0 ? "counter-clockwise" : "clockwise")
+      << " from start.heading[0]: headings are continuous (360 degrees is a turn more, not the same "
+      << "heading), so the car turns that far; for the same pose with fewer turns give goal.heading[0] = "
+      << (s.problem.goal[h0] - 2 * M_PI * std::trunc(turns)) / s.units.angle << " " << s.units.angle_name
+      << " (and its trailers' alike)";
+    out.warnings.push_back(w.str());
+  }
   out.json["warnings"] = out.warnings;
   out.json["objective"] = ImproveJson(improved, s.improve);
   return out;

@@ -348,7 +348,8 @@ void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) 
         << x[i] / s.units.angle << " " << s.units.angle_name << " is " << c / (2 * M_PI)
         << " turns: doubles there are " << spacing / s.units.angle << " " << s.units.angle_name
         << " apart, coarser than the goal tolerance (planner.goal_tolerance " << s.planner.goal_tolerance
-        << " rad); give the heading within a few turns of the start's";
+        << " rad); give the heading within a few turns of "
+        << (&x == &s.problem.start ? "zero" : "the start's");
       f.Fail(m.str());
     }
   }

@@ -259,5 +259,27 @@ TEST(PlanScenario, StagesWithoutANamedGuessAreWarnedAboutAsUnused) {
   EXPECT_FALSE(warned(PlanScenario(ParseScenario(base, "staged.yaml"))));
 }
 
+// Headings are continuous: a goal a full turn or more from the start's
+// heading is planned as that many turns, and the plan's warnings say so,
+// with the heading that means the same pose. Less than a turn: nothing.
+TEST(PlanScenario, AGoalHeadingAFullTurnFromTheStartsIsWarnedAbout) {
+  auto TurnWarning = [](const ScenarioPlan& p) -> std::string {
+    for (const std::string& w : p.warnings) {
+      if (w.find("goal.heading[0]") != std::string::npos) return w;
+    }
+    return "";
+  };
+  std::string turned = CarAtItsGoal("turned");
+  turned.replace(turned.find("goal: {x: 0, y: 0, steer: 0, heading: [0]}"), 42,
+                 "goal: {x: 12, y: 0, steer: 0, heading: [-370]}");
+  const ScenarioPlan a = PlanScenario(ParseScenario(turned, "turned.yaml"));
+  const std::string w = TurnWarning(a);
+  EXPECT_NE(w.find("1.028 turns clockwise"), std::string::npos) << w;
+  EXPECT_NE(w.find("goal.heading[0] = -10 degree"), std::string::npos) << w;
+  std::string half = turned;
+  half.replace(half.find("[-370]"), 6, "[-350]");
+  EXPECT_EQ(TurnWarning(PlanScenario(ParseScenario(half, "half.yaml"))), "");
+}
+
 }  // namespace
 }  // namespace cartrailer::io::pipeline_test
