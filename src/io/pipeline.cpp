@@ -134,13 +134,15 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   const int h0 = StateIndex::Heading(0);
   const double turns = (s.problem.goal[h0] - s.problem.start[h0]) / (2 * M_PI);
   if (std::abs(turns) >= 1.0 - 1e-9) {
+    // (whole turns, 359.99999999 degrees of round-off being one)
+    const double whole = std::abs(turns - std::round(turns)) < 1e-9 ? std::round(turns) : std::trunc(turns);
     std::ostringstream w;
     w.precision(4);
     w << "goal.heading[0] is " << std::abs(turns) << " turns " << (turns > 0 ? "counter-clockwise" : "clockwise")
       << " from start.heading[0]: headings are continuous (360 degrees is a turn more, not the same "
       << "heading), so the car turns that far; for the same pose with fewer turns give goal.heading[0] = "
-      << (s.problem.goal[h0] - 2 * M_PI * std::trunc(turns)) / s.units.angle << " " << s.units.angle_name
-      << " (and its trailers' alike)";
+      << (s.problem.goal[h0] - 2 * M_PI * whole) / s.units.angle << " " << s.units.angle_name
+      << (s.problem.vehicle.num_trailers() > 0 ? " (and its trailers' alike)" : "");
     out.warnings.push_back(w.str());
   }
   out.json["warnings"] = out.warnings;

@@ -366,7 +366,10 @@ void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) 
            "); are the coordinates right? Keep them within about 1e6 of the origin");
   }
   if (!why.empty()) {
-    f.Fail(why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
+    // (a trailer's heading a whole turn off has its own advice)
+    f.Fail(why.find("whole turn") != std::string::npos
+               ? why
+               : why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
   }
 }
 

@@ -361,8 +361,8 @@ class StageSolver {
     return Jacobian::kComplete;
   }
 
-  // The adjoint pass of the last EvaluateDeferred, which returned true,
-  // with psi and G as it left them.
+  // The adjoint pass of the last EvaluateDeferred, which returned
+  // kPending, with psi and G as it left them.
   void FinishJacobian(const Eigen::VectorXd* psi, Eigen::MatrixXd* G) {
     Require(pending_, "StageSolver: no Jacobian pending");
     pending_ = false;
@@ -371,7 +371,7 @@ class StageSolver {
     if (root_) {
       // TakeRoots's scaling, by the roots psi already holds.
       for (int i = n_; i < n_ + p_ * segments_; ++i) {
-        if ((*psi)[i] > 0) G->row(i) /= 2 * (*psi)[i];
+        if (!((*psi)[i] <= 0)) G->row(i) /= 2 * (*psi)[i];  // (a NaN row too, as TakeRoots)
       }
     }
   }
@@ -589,7 +589,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
         out_of_time = true;
         break;
       }
-      full_with_jacobian = t == 1.0 && last_full && solver.AdjointNext();
+      full_with_jacobian = options.keep_trial_jacobian && t == 1.0 && last_full && solver.AdjointNext();
       if (full_with_jacobian) {
         trial_jacobian = solver.EvaluateDeferred(*lambda - t * delta, &trial_psi, &trial_G, &trial_violation, true);
       } else {
@@ -730,17 +730,26 @@ IntegrationErrorEstimate LocalIntegrationError(const PlanProblem& problem, const
   IntegrationErrorEstimate out;
   const int N = static_cast<int>(result.nodes.cols()) - 1;
   if (N < 1 || result.coefficients.size() != 2 * options.num_terms) return out;
+  // The nodes again in the frame centred on the start, as the planner
+  // integrates them: the stored ones were rounded at their full
+  // magnitude, and summed over N steps that rounding would be the error
+  // measured far from the origin.
+  PlanProblem centred = problem;
+  const Eigen::Vector2d origin = problem.start.head<2>();
+  centred.start.head<2>() -= origin;
+  centred.goal.head<2>() -= origin;
+  PlannerOptions at_nodes = options;
+  at_nodes.num_steps = N;
+  PlanResult filled = result;
+  FillPath(centred, at_nodes, &filled);
   // In the direction of integration: the reversed problem's path for a
   // path integrated from the goal.
   const bool from_goal = result.origin == PathOrigin::kGoal;
-  const PlanResult r = from_goal ? ReversedPlan(result) : result;
-  const PlanProblem p = from_goal ? problem.Reversed() : problem;
+  const PlanResult r = from_goal ? ReversedPlan(filled) : filled;
+  const PlanProblem p = from_goal ? centred.Reversed() : centred;
   const double L0 = p.vehicle.params().wheelbase;
   const PlanProblem normalized = p.Scaled(1.0 / L0);
-  // Nodes relative to the start, in wheelbases (as FillPathCentred has them).
-  Eigen::MatrixXd nodes = r.nodes;
-  nodes.row(StateIndex::kX).array() -= p.start[StateIndex::kX];
-  nodes.row(StateIndex::kY).array() -= p.start[StateIndex::kY];
+  Eigen::MatrixXd nodes = r.nodes;  // in wheelbases
   nodes.topRows(2) /= L0;
   FourierBasis basis(options.num_terms);
   PathIntegrator fine(normalized.vehicle, basis, 2 * N);

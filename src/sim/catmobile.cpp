@@ -24,6 +24,8 @@ void SimProfile::Validate() const {
   };
   positive(wheel_radius, "wheel_radius");
   Require(std::isfinite(steer_offset), "simulator profile: steer_offset must be finite");
+  Require(steer_encoder_phase >= 0 && steer_encoder_phase < 1,
+          "simulator profile: steer_encoder_phase must be in [0, 1) (a fraction of a count)");
   positive(drive_time_constant, "drive_time_constant");
   positive(drive_max_rate, "drive_max_rate");
   nonneg(drive_backlash, "drive_backlash");
@@ -43,6 +45,7 @@ SimProfile RealisticProfile() {
   p.name = "realistic";
   p.wheel_radius = 5.45 * 0.0254;           // 0.9 % smaller than the 5.5 in of K_drv (tyre wear, load)
   p.steer_offset = 0.5 * M_PI / 180.0;      // the steering sits 0.5 deg off where the controller believes it
+  p.steer_encoder_phase = 0.0;              // (the offset puts the zero 0.56 of a count past an edge)
   p.ideal_actuators = false;
   p.drive_time_constant = 0.08;             // 48 W motor through the chain, car inertia
   p.drive_max_rate = 8.0;                   // rad/s at the wheel: 44 in/s at full duty
@@ -79,12 +82,12 @@ SimulatedCatmobile::SimulatedCatmobile(const Vehicle& vehicle, const SimProfile&
 }
 
 EncoderCounts SimulatedCatmobile::ReadEncoders() {
-  auto quantize = [](double angle, int counts_per_rev) {
-    return static_cast<std::int64_t>(std::floor(angle / (2 * M_PI) * counts_per_rev));
+  auto quantize = [](double angle, int counts_per_rev, double phase = 0.0) {
+    return static_cast<std::int64_t>(std::floor(angle / (2 * M_PI) * counts_per_rev + phase));
   };
   EncoderCounts c;
   c.drive = quantize(truth_.wheel_angle, encoders_.road_counts_per_rev);
-  c.steer = quantize(truth_.shaft_angle, encoders_.steer_counts_per_rev);
+  c.steer = quantize(truth_.shaft_angle, encoders_.steer_counts_per_rev, profile_.steer_encoder_phase);
   c.front_left = quantize(truth_.front_left / profile_.wheel_radius, encoders_.road_counts_per_rev);
   c.front_right = quantize(truth_.front_right / profile_.wheel_radius, encoders_.road_counts_per_rev);
   c.jackknife.resize(vehicle_.num_trailers());

@@ -156,6 +156,7 @@ TEST(PlanScenario, AnIntegrationTooCoarseForThePathIsWarnedAbout) {
   ASSERT_NE(at, std::string::npos) << w;
   const int suggested = std::stoi(w.substr(at + std::string("raise planner.steps to about ").size()));
   EXPECT_GE(suggested, 40 * std::pow(excess, 0.25));
+  EXPECT_LE(suggested, 1.2 * 40 * std::pow(excess, 0.25) + 100);
   EXPECT_EQ(suggested % 100, 0);
   // With the count suggested the same start converges with no warning.
   s.planner.num_steps = suggested;
@@ -276,6 +277,16 @@ TEST(PlanScenario, AGoalHeadingAFullTurnFromTheStartsIsWarnedAbout) {
   const std::string w = TurnWarning(a);
   EXPECT_NE(w.find("1.028 turns clockwise"), std::string::npos) << w;
   EXPECT_NE(w.find("goal.heading[0] = -10 degree"), std::string::npos) << w;
+  // Whole turns, with the round-off of degrees: -354 to -714 is one.
+  std::string whole = CarAtItsGoal("whole");
+  whole.replace(whole.find("start: {x: 0, y: 0, steer: 0, heading: [0]}"), 43,
+                "start: {x: 0, y: 0, steer: 0, heading: [-354]}");
+  whole.replace(whole.find("goal: {x: 0, y: 0, steer: 0, heading: [0]}"), 42,
+                "goal: {x: 12, y: 0, steer: 0, heading: [-714]}");
+  const std::string ww = TurnWarning(PlanScenario(ParseScenario(whole, "whole.yaml")));
+  EXPECT_NE(ww.find("1 turns clockwise"), std::string::npos) << ww;
+  EXPECT_NE(ww.find("goal.heading[0] = -354 degree"), std::string::npos) << ww;
+  EXPECT_EQ(ww.find("trailers"), std::string::npos) << ww;
   std::string half = turned;
   half.replace(half.find("[-370]"), 6, "[-350]");
   EXPECT_EQ(TurnWarning(PlanScenario(ParseScenario(half, "half.yaml"))), "");

@@ -67,13 +67,31 @@ TEST(Scenario, CoordinatesTooFarFromTheOriginForTheGoalToleranceAreRefused) {
   EXPECT_NE(goal.find("too far from the origin"), std::string::npos) << goal;
   const std::string geodetic = Message(Replace(kValid, "start: {x: -69,", "start: {x: 3.937e10,"));
   EXPECT_EQ(geodetic.find("too far from the origin"), std::string::npos) << geodetic;
-  // A heading: 1e13 degrees (4.8e8 turns), doubles 2.9e-5 rad apart.
+  // A heading: 1e13 degrees (1.75e11 rad, 2.8e10 turns), doubles 3.05e-5
+  // rad apart; the start's own asks for one within a few turns of zero.
   const std::string turns = Message(Replace(kValid, "heading: [90, 90]}", "heading: [90, 1e13]}"));
   EXPECT_NE(turns.find("goal"), std::string::npos) << turns;
   EXPECT_NE(turns.find("heading[1]"), std::string::npos) << turns;
   EXPECT_NE(turns.find("coarser than the goal tolerance"), std::string::npos) << turns;
   const std::string many = Message(Replace(kValid, "heading: [90, 90]}", "heading: [3690, 3690]}"));
   EXPECT_EQ(many.find("coarser than the goal tolerance"), std::string::npos) << many;
+  EXPECT_NE(turns.find("within a few turns of the start's"), std::string::npos) << turns;
+  const std::string own = Message(Replace(kValid, "heading: [0, 0]}", "heading: [1e13, 1e13]}"));
+  EXPECT_NE(own.find("start"), std::string::npos) << own;
+  EXPECT_NE(own.find("within a few turns of zero"), std::string::npos) << own;
+}
+
+// A trailer given a whole turn off the car (360 for 0) is told so, not to
+// move it or relax the limit.
+TEST(Scenario, ATrailerAWholeTurnOffTheCarIsToldToGiveItInTheSameTurn) {
+  const std::string m = Message(Replace(kValid, "start: {x: -69, y: -12.875, steer: 0, heading: [0, 0]}",
+                                        "start: {x: -69, y: -12.875, steer: 0, heading: [0, 360]}"));
+  EXPECT_NE(m.find("give it in the same turn, 0 deg"), std::string::npos) << m;
+  EXPECT_EQ(m.find("relax the limit"), std::string::npos) << m;
+  const std::string bent = Message(Replace(kValid, "start: {x: -69, y: -12.875, steer: 0, heading: [0, 0]}",
+                                           "start: {x: -69, y: -12.875, steer: 0, heading: [0, 80]}"));
+  EXPECT_NE(bent.find("relax the limit"), std::string::npos) << bent;
+  EXPECT_EQ(bent.find("whole turn"), std::string::npos) << bent;
 }
 
 TEST(Scenario, LoadsTheDockingExperimentInSiUnits) {

@@ -175,7 +175,7 @@ TEST(PathIntegrator, StepIsIntegratesOwnStepFromAnyState) {
   Eigen::MatrixXd nodes;
   integ.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
   for (int k : {0, 13, 39}) {
-    EXPECT_LT((integ.Step(nodes.col(k), lambda, k) - nodes.col(k + 1)).cwiseAbs().maxCoeff(), 1e-14) << k;
+    EXPECT_TRUE(integ.Step(nodes.col(k), lambda, k) == nodes.col(k + 1)) << k;  // the same arithmetic
   }
   // From another state: the step of a path that passes through it at s_k.
   Eigen::VectorXd other = nodes.col(13);

@@ -11,6 +11,7 @@
 #include "../common/catmobile.h"
 #include "cartrailer/io/plan_io.h"
 #include "cartrailer/model/error.h"
+#include "cartrailer/plan/auto_plan.h"
 #include "cartrailer/plan/constraints.h"
 #include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/io/scenario.h"
@@ -131,7 +132,9 @@ TEST(Planner, LocalIntegrationErrorIsEachStepsOwnErrorNotItsGrowthByTheDynamics)
   const PlanResult seen = ReversedPlan(backwards);  // reversed's plan, origin goal
   ASSERT_EQ(seen.origin, PathOrigin::kGoal);
   const IntegrationErrorEstimate eg = LocalIntegrationError(reversed, o100, seen);
-  EXPECT_EQ(eg.position, LocalIntegrationError(reversed.Reversed(), o100, backwards).position);
+  // (the same up to the rounding of the frames centred on either end)
+  const double direct = LocalIntegrationError(reversed.Reversed(), o100, backwards).position;
+  EXPECT_NEAR(eg.position, direct, 1e-6 * direct);
   EXPECT_GT(eg.position, 0.0);
   // Nothing to measure without coefficients of the options' size.
   EXPECT_EQ(LocalIntegrationError(p, o100, PlanResult{}).position, 0.0);
@@ -453,6 +456,62 @@ TEST_P(PaperExperiment, ConvergesToAGoalWithinToleranceAndAPathClearAtNodesAndMi
   ExpectFeasible(s, r.midpoints, "midpoint");
   std::printf("%s: %d iterations, %.1f ms, goal error %.2e in\n", GetParam(), r.iterations, r.wall_time_ms,
               r.goal_error_position / 0.0254);
+}
+
+// PlannerOptions::keep_trial_jacobian: the accepted full step's Jacobian
+// completed from its trial gives the iterates of evaluating the accepted
+// point again, to the last bit (the paper's four from their own guesses,
+// and generated scenarios through the automatic planner, whose polishes
+// take the adjoint pass where the rows are few and the forward one where
+// they are many).
+TEST(Planner, KeepingTheTrialsJacobianGivesTheSameIteratesToTheLastBit) {
+  for (const char* name : {"parallel_park", "parallel_park_35deg", "dock_trailer", "double_trailer_park"}) {
+    io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const PlanResult kept = Plan(s.problem, s.stages, io::InitialCoefficients(s), s.planner);
+    s.planner.keep_trial_jacobian = false;
+    const PlanResult again = Plan(s.problem, s.stages, io::InitialCoefficients(s), s.planner);
+    ASSERT_EQ(kept.status, PlanStatus::kConverged) << name;
+    EXPECT_EQ(kept.iterations, again.iterations) << name;
+    EXPECT_TRUE(kept.coefficients == again.coefficients) << name;
+  }
+  for (const char* name : {"dock_1", "mixed_0", "parallel_park_0"}) {
+    io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + name + ".yaml");
+    AutoPlanOptions a;
+    a.time_limit = 1e6;  // (no clock in the comparison)
+    const PlanResult kept = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+    s.planner.keep_trial_jacobian = false;
+    const PlanResult again = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+    ASSERT_EQ(kept.status, PlanStatus::kConverged) << name;
+    EXPECT_EQ(kept.iterations, again.iterations) << name;
+    EXPECT_TRUE(kept.coefficients == again.coefficients) << name;
+  }
+}
+
+// Far from the origin the local error is measured in the frame centred on
+// the start: the same figure as at the origin, not the rounding of the
+// stored coordinates summed over the steps.
+TEST(Planner, LocalIntegrationErrorFarFromTheOriginIsTheSameAsAtTheOrigin) {
+  const PlanProblem p = FreeSpaceProblem();
+  const int M = 7;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * M);
+  lambda[0] = 6.0;
+  lambda[M + 2] = 0.4;
+  PlannerOptions o;
+  o.num_terms = M;
+  o.num_steps = 400;
+  PlanResult near;
+  near.coefficients = lambda;
+  FillPath(p, o, &near);
+  PlanProblem far = p;
+  far.start.head<2>() += Eigen::Vector2d(1e9, -1e9);
+  far.goal.head<2>() += Eigen::Vector2d(1e9, -1e9);
+  PlanResult away = near;
+  away.nodes.topRows(2).colwise() += Eigen::Vector2d(1e9, -1e9);
+  const IntegrationErrorEstimate a = LocalIntegrationError(p, o, near);
+  const IntegrationErrorEstimate b = LocalIntegrationError(far, o, away);
+  ASSERT_GT(a.position, 0.0);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.angle, b.angle);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PaperExperiment,

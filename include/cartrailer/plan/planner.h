@@ -118,6 +118,12 @@ struct PlannerOptions {
   // the forward ones. Both are the exact Jacobian of the discretized map
   // and agree to round-off.
   bool reverse_jacobian = true;
+  // After a full step, the next full step's trial keeps the adjoint pass's
+  // forward half and, when accepted, completes its Jacobian from it instead
+  // of evaluating the accepted point again: the same iterates to the last
+  // bit, one integration fewer per such iteration. false: evaluate again
+  // (the test of that claim).
+  bool keep_trial_jacobian = true;
   // The Newton step's metric on the speed coefficients (NewtonStep below).
   SpeedStep speed_step = SpeedStep::kMinimumNorm;
   // kSignPreserving: the weight b of the additive part, in (0, inf).

@@ -29,6 +29,17 @@ struct SimProfile {
   // Steering offset: the true virtual steering angle when the steering
   // encoder reads zero minus the angle the controller believes, rad.
   double steer_offset = 0.0;
+  // Where the steering encoder's zero sits within its count at power-up, as
+  // a fraction of a count in [0, 1): the count read is floor(shaft angle /
+  // K_str + phase). 0.5 (nominal): mid-count, so that a reading is off by
+  // at most half a count either way and, the steering varying, by nothing
+  // on average. At 0 the shaft sits on an edge and every reading is up to a
+  // count low, half a count (0.045 deg) on average: the heading integrated
+  // from the steering then drifts, over 150 m backed with a 3.5 m wheelbase
+  // by 2 deg and 2.7 m of position (hostile test, session 16). The
+  // realistic profile keeps 0, its steering offset (5.56 counts) putting
+  // the zero near mid-count anyway.
+  double steer_encoder_phase = 0.5;
   // Ideal actuators: the wheel and the steering follow the lower level's
   // set points exactly (no motor dynamics). The nominal profile.
   bool ideal_actuators = true;
