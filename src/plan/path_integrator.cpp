@@ -85,21 +85,15 @@ void PathIntegrator::Integrate(const Eigen::VectorXd& x0, const Eigen::VectorXd&
   }
 }
 
-Eigen::VectorXd PathIntegrator::Step(const Eigen::VectorXd& xk, const Eigen::VectorXd& lambda,
-                                     int k) const {
-  Require(k >= 0 && k < num_steps_, "PathIntegrator::Step: k is outside 0..N-1");
-  const double h = 1.0 / num_steps_;
-  const int n = vehicle_.state_dim();
-  Eigen::VectorXd f1(n);
+Eigen::VectorXd PathIntegrator::Rk4(const Eigen::VectorXd& xk, double h, const Eigen::Vector2d& u0,
+                                    const Eigen::Vector2d& um, const Eigen::Vector2d& u1) const {
+  Eigen::VectorXd f1(vehicle_.state_dim());
   auto F = [&](const Eigen::VectorXd& xs, const Eigen::Vector2d& u) {
     vehicle_.DriveColumn(xs, &f1, nullptr);
     Eigen::VectorXd out = u[InputIndex::kSpeed] * f1;
     out[StateIndex::kSteer] += u[InputIndex::kSteerRate];
     return out;
   };
-  const Eigen::Vector2d u0 = InputFrom(lambda, phi_node_[k]);
-  const Eigen::Vector2d um = InputFrom(lambda, phi_mid_[k]);
-  const Eigen::Vector2d u1 = InputFrom(lambda, phi_node_[k + 1]);
   const Eigen::VectorXd k1 = F(xk, u0);
   const Eigen::VectorXd k2 = F(xk + 0.5 * h * k1, um);
   const Eigen::VectorXd k3 = F(xk + 0.5 * h * k2, um);
@@ -107,25 +101,17 @@ Eigen::VectorXd PathIntegrator::Step(const Eigen::VectorXd& xk, const Eigen::Vec
   return xk + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
+Eigen::VectorXd PathIntegrator::Step(const Eigen::VectorXd& xk, const Eigen::VectorXd& lambda,
+                                     int k) const {
+  Require(k >= 0 && k < num_steps_, "PathIntegrator::Step: k is outside 0..N-1");
+  return Rk4(xk, 1.0 / num_steps_, InputFrom(lambda, phi_node_[k]), InputFrom(lambda, phi_mid_[k]),
+             InputFrom(lambda, phi_node_[k + 1]));
+}
+
 Eigen::VectorXd PathIntegrator::HalfStep(const Eigen::VectorXd& xk, const Eigen::VectorXd& lambda,
                                          int k) const {
-  const double h = 0.5 / num_steps_;
-  const int n = vehicle_.state_dim();
-  Eigen::VectorXd f1(n);
-  auto F = [&](const Eigen::VectorXd& xs, const Eigen::Vector2d& u) {
-    vehicle_.DriveColumn(xs, &f1, nullptr);
-    Eigen::VectorXd out = u[InputIndex::kSpeed] * f1;
-    out[StateIndex::kSteer] += u[InputIndex::kSteerRate];
-    return out;
-  };
-  const Eigen::Vector2d u0 = InputFrom(lambda, phi_node_[k]);
-  const Eigen::Vector2d uq = InputFrom(lambda, phi_quarter_[k]);
-  const Eigen::Vector2d um = InputFrom(lambda, phi_mid_[k]);
-  const Eigen::VectorXd k1 = F(xk, u0);
-  const Eigen::VectorXd k2 = F(xk + 0.5 * h * k1, uq);
-  const Eigen::VectorXd k3 = F(xk + 0.5 * h * k2, uq);
-  const Eigen::VectorXd k4 = F(xk + h * k3, um);
-  return xk + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  return Rk4(xk, 0.5 / num_steps_, InputFrom(lambda, phi_node_[k]), InputFrom(lambda, phi_quarter_[k]),
+             InputFrom(lambda, phi_mid_[k]));
 }
 
 }  // namespace cartrailer

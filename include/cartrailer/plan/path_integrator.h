@@ -108,6 +108,10 @@ class PathIntegrator {
   void Stage(const Eigen::VectorXd& x, const Eigen::Vector2d& u, const Eigen::VectorXd& phi,
              const SensitivityMatrix* S, Eigen::VectorXd* k, SensitivityMatrix* K);
   Eigen::Vector2d InputFrom(const Eigen::VectorXd& lambda, const Eigen::VectorXd& phi) const;
+  // One RK4 step of length h from xk with the inputs at its start, middle
+  // and end (Step, HalfStep).
+  Eigen::VectorXd Rk4(const Eigen::VectorXd& xk, double h, const Eigen::Vector2d& u0, const Eigen::Vector2d& um,
+                      const Eigen::Vector2d& u1) const;
 
   const Vehicle& vehicle_;
   FourierBasis basis_;
