@@ -317,14 +317,20 @@ void CheckTrackingWeights(const Field& tr, const Units& u, const TrackingSpec& k
   }
 }
 
-void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) {
+// The spacing of doubles at |v|.
+double Spacing(double v) {
+  const double c = std::abs(v);
+  return std::nextafter(c, std::numeric_limits<double>::infinity()) - c;
+}
+
+// `is_start`: x is the start (else the goal).
+void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f, bool is_start) {
   // Far from the origin a double's spacing outgrows the goal tolerance: the
   // plan converges in its frame centred on the start, but the path written
   // in these coordinates cannot end within the tolerance of the goal.
   const double tolerance = s.planner.goal_tolerance * s.problem.vehicle.params().wheelbase;
   for (int i = 0; i < 2; ++i) {
-    const double c = std::abs(x[i]);
-    const double spacing = std::nextafter(c, std::numeric_limits<double>::infinity()) - c;
+    const double spacing = Spacing(x[i]);
     if (spacing > 0.5 * tolerance) {
       std::ostringstream m;
       m.precision(3);
@@ -339,17 +345,33 @@ void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) 
   // The same for a heading (the tolerance is in rad; the steering is bounded
   // by its limit).
   for (int i = StateIndex::Heading(0); i < x.size(); ++i) {
-    const double c = std::abs(x[i]);
-    const double spacing = std::nextafter(c, std::numeric_limits<double>::infinity()) - c;
+    const double spacing = Spacing(x[i]);
     if (spacing > 0.5 * s.planner.goal_tolerance) {
       std::ostringstream m;
       m.precision(3);
       m << "heading[" << i - StateIndex::Heading(0) << "] = "
-        << x[i] / s.units.angle << " " << s.units.angle_name << " is " << c / (2 * M_PI)
+        << x[i] / s.units.angle << " " << s.units.angle_name << " is " << std::abs(x[i]) / (2 * M_PI)
         << " turns: doubles there are " << spacing / s.units.angle << " " << s.units.angle_name
         << " apart, coarser than the goal tolerance (planner.goal_tolerance " << s.planner.goal_tolerance
         << " rad); give the heading within a few turns of "
-        << (&x == &s.problem.start ? "zero" : "the start's");
+        << (is_start ? "zero" : "the start's");
+      f.Fail(m.str());
+    }
+  }
+  // Headings are continuous: a trailer's given a whole turn off the body
+  // ahead of it (179 and -179, each normalized alone) is jackknifed, and
+  // the advice is the heading in the same turn, not to move it.
+  for (int i = 1; i <= s.problem.vehicle.num_trailers(); ++i) {
+    const double jk = Vehicle::Jackknife(x, i);
+    const double within = std::remainder(jk, 2 * M_PI);
+    if (std::abs(jk) > s.problem.JackknifeLimit(i) && std::abs(within) <= s.problem.JackknifeLimit(i)) {
+      std::ostringstream m;
+      m << "jackknife angle " << i << " = " << jk / s.units.angle << " " << s.units.angle_name
+        << " exceeds its limit " << s.problem.JackknifeLimit(i) / s.units.angle << " " << s.units.angle_name
+        << "; headings are continuous and heading[" << i << "] is "
+        << std::abs(std::lround((jk - within) / (2 * M_PI))) << " whole turn(s) from heading[" << i - 1
+        << "]: give it in the same turn, " << (x[StateIndex::Heading(i)] + (jk - within)) / s.units.angle << " "
+        << s.units.angle_name;
       f.Fail(m.str());
     }
   }
@@ -366,10 +388,7 @@ void CheckEndpoint(const Scenario& s, const Eigen::VectorXd& x, const Field& f) 
            "); are the coordinates right? Keep them within about 1e6 of the origin");
   }
   if (!why.empty()) {
-    // (a trailer's heading a whole turn off has its own advice)
-    f.Fail(why.find("whole turn") != std::string::npos
-               ? why
-               : why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
+    f.Fail(why + "; move it, or relax the limit (planner.clearance_margin, limits, room)");
   }
 }
 
@@ -483,8 +502,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     if (tr.Has("terminal_factor")) k.terminal_factor = NonNegative(tr["terminal_factor"], 1.0);
     CheckTrackingWeights(tr, u, k);
   }
-  CheckEndpoint(s, s.problem.start, top["start"]);
-  CheckEndpoint(s, s.problem.goal, top["goal"]);
+  CheckEndpoint(s, s.problem.start, top["start"], true);
+  CheckEndpoint(s, s.problem.goal, top["goal"], false);
   return s;
 }
 

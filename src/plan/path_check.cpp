@@ -92,19 +92,8 @@ std::string DescribeViolation(const PlanProblem& problem, const Eigen::VectorXd&
   }
   for (int i = 1; i <= v.num_trailers(); ++i) {
     if (std::abs(Vehicle::Jackknife(x, i)) > problem.JackknifeLimit(i)) {
-      const double jk = Vehicle::Jackknife(x, i);
-      m << "jackknife angle " << i << " = " << jk * 180 / M_PI << " deg exceeds its limit "
-        << problem.JackknifeLimit(i) * 180 / M_PI << " deg";
-      // Headings are continuous: a trailer's given a whole turn off the
-      // body ahead of it (179 and -179 normalized apart) is jackknifed.
-      const double within = std::remainder(jk, 2 * M_PI);
-      if (std::abs(within) <= problem.JackknifeLimit(i)) {
-        const int body = i;  // heading index of trailer i
-        m << "; headings are continuous and heading[" << body << "] is "
-          << std::abs(std::lround((jk - within) / (2 * M_PI)))
-          << " whole turn(s) from heading[" << body - 1 << "]: give it in the same turn, "
-          << (x[StateIndex::Heading(body)] + (jk - within)) * 180 / M_PI << " deg";
-      }
+      m << "jackknife angle " << i << " = " << Vehicle::Jackknife(x, i) * 180 / M_PI
+        << " deg exceeds its limit " << problem.JackknifeLimit(i) * 180 / M_PI << " deg";
       return m.str();
     }
   }
