@@ -491,8 +491,10 @@ nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck&
   j["stages"] = stages;
   json attempts = json::array();
   for (const PlanAttempt& a : r.attempts) {
-    attempts.push_back({{"kind", a.kind}, {"status", ToString(a.status)}, {"iterations", a.iterations},
-                        {"wall_time_ms", a.wall_time_ms}, {"detail", a.detail}});
+    json attempt = {{"kind", a.kind},         {"status", ToString(a.status)}, {"iterations", a.iterations},
+                    {"wall_time_ms", a.wall_time_ms}, {"detail", a.detail}};
+    if (!a.search.empty()) attempt["search"] = a.search;
+    attempts.push_back(attempt);
   }
   j["attempts"] = attempts;
   j["front_end"] = {{"searches", r.front_end.runs},

@@ -129,9 +129,15 @@ double Badness(const PlanResult& r) {
   return best;
 }
 
+// Direction changes between the drives (a turn at standstill, length 0,
+// is not one).
 int Cusps(const std::vector<FrontEndSegment>& segs) {
-  int c = 0;
-  for (size_t i = 1; i < segs.size(); ++i) c += segs[i].direction != segs[i - 1].direction;
+  int c = 0, last = 0;
+  for (const FrontEndSegment& s : segs) {
+    if (s.length == 0) continue;
+    c += last != 0 && s.direction != last;
+    last = s.direction;
+  }
   return c;
 }
 
@@ -248,9 +254,11 @@ class Portfolio {
   // Records an attempt; keeps the result when it is the best so far.
   // `keep` false: a result of the reversed problem, which is never the best
   // iterate (it is a path from the goal).
-  bool Record(PlanResult r, const std::string& kind, const std::string& detail, bool keep = true) {
+  bool Record(PlanResult r, const std::string& kind, const std::string& detail, bool keep = true,
+              const std::string& search = "") {
     PlanAttempt a;
     a.kind = kind;
+    a.search = search;
     a.status = r.status;
     a.iterations = r.iterations;
     a.wall_time_ms = r.wall_time_ms;
@@ -280,9 +288,33 @@ class Portfolio {
   // After a search whose rough path's polish did not converge: the plain
   // goal region when it had stopped in a widened one, then (once per level
   // and end) the tight region when the rough path ended far from the goal.
-  bool Retries(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
+  // `standstill` false: a raced search that exhausted its space, which
+  // the race replaces with its search turning at standstill (Race).
+  bool Retries(bool widened, bool from_goal, const FrontEndOptions& level, int level_index,
+               bool standstill = true) {
+    if (standstill && Standstill(from_goal, level, level_index)) return true;
     if (PlainRegion(widened, from_goal, level, level_index)) return true;
     return TightRegion(from_goal, level, level_index);
+  }
+
+  // The search once more turning the wheels at standstill at its direction
+  // changes near obstacles (FrontEndOptions::turn_at_standstill), when the
+  // last search of this level and end exhausted its reachable space
+  // (AutoPlanOptions::standstill_retry), with its own retries.
+  bool Standstill(bool from_goal, const FrontEndOptions& level, int level_index) {
+    const auto it = std::find(exhausted_.begin(), exhausted_.end(), std::make_pair(from_goal, level_index));
+    if (!auto_.standstill_retry || Remaining() <= 0 || it == exhausted_.end() || level.turn_at_standstill) {
+      return false;
+    }
+    exhausted_.erase(it);
+    FrontEndOptions turning = level;
+    turning.turn_at_standstill = true;
+    bool widened = false;
+    if (FrontEndOnce(from_goal, turning, level_index, Remaining(), &widened, " (turning the wheels at standstill)")) {
+      return true;
+    }
+    if (PlainRegion(widened, from_goal, turning, level_index)) return true;
+    return TightRegion(from_goal, turning, level_index);
   }
 
   bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
@@ -388,6 +420,7 @@ class Portfolio {
         RacedSearch& r = raced_[entries[e]];
         if (!r.search) {  // its first turn
           FrontEndOptions fo = ForEnd(levels[r.level], r.from_goal);
+          fo.turn_at_standstill = fo.turn_at_standstill || r.turning;
           fo.time_limit = std::max(1e-3, std::min(levels[r.level].time_limit, Remaining()));
           r.search = std::make_unique<FrontEndSearch>(Context(r.from_goal), fo);
           front_end_.runs += 1;
@@ -409,20 +442,35 @@ class Portfolio {
         }
         done[e] = true;
         r.found = search.result().status == FrontEndStatus::kFound;
-        const FrontEndOptions& level = levels[r.level];
+        FrontEndOptions level = levels[r.level];
+        level.turn_at_standstill = level.turn_at_standstill || r.turning;
         bool widened = false;
         const FrontEndResult& fe = search.result();
         std::ostringstream note;
+        if (r.turning) note << " (turning the wheels at standstill)";
         const int others = race_nodes - fe.nodes_expanded;
         if (others > 0) {
           note << " (raced: the other searches had expanded " << others << " nodes in "
                << race_ms - fe.wall_time_ms << " ms)";
         }
-        if (UseSearch(fe, r.from_goal, level, search.options(), r.level, note.str(), fe.nodes_expanded,
-                      fe.wall_time_ms, &widened, false)) {
+        const bool from_goal = r.from_goal;
+        const int level_index = r.level;
+        const FrontEndOptions& used = search.options();
+        if (UseSearch(fe, from_goal, level, used, level_index, note.str(), fe.nodes_expanded, fe.wall_time_ms,
+                      &widened, false)) {
           return true;
         }
-        if (Retries(widened, r.from_goal, level, r.level)) return true;
+        if (Retries(widened, from_goal, level, level_index, /*standstill=*/false)) return true;
+        // A search that exhausted its reachable space is replaced in the
+        // race by the same search turning the wheels at standstill.
+        const auto it = std::find(exhausted_.begin(), exhausted_.end(), std::make_pair(from_goal, level_index));
+        if (auto_.standstill_retry && it != exhausted_.end() && !used.turn_at_standstill) {
+          exhausted_.erase(it);
+          raced_.push_back({from_goal, level_index, nullptr, false, true});
+          entries.push_back(raced_.size() - 1);
+          done.push_back(false);
+          running = true;
+        }
       }
     }
     return false;
@@ -444,6 +492,7 @@ class Portfolio {
         PlanAttempt skipped;
         skipped.kind = kind;
         skipped.status = PlanStatus::kMaxIterations;
+        skipped.search = "skipped";
         skipped.detail = "level " + std::to_string(level_index) + ", skipped: the search of level " +
                          std::to_string(f.level) + " is the same with a smaller budget and found its path";
         attempts_.push_back(skipped);
@@ -503,10 +552,12 @@ class Portfolio {
     std::ostringstream detail;
     detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
            << " nodes in " << fe.wall_time_ms << " ms" << note;
+    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill) exhausted_.emplace_back(from_goal, level_index);
     if (fe.status != FrontEndStatus::kFound) {
       PlanAttempt a;
       a.kind = kind;
       a.status = PlanStatus::kMaxIterations;
+      a.search = ToString(fe.status);
       a.wall_time_ms = ms;
       a.detail = detail.str() + "; no rough path, nothing polished";
       attempts_.push_back(a);
@@ -572,7 +623,7 @@ class Portfolio {
     r.wall_time_ms += fit_ms;
     if (!polish_from_goal || r.status != PlanStatus::kConverged) {
       r.wall_time_ms += ms;
-      return Record(std::move(r), kind, detail.str(), !polish_from_goal);
+      return Record(std::move(r), kind, detail.str(), !polish_from_goal, "found");
     }
     // Reverse the polished path and polish it in the true direction.
     const double first_ms = r.wall_time_ms + ms;
@@ -582,7 +633,7 @@ class Portfolio {
     back.iterations += first_iterations;
     detail << ", polished reversed in " << first_iterations << " iterations";
     if (back.status == PlanStatus::kConverged || !auto_.origin_at_goal) {
-      return Record(std::move(back), kind, detail.str());
+      return Record(std::move(back), kind, detail.str(), true, "found");
     }
     // Integrated from the start, the path drifts away from the converged
     // one: backing trailers, an error of 1e-7 at the start grows to a
@@ -594,7 +645,7 @@ class Portfolio {
     PlanResult from_goal_end = ReversedPlan(r);
     from_goal_end.wall_time_ms = back.wall_time_ms;
     from_goal_end.iterations = first_iterations;
-    return Record(std::move(from_goal_end), kind, detail.str());
+    return Record(std::move(from_goal_end), kind, detail.str(), true, "found");
   }
 
   struct NamedStart {
@@ -606,6 +657,7 @@ class Portfolio {
   };
 
   bool Named(const NamedStart& n, bool last) {
+    named_tried_ = true;
     const Eigen::VectorXd lambda = InitialGuess(n.shape, options_.num_terms, n.speed, n.steer);
     std::vector<PlanStage> stages(1);
     if (n.free_first && !local_.obstacles.empty()) {
@@ -682,10 +734,13 @@ class Portfolio {
       } else {
         m << "the polish did not converge";
       }
-      m << "; the named guesses did not converge either";
+      if (named_tried_) m << "; the named guesses did not converge either";
       if (timed_out) m << "; the time limit (" << auto_.time_limit << " s) ran out";
       m << "; the best iterate (status " << ToString(r.status) << ") is kept";
       r.message = m.str();
+      // The outcome of the whole search when its time ran out (the best
+      // iterate's own status is in the message and its stages).
+      if (timed_out) r.status = PlanStatus::kTimeLimit;
     }
     return r;
   }
@@ -718,18 +773,24 @@ class Portfolio {
     double position = 0, angle = 0, region_position = 0, region_angle = 0;
   };
   Gap last_gap_;
+  // The searches (from the goal, level) that exhausted their reachable
+  // space without turning the wheels at standstill, not yet run again with
+  // the turns (Standstill).
+  std::vector<std::pair<bool, int>> exhausted_;
   // The raced searches (Race), kept for the levels that go on from them.
   struct RacedSearch {
     bool from_goal;
     int level;
     std::unique_ptr<FrontEndSearch> search;
     bool found;
+    bool turning = false;  // the level's search turning the wheels at standstill
   };
   std::vector<RacedSearch> raced_;
   std::optional<FrontEndContext> contexts_[2];  // from the start, from the goal
   PlanResult best_;
   double best_badness_ = std::numeric_limits<double>::infinity();
   bool have_best_ = false;
+  bool named_tried_ = false;  // a named guess ran
 };
 
 }  // namespace

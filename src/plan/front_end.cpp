@@ -65,6 +65,18 @@ void FrontEndOptions::Validate() const {
 Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x0,
                              const FrontEndSegment& seg, int substeps, Eigen::MatrixXd* samples) {
   const int n = vehicle.state_dim();
+  if (seg.length == 0) {
+    // The wheels turned at standstill: only the steering moves, linearly
+    // over the sub-steps.
+    Eigen::VectorXd x = x0;
+    if (samples) samples->resize(n, substeps);
+    for (int i = 0; i < substeps; ++i) {
+      x[StateIndex::kSteer] = i + 1 == substeps ? seg.steer_end
+                                                : seg.steer_start + (seg.steer_end - seg.steer_start) * (i + 1) / substeps;
+      if (samples) samples->col(i) = x;
+    }
+    return x;
+  }
   const double h = seg.length / substeps;
   const double rate = (seg.steer_end - seg.steer_start) / seg.length;  // per unit distance
   Eigen::VectorXd x = x0, f1(n), k1(n), k2(n), k3(n), k4(n), xs(n);
@@ -861,6 +873,26 @@ class Search {
         if (goal_node_ >= 0) break;
       }
       if (goal_node_ >= 0) break;
+      // At a direction change near walls and obstacles, the wheels may
+      // also turn at standstill to a level further than max_level_change
+      // away, held over the primitive (FrontEndOptions::turn_at_standstill).
+      if (o_.turn_at_standstill && current.direction != 0 && current.direction != dir && current.level >= 0 &&
+          current.level < o_.steer_levels && Nearness(current.x) > 0) {
+        for (int to = 0; to < o_.steer_levels && goal_node_ < 0; ++to) {
+          if (std::abs(to - current.level) <= o_.max_level_change) continue;
+          stand_x_ = current.x;
+          stand_x_[StateIndex::kSteer] = levels_[to];
+          for (double fraction : {1.0, 0.5, 0.25}) {
+            const FrontEndSegment segs[2] = {{dir, 0.0, current.x[StateIndex::kSteer], levels_[to]},
+                                             {dir, fraction * o_.primitive_length * wb_, levels_[to], levels_[to]}};
+            if (Drive(stand_x_, segs[1], &end_)) {
+              consider(dir, to, std::abs(to - current.level), segs, 2, end_);
+              break;
+            }
+          }
+        }
+      }
+      if (goal_node_ >= 0) break;
     }
   }
 
@@ -1283,6 +1315,11 @@ class Search {
   // circle touches one (the car may still be clear: it is not a circle).
   int Tightness(const Eigen::VectorXd& x) const {
     if (!o_.fine_near_obstacles) return 0;
+    return Nearness(x);
+  }
+
+  // Tightness whether or not the closed set is finer there.
+  int Nearness(const Eigen::VectorXd& x) const {
     const Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
     const Eigen::Vector2d c = x.head<2>() + offset_[0] * axis;
     const double slack = grid_.Clearance(c) - radius_[0] - margin_;
@@ -1372,7 +1409,7 @@ class Search {
   CellTable cells_;
   std::vector<FrontEndSegment> segment_pool_;
   // Scratch of an expansion.
-  Eigen::VectorXd current_x_, end_, stab_x_, stab_next_;
+  Eigen::VectorXd current_x_, end_, stab_x_, stab_next_, stand_x_;
   std::vector<FrontEndSegment> stabilized_segs_, shot_segs_;
   FrontEndResult out_;
   int goal_node_ = -1;
@@ -1459,16 +1496,31 @@ FrontEndResult SearchPath(const PlanProblem& problem, const FrontEndOptions& opt
 namespace {
 
 // Runs of one direction: [first, last) segment indices, length, s share.
+// A segment of length 0 (the wheels turned at standstill) is a run of its
+// own, direction 0, whose share of s is that of a drive of
+// kStandstillLength per radian the wheels turn (plus the floor share).
 struct Run {
   int first = 0, last = 0;
-  int direction = 1;
-  double length = 0;
+  int direction = 1;  // 0: the wheels turned at standstill
+  double length = 0;  // distance driven; for direction 0, the share's equivalent
   double s0 = 0, ds = 0;
 };
+
+// Segment-length units (wheelbases in the planner) per radian of steering
+// turned at standstill, for its share of s: at the CATmobile's 30 deg/s
+// and 6 in/s, a radian of steering takes as long as 0.43 wheelbases of
+// driving.
+constexpr double kStandstillLength = 0.5;
+
+bool Standing(const FrontEndSegment& seg) { return seg.length == 0; }
 
 std::vector<Run> Runs(const std::vector<FrontEndSegment>& segs) {
   std::vector<Run> runs;
   for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
+    if (Standing(segs[i])) {
+      runs.push_back({i, i + 1, 0, kStandstillLength * std::abs(segs[i].steer_end - segs[i].steer_start), 0.0, 0.0});
+      continue;
+    }
     if (runs.empty() || runs.back().direction != segs[i].direction) {
       runs.push_back({i, i, segs[i].direction, 0.0, 0.0, 0.0});
     }
@@ -1485,10 +1537,21 @@ std::vector<Run> Runs(const std::vector<FrontEndSegment>& segs) {
   double s = 0;
   for (Run& r : runs) {
     r.s0 = s;
-    r.ds = (r.length + floor_share) / sum;
+    r.ds = sum > 0 ? (r.length + floor_share) / sum : 1.0 / runs.size();
     s += r.ds;
   }
   return runs;
+}
+
+// The run s falls in, and the fraction of it done: sigma - sin(2 pi
+// sigma) / (2 pi) of sigma = (s - s0) / ds, so that every run starts and
+// ends at rest.
+int RunAt(const std::vector<Run>& runs, double s, double* sigma, double* done) {
+  int r = 0;
+  while (r + 1 < static_cast<int>(runs.size()) && s >= runs[r + 1].s0) ++r;
+  *sigma = std::clamp((s - runs[r].s0) / runs[r].ds, 0.0, 1.0);
+  *done = *sigma - std::sin(2 * M_PI * *sigma) / (2 * M_PI);
+  return r;
 }
 
 }  // namespace
@@ -1496,18 +1559,21 @@ std::vector<Run> Runs(const std::vector<FrontEndSegment>& segs) {
 Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s) {
   const std::vector<Run> runs = Runs(segs);
   if (runs.empty()) return Eigen::Vector2d::Zero();
-  int r = 0;
-  while (r + 1 < static_cast<int>(runs.size()) && s >= runs[r + 1].s0) ++r;
-  const Run& run = runs[r];
-  const double sigma = std::clamp((s - run.s0) / run.ds, 0.0, 1.0);
-  const double dist = run.length * (sigma - std::sin(2 * M_PI * sigma) / (2 * M_PI));
-  const double speed = run.length * (1 - std::cos(2 * M_PI * sigma)) / run.ds;  // d dist / ds
+  double sigma, done;
+  const Run& run = runs[RunAt(runs, s, &sigma, &done)];
+  const double rise = 1 - std::cos(2 * M_PI * sigma);  // d done / ds = rise / ds
+  if (run.direction == 0) {
+    const FrontEndSegment& seg = segs[run.first];
+    return Eigen::Vector2d(0.0, (seg.steer_end - seg.steer_start) * rise / run.ds);
+  }
+  const double dist = run.length * done;
   double acc = 0;
   int k = run.first;
   while (k + 1 < run.last && dist > acc + segs[k].length) {
     acc += segs[k].length;
     ++k;
   }
+  const double speed = run.length * rise / run.ds;  // d dist / ds
   const double steer_per_dist = (segs[k].steer_end - segs[k].steer_start) / segs[k].length;
   return Eigen::Vector2d(run.direction * speed, steer_per_dist * speed);
 }
@@ -1515,20 +1581,37 @@ Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s
 double SegmentTravel(const std::vector<FrontEndSegment>& segs, double s) {
   const std::vector<Run> runs = Runs(segs);
   if (runs.empty()) return 0.0;
+  double sigma, done;
+  const int r = RunAt(runs, s, &sigma, &done);
   double before = 0;
-  int r = 0;
-  while (r + 1 < static_cast<int>(runs.size()) && s >= runs[r + 1].s0) before += runs[r++].length;
-  const Run& run = runs[r];
-  const double sigma = std::clamp((s - run.s0) / run.ds, 0.0, 1.0);
-  return before + run.length * (sigma - std::sin(2 * M_PI * sigma) / (2 * M_PI));
+  for (int i = 0; i < r; ++i) before += runs[i].direction == 0 ? 0.0 : runs[i].length;
+  return runs[r].direction == 0 ? before : before + runs[r].length * done;
+}
+
+SegmentPoint SegmentAt(const std::vector<FrontEndSegment>& segs, double s) {
+  const std::vector<Run> runs = Runs(segs);
+  Require(!runs.empty(), "SegmentAt: the path has no segments");
+  double sigma, done;
+  const Run& run = runs[RunAt(runs, s, &sigma, &done)];
+  if (run.direction == 0) return {run.first, done};
+  const double dist = run.length * done;
+  double acc = 0;
+  int k = run.first;
+  while (k + 1 < run.last && dist > acc + segs[k].length) {
+    acc += segs[k].length;
+    ++k;
+  }
+  return {k, std::clamp(dist - acc, 0.0, segs[k].length)};
 }
 
 Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int num_terms) {
   FourierBasis basis(num_terms);
   Require(!segs.empty(), "FitCoefficients: the path has no segments");
   for (const FrontEndSegment& sg : segs) {
-    Require(sg.length > 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
-            "FitCoefficients: every segment needs a positive length and a direction of +1 or -1");
+    Require(sg.length >= 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1) &&
+                std::isfinite(sg.steer_start) && std::isfinite(sg.steer_end),
+            "FitCoefficients: every segment needs a finite length >= 0 (0: the wheels turned at standstill), "
+            "finite steering angles and a direction of +1 or -1");
   }
   const int K = std::max(4096, 32 * num_terms);
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);

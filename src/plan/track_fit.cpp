@@ -25,6 +25,12 @@ constexpr double kStall = 0.01;
 Eigen::VectorXd DrivePart(const Vehicle& vehicle, const Eigen::VectorXd& x, const FrontEndSegment& seg,
                           double offset, double length) {
   if (length <= 0) return x;
+  if (seg.length == 0) {  // (a turn at standstill: `offset` and `length` are fractions of its turn)
+    Eigen::VectorXd y = x;
+    y[StateIndex::kSteer] = offset + length >= 1 ? seg.steer_end
+                                                 : seg.steer_start + (seg.steer_end - seg.steer_start) * (offset + length);
+    return y;
+  }
   const double rate = (seg.steer_end - seg.steer_start) / seg.length;
   FrontEndSegment part = seg;
   part.length = length;
@@ -60,26 +66,37 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
   Require(!segments.empty(), "SegmentStates: the path has no segments");
   for (size_t i = 0; i < segments.size(); ++i) {
     const FrontEndSegment& sg = segments[i];
-    Require(sg.length > 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
-            "SegmentStates: segment " + std::to_string(i) + " needs a positive length and a direction of +1 or -1");
+    Require(sg.length >= 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
+            "SegmentStates: segment " + std::to_string(i) +
+                " needs a finite length >= 0 (0: a turn at standstill) and a direction of +1 or -1");
   }
   Eigen::MatrixXd states(vehicle.state_dim(), num_steps + 1);
-  // The nodes' travel is nondecreasing in s: one pass through the
-  // segments, driving from node to node.
+  // The nodes' places along the segments are nondecreasing in s: one pass
+  // through the segments, driving from node to node. A drive's progress is
+  // the travel into it; a turn at standstill's (length 0) the fraction of
+  // its turn, and it is passed once a node lies beyond it.
   Eigen::VectorXd x = start;
   size_t i = 0;
-  double into = 0;  // travel into segment i where x is
+  double into = 0;       // progress into segment i where x is
   double seg_start = 0;  // travel at the start of segment i
   states.col(0) = x;
   for (int k = 1; k <= num_steps; ++k) {
-    const double travel = SegmentTravel(segments, static_cast<double>(k) / num_steps);
-    while (i + 1 < segments.size() && travel > seg_start + segments[i].length) {
-      x = DrivePart(vehicle, x, segments[i], into, segments[i].length - into);
+    const double s = static_cast<double>(k) / num_steps;
+    const double travel = SegmentTravel(segments, s);
+    const SegmentPoint at = SegmentAt(segments, s);
+    const bool in_turn = segments[static_cast<size_t>(at.segment)].length == 0;
+    while (i + 1 < segments.size()) {
+      const bool before = static_cast<int>(i) < at.segment;
+      const bool past = segments[i].length == 0 ? before
+                                                : travel > seg_start + segments[i].length || (in_turn && before);
+      if (!past) break;
+      x = DrivePart(vehicle, x, segments[i], into, (segments[i].length == 0 ? 1.0 : segments[i].length) - into);
       seg_start += segments[i].length;
       into = 0;
       ++i;
     }
-    const double target = std::clamp(travel - seg_start, into, segments[i].length);
+    const double target = segments[i].length == 0 ? std::clamp(at.done, into, 1.0)
+                                                  : std::clamp(travel - seg_start, into, segments[i].length);
     x = DrivePart(vehicle, x, segments[i], into, target - into);
     into = target;
     states.col(k) = x;

@@ -108,6 +108,92 @@ TEST(FrontEnd, SegmentInputsCoverEachRunAndStopAtCusps) {
   EXPECT_NEAR(SegmentInputs(segs, 1.0)[0], 0.0, 1e-12);
 }
 
+// Forward turning left, the wheels turned right at standstill, back, the
+// wheels straightened at standstill, forward: 2 cusps, 2 turns at rest.
+std::vector<FrontEndSegment> PathWithTurnsAtStandstill(double L) {
+  return {{1, 0.6 * L, 0.0, Deg(10)}, {-1, 0.0, Deg(10), Deg(-10)}, {-1, 0.5 * L, Deg(-10), Deg(-10)},
+          {1, 0.0, Deg(-10), 0.0}, {1, 0.6 * L, 0.0, 0.0}};
+}
+
+TEST(FrontEnd, ATurnAtStandstillMovesTheSteeringAlone) {
+  for (int trailers : {0, 2}) {
+    const Vehicle v = Catmobile(trailers);
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+    x0 << Eigen::VectorXd::LinSpaced(v.state_dim(), 0.1, 0.5);
+    x0[StateIndex::kSteer] = Deg(-8);
+    const FrontEndSegment turn{-1, 0.0, Deg(-8), Deg(12)};
+    Eigen::MatrixXd samples;
+    const Eigen::VectorXd x = DriveSegment(v, x0, turn, 4, &samples);
+    ASSERT_EQ(samples.cols(), 4);
+    for (int i = 0; i < v.state_dim(); ++i) {
+      if (i == StateIndex::kSteer) continue;
+      EXPECT_EQ(x[i], x0[i]) << i;
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(samples(i, k), x0[i]) << i;
+    }
+    EXPECT_EQ(x[StateIndex::kSteer], Deg(12));
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(samples(StateIndex::kSteer, k), Deg(-8) + Deg(20) * (k + 1) / 4, 1e-15);
+  }
+}
+
+TEST(FrontEnd, SegmentInputsTurnTheWheelsAtRestInTheirOwnShareOfS) {
+  const std::vector<FrontEndSegment> segs = PathWithTurnsAtStandstill(1.0);
+  const int K = 200000;
+  double forward = 0, reverse = 0, steer = 0, max_rate = 0;
+  // The turns' shares of s: where the speed is zero and the steering moves.
+  double turning = 0, turn_steer = 0;
+  for (int j = 0; j < K; ++j) {
+    const double s = (j + 0.5) / K;
+    const Eigen::Vector2d u = SegmentInputs(segs, s);
+    max_rate = std::max(max_rate, std::abs(u[1]));
+    (u[0] > 0 ? forward : reverse) += std::abs(u[0]) / K;
+    steer += u[1] / K;
+    const SegmentPoint at = SegmentAt(segs, s);
+    if (segs[at.segment].length == 0) {
+      EXPECT_EQ(u[0], 0.0) << s;
+      turning += 1.0 / K;
+      turn_steer += std::abs(u[1]) / K;
+      // No travel during a turn.
+      if (j % 97 == 0) {
+        EXPECT_NEAR(SegmentTravel(segs, s), at.segment == 1 ? 0.6 : 1.1, 1e-12) << s;
+      }
+      EXPECT_GE(at.done, 0.0);
+      EXPECT_LE(at.done, 1.0);
+    } else {
+      EXPECT_LE(at.done, segs[at.segment].length);
+    }
+  }
+  EXPECT_NEAR(forward, 1.2, 1e-6);
+  EXPECT_NEAR(reverse, 0.5, 1e-6);
+  // Back to straight; the turns turn 20 and 10 degrees.
+  EXPECT_NEAR(steer, 0.0, 4 * 2 * max_rate / K);
+  EXPECT_NEAR(turn_steer, Deg(30), 1e-6);
+  // Each turn's share: half a wheelbase per radian and the floor share
+  // (0.15 of the mean of the five runs' lengths), over the whole.
+  const double floor_share = 0.15 * (1.7 + 0.5 * Deg(30)) / 5;
+  EXPECT_NEAR(turning, (0.5 * Deg(30) + 2 * floor_share) / (1.7 + 0.5 * Deg(30) + 5 * floor_share), 1e-4);
+  EXPECT_NEAR(SegmentTravel(segs, 1.0), 1.7, 1e-12);
+  EXPECT_THROW(SegmentAt({}, 0.5), Error);
+}
+
+TEST(FrontEnd, FittedCoefficientsReproduceThePathWithTurnsAtStandstill) {
+  // The same stated tolerance as for drives alone.
+  for (int trailers : {0, 1}) {
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const std::vector<FrontEndSegment> segs = PathWithTurnsAtStandstill(1.0);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+    for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
+    const int M = 51;
+    const Eigen::VectorXd lambda = FitCoefficients(segs, M);
+    FourierBasis basis(M);
+    PathIntegrator integrator(v, basis, 800);
+    Eigen::MatrixXd nodes;
+    integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
+    const Eigen::VectorXd end = nodes.rightCols(1);
+    EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers";
+    EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1)) << trailers << " trailers";
+  }
+}
+
 TEST(FrontEnd, FittedCoefficientsReproduceTheRoughPath) {
   // Stated tolerance: with 51 terms a three-run path is reproduced within
   // 2 % of a wheelbase in position and 1 degree in every angle (the polish
@@ -608,6 +694,46 @@ TEST(FrontEnd, HeadingsAreContinuousAGoalThreeQuartersOfATurnAwayIsNotAQuarterTu
   }
 }
 
+// The paper's parallel park (scenarios/parallel_park.yaml: a slot 1.31
+// car lengths long, 6.5 inches of play at either end beyond the margin),
+// searched from the slot out to the start: with steering that moves only
+// while the wheels roll, the car cannot change lock between moves that
+// short, and the search exhausts its reachable space within 100
+// expansions. Turning the wheels at standstill at each direction change,
+// it works the car out as a driver does.
+TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
+  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+  FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
+  ASSERT_FALSE(o.turn_at_standstill);
+  const FrontEndResult without = SearchPath(p, o);
+  o.turn_at_standstill = true;
+  const FrontEndResult with = SearchPath(p, o);
+  EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
+  EXPECT_LT(without.nodes_expanded, 100);
+  ASSERT_EQ(with.status, FrontEndStatus::kFound);
+  EXPECT_LT(with.nodes_expanded, o.max_expansions);
+  ExpectEverySampleClear(p, with);
+  // Every turn at standstill is at a direction change, between drives, and
+  // the steering is continuous through the path (each segment starts at the
+  // steering the one before left).
+  int turns = 0;
+  for (size_t k = 0; k < with.segments.size(); ++k) {
+    const FrontEndSegment& g = with.segments[k];
+    EXPECT_NEAR(g.steer_start, with.states(StateIndex::kSteer, static_cast<int>(k)), 1e-12) << k;
+    if (g.length > 0) continue;
+    ++turns;
+    ASSERT_GT(k, 0u);
+    ASSERT_LT(k + 1, with.segments.size());
+    EXPECT_GT(with.segments[k - 1].length, 0.0);
+    EXPECT_NE(with.segments[k - 1].direction, g.direction) << k;
+    EXPECT_EQ(with.segments[k + 1].direction, g.direction) << k;
+    EXPECT_GT(std::abs(g.steer_end - g.steer_start), o.max_level_change * 2 * p.steer_limit / (o.steer_levels - 1));
+  }
+  EXPECT_GT(turns, 0);
+}
+
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
@@ -814,6 +940,12 @@ TEST_P(PaperWithoutPlanner, ConvergesWithDefaultSettings) {
   EXPECT_LT(r.result.goal_error_position, 1e-5 * s.problem.vehicle.params().wheelbase * 2);
   ASSERT_FALSE(r.result.attempts.empty());
   EXPECT_EQ(r.result.attempts.back().status, PlanStatus::kConverged);
+  // A front-end start that converged had its rough path polished; the
+  // named guesses have no search.
+  const PlanAttempt& last = r.result.attempts.back();
+  EXPECT_EQ(last.search, last.kind.rfind("front_end", 0) == 0 ? "found" : "") << last.kind;
+  const nlohmann::json& written = r.json.at("attempts").back();
+  EXPECT_EQ(written.contains("search"), !last.search.empty());
   EXPECT_TRUE(r.json.contains("attempts"));
   EXPECT_TRUE(r.json.contains("front_end"));
 }
@@ -831,6 +963,32 @@ TEST(AutoPlan, IsDeterministic) {
   ASSERT_EQ(a.result.status, b.result.status);
   EXPECT_EQ(a.result.coefficients, b.result.coefficients);
   EXPECT_EQ(a.result.attempts.size(), b.result.attempts.size());
+}
+
+// The paper's parallel park with no planner settings: both raced searches
+// from the slot exhaust their reachable space within 100 expansions; the
+// race replaces each with the same search turning the wheels at
+// standstill, whose rough path converges (before, only a named guess
+// converged, after every search from the start had spent its budget).
+TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
+  const io::Scenario s = WithoutPlanner("parallel_park");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  const PlanResult with = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(with.status, PlanStatus::kConverged) << with.message;
+  const PlanAttempt& last = with.attempts.back();
+  EXPECT_EQ(last.kind, "front_end_reversed");
+  EXPECT_EQ(last.search, "found");
+  EXPECT_NE(last.detail.find("(turning the wheels at standstill)"), std::string::npos) << last.detail;
+  int exhausted = 0;
+  for (const PlanAttempt& at : with.attempts) exhausted += at.search == "no_path";
+  EXPECT_GE(exhausted, 1);
+  a.standstill_retry = false;
+  const PlanResult without = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  for (const PlanAttempt& at : without.attempts) {
+    EXPECT_EQ(at.detail.find("standstill"), std::string::npos) << at.detail;
+  }
+  EXPECT_GT(without.attempts.size(), with.attempts.size());
 }
 
 // The plan with `raced` and with the same options in turn (raced_levels 0).
@@ -1039,6 +1197,24 @@ TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
   EXPECT_NE(r.message.find("front end found no path"), std::string::npos) << r.message;
   EXPECT_GT(r.nodes.cols(), 1);  // a best iterate to write
   EXPECT_FALSE(r.attempts.empty());
+  // Every front-end start says why nothing was polished: no search finds a
+  // rough path to an enclosed goal.
+  for (const PlanAttempt& at : r.attempts) {
+    if (at.kind.rfind("front_end", 0) != 0) continue;
+    EXPECT_TRUE(at.search == "no_path" || at.search == "expansion_limit" || at.search == "time_limit" ||
+                at.search == "skipped")
+        << at.search << ": " << at.detail;
+  }
+  // With too little time for the searches, the outcome is the time limit,
+  // and the best iterate's own status is in the message.
+  a.time_limit = 0.2;
+  const PlanResult short_run = PlanAuto(p, {PlanStage{}}, nullptr, PlannerOptions{}, a);
+  EXPECT_EQ(short_run.status, PlanStatus::kTimeLimit) << short_run.message;
+  EXPECT_NE(short_run.message.find("the time limit (0.2 s) ran out"), std::string::npos) << short_run.message;
+  EXPECT_NE(short_run.message.find("the best iterate (status "), std::string::npos) << short_run.message;
+  if (r.message.find("time limit") != std::string::npos) {
+    EXPECT_EQ(r.status, PlanStatus::kTimeLimit);
+  }
 }
 
 }  // namespace

@@ -142,6 +142,38 @@ TEST(SegmentStates, TheLastNodeIsWhereTheSegmentsDriveTheVehicle) {
   EXPECT_EQ(X.col(0), Eigen::VectorXd::Zero(v.state_dim()));
 }
 
+// A turn at standstill (length 0) between the drives of a cusp: while s is
+// in its share the vehicle stands and only the steering moves, from the
+// drive's last angle to the next one's; the last node is where DriveSegment
+// drives the segments.
+TEST(SegmentStates, ATurnAtStandstillMovesOnlyTheSteeringWhileItsShareOfSLasts) {
+  const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
+  const std::vector<FrontEndSegment> segs = {
+      {1, 0.8, 0.0, Deg(15)}, {-1, 0.0, Deg(15), Deg(-15)}, {-1, 0.6, Deg(-15), Deg(-15)}};
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+  const Eigen::VectorXd after_drive = DriveSegment(v, x, segs[0], 1000);
+  for (const FrontEndSegment& g : segs) x = DriveSegment(v, x, g, 1000);
+  const int N = 400;
+  const Eigen::MatrixXd X = SegmentStates(v, Eigen::VectorXd::Zero(v.state_dim()), segs, N);
+  EXPECT_LT((X.rightCols(1) - x).cwiseAbs().maxCoeff(), 1e-9);
+  int standing = 0;
+  double last_steer = Deg(15);
+  for (int k = 0; k <= N; ++k) {
+    const SegmentPoint at = SegmentAt(segs, static_cast<double>(k) / N);
+    if (at.segment != 1) continue;
+    ++standing;
+    for (int i = 0; i < v.state_dim(); ++i) {
+      if (i != StateIndex::kSteer) {
+        EXPECT_NEAR(X(i, k), after_drive[i], 1e-9) << "node " << k << ", state " << i;
+      }
+    }
+    EXPECT_NEAR(X(StateIndex::kSteer, k), Deg(15) + (Deg(-15) - Deg(15)) * at.done, 1e-12) << "node " << k;
+    EXPECT_LE(X(StateIndex::kSteer, k), last_steer + 1e-15) << "node " << k;  // turning right throughout
+    last_steer = X(StateIndex::kSteer, k);
+  }
+  EXPECT_GT(standing, 10);
+}
+
 TEST(TrackSegments, FollowsTheRoughPathWhereTheProjectionOfItsInputsDrifts) {
   const Vehicle v = Catmobile(2).Scaled(1.0 / Catmobile(0).params().wheelbase);
   const std::vector<FrontEndSegment> segs = CorridorPath();
@@ -233,6 +265,8 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   EXPECT_THROW(SegmentStates(v, start, segs, 0), Error);
   std::vector<FrontEndSegment> bad = segs;
   bad[2].length = -1;
+  EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
+  bad[2].length = NAN;
   EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
   // Each bad option is named in the message.
   auto message = [&](const TrackFitOptions& bad) {

@@ -72,6 +72,16 @@ struct AutoPlanOptions {
   // fraction, and goal shots from the first expansion
   // (FrontEndOptions::shots_after = 0). [0, 1); 0: no such retry.
   double tight_region = 0.5;
+  // A search that exhausted its reachable space (FrontEndStatus::kNoPath)
+  // runs once more turning the wheels at standstill at its direction
+  // changes near obstacles (FrontEndOptions::turn_at_standstill), with the
+  // retries above: a slot so tight that the steering cannot change lock
+  // while the wheels roll (the paper's parallel park from its slot: no path
+  // after 52 expansions, a path after 5966 with the turns). Only then: on
+  // 600 generated docks, parallel parks and parking lots, turning at every
+  // direction change near obstacles gave 7 % more direction changes (17 %
+  // in the parking lots) for 2 % shorter paths (docs/planner.md).
+  bool standstill_retry = true;
   // Named guesses tried last.
   bool named_guesses = true;
   // false: only the given start (the paper's method, for reproducing it);

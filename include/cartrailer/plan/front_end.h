@@ -60,6 +60,21 @@ struct FrontEndOptions {
   // itself (closed-loop primitives as in Ljungqvist et al. 2019). The
   // steering still moves linearly within each sub-step: paths stay exact.
   bool stabilized_reverse = true;
+  // At a direction change near walls and obstacles (where
+  // fine_near_obstacles makes the closed set finer), the wheels may also turn at
+  // standstill to a steering level more than max_level_change away, then
+  // hold it over the primitive (shortened as the others where it
+  // collides; a segment of length 0, then the primitive): how a driver
+  // works a car out of a slot barely longer than it. Not for the
+  // stabilized reverse primitives. The turn costs steer_change_cost per
+  // level like a moving one. Where the slot leaves a few centimetres of
+  // play, steering that moves only with the wheels rolling cannot change
+  // lock between the moves at all: the paper's parallel park, searched
+  // from its slot, exhausted its reachable space after 52 expansions.
+  // false by default: where a path exists without them, the turns gave
+  // more direction changes (AutoPlanOptions::standstill_retry runs a
+  // search that exhausted its space again with them).
+  bool turn_at_standstill = false;
   // Collision and limit samples along a primitive, at most this far apart. > 0.
   double sample_spacing = 0.08;
   // Path cost: length (reverse multiplied by reverse_factor), plus cusp_cost
@@ -148,10 +163,11 @@ struct FrontEndOptions {
   bool operator==(const FrontEndOptions&) const = default;
 };
 
-// A piece of a front-end path.
+// A piece of a front-end path: a drive, or (length 0) the wheels turned
+// at standstill from steer_start to steer_end.
 struct FrontEndSegment {
-  int direction = 1;         // +1 forward, -1 reverse
-  double length = 0.0;       // distance travelled by the car's rear axle (problem unit), > 0
+  int direction = 1;         // +1 forward, -1 reverse (of the drive that follows a turn at standstill)
+  double length = 0.0;       // distance travelled by the car's rear axle (problem unit), >= 0
   double steer_start = 0.0;  // rad; the steering varies linearly with distance
   double steer_end = 0.0;
 };
@@ -259,8 +275,9 @@ class FrontEndSearch {
 };
 
 // The state after driving `segment` from `x` (RK4 with `substeps` equal
-// steps of the distance); `samples`, when not null, receives the state
-// after every sub-step as columns (substeps columns).
+// steps of the distance; a segment of length 0 moves the steering alone,
+// linearly over the sub-steps); `samples`, when not null, receives the
+// state after every sub-step as columns (substeps columns).
 Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x,
                              const FrontEndSegment& segment, int substeps,
                              Eigen::MatrixXd* samples = nullptr);
@@ -311,8 +328,12 @@ std::vector<DubinsPath> DubinsPaths(const Pose& from, const Pose& to, double rad
 Pose DubinsPose(const Pose& from, const DubinsPath& path, double s);
 
 // Normalized Fourier coefficients (FourierBasis order, 2 * num_terms) whose
-// inputs follow `segments` on s in [0, 1]: each run of one direction gets a
-// share of s proportional to its length, the distance along a run follows
+// inputs follow `segments` (lengths in wheelbases) on s in [0, 1]: each run
+// of one direction gets a share of s proportional to its length (a turn
+// at standstill, a run of its own, that of half a wheelbase per radian
+// turned: at the CATmobile's limits a radian takes as long as 0.43
+// wheelbases of driving; every run also gets 0.15 of the mean length),
+// the distance along a run (the steering of a turn) follows
 // l(sigma) = D (sigma - sin(2 pi sigma) / (2 pi)) so that the speed is zero
 // at every cusp and at both ends, and the steering rate is the segment's
 // steering change per distance times that speed. The least-squares fit on a
@@ -327,5 +348,15 @@ Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segments, doub
 // and reverse both count) at s in [0, 1] of that parametrization: the
 // integral of |SegmentInputs(s)[0]|, in closed form.
 double SegmentTravel(const std::vector<FrontEndSegment>& segments, double s);
+
+// Where s in [0, 1] of that parametrization falls on `segments`: the
+// segment, and how much of it is done: the distance driven into it, or for
+// a turn at standstill the fraction of its turn. Throws Error for no
+// segments.
+struct SegmentPoint {
+  int segment = 0;
+  double done = 0.0;
+};
+SegmentPoint SegmentAt(const std::vector<FrontEndSegment>& segments, double s);
 
 }  // namespace cartrailer

@@ -205,6 +205,12 @@ struct PlanAttempt {
   int iterations = 0;
   double wall_time_ms = 0;
   std::string detail;  // what the start was (front-end figures, amplitudes)
+  // A front-end start's search: "found" (its rough path was polished; the
+  // status is the polish's), or why there was nothing to polish:
+  // "no_path", "expansion_limit", "time_limit" (FrontEndStatus), "skipped"
+  // (the same search with a smaller budget had found its path). Empty for
+  // the other starts.
+  std::string search;
 };
 
 // The global front end's figures (plan/front_end.h), summed over its runs.
