@@ -79,8 +79,9 @@ struct AutoPlanOptions {
   // while the wheels roll (the paper's parallel park from its slot: no path
   // after 52 expansions, a path after 5966 with the turns). Only then: on
   // 600 generated docks, parallel parks and parking lots, turning at every
-  // direction change near obstacles gave 7 % more direction changes (17 %
-  // in the parking lots) for 2 % shorter paths (docs/planner.md).
+  // direction change near obstacles gave 6 % more direction changes (17 %
+  // in the parking lots) for 1 % shorter paths (docs/planner.md). In the
+  // race (raced_levels) the exhausted search is replaced by that one.
   bool standstill_retry = true;
   // Named guesses tried last.
   bool named_guesses = true;
