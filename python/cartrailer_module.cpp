@@ -58,6 +58,7 @@ py::dict PlanDict(const ct::io::Scenario& s, const ct::io::ScenarioPlan& sp) {
     ad["iterations"] = a.iterations;
     ad["wall_time_ms"] = a.wall_time_ms;
     ad["detail"] = a.detail;
+    ad["search"] = a.search;  // a front-end start's search ("found", "no_path", ...), "" for the others
     attempts.append(ad);
   }
   d["attempts"] = attempts;

@@ -95,6 +95,8 @@ class PlanMatchesTheProgram(unittest.TestCase):
     def test_attempts_are_reported(self):
         self.assertGreaterEqual(len(self.result["attempts"]), 1)
         self.assertIn("converged", [a["status"] for a in self.result["attempts"]])
+        # The scenario's own guess: no front-end search behind it.
+        self.assertEqual([a["search"] for a in self.result["attempts"] if a["kind"] == "given"], [""])
 
 
 class VehicleModel(unittest.TestCase):

@@ -321,7 +321,16 @@ class Portfolio {
     if (!widened || Remaining() <= 0) return false;
     FrontEndOptions plain = level;
     plain.goal_region_by_clearance = false;
-    return FrontEndOnce(from_goal, plain, level_index, Remaining(), nullptr);
+    return RegionRetry(from_goal, plain, level_index, "");
+  }
+
+  // A search of a level once more in another goal region: its exhausting
+  // the space says nothing the level's own search did not (Standstill).
+  bool RegionRetry(bool from_goal, const FrontEndOptions& options, int level_index, const std::string& note) {
+    region_retry_ = true;
+    const bool converged = FrontEndOnce(from_goal, options, level_index, Remaining(), nullptr, note);
+    region_retry_ = false;
+    return converged;
   }
 
   // The search once more with its goal region's tolerances scaled by
@@ -347,7 +356,7 @@ class Portfolio {
     tight.goal_heading_tolerance = f * std::min(last_gap_.region_angle, level.goal_heading_tolerance);
     tight.goal_shots = true;
     tight.shots_after = 0;
-    return FrontEndOnce(from_goal, tight, level_index, Remaining(), nullptr, " (tight goal region)");
+    return RegionRetry(from_goal, tight, level_index, " (tight goal region)");
   }
 
   // A level's options for a search from one end. From the goal (the
@@ -456,6 +465,7 @@ class Portfolio {
         const bool from_goal = r.from_goal;
         const int level_index = r.level;
         const FrontEndOptions& used = search.options();
+        const bool exhausted = fe.status == FrontEndStatus::kNoPath && !used.turn_at_standstill;
         if (UseSearch(fe, from_goal, level, used, level_index, note.str(), fe.nodes_expanded, fe.wall_time_ms,
                       &widened, false)) {
           return true;
@@ -464,8 +474,8 @@ class Portfolio {
         // A search that exhausted its reachable space is replaced in the
         // race by the same search turning the wheels at standstill.
         const auto it = std::find(exhausted_.begin(), exhausted_.end(), std::make_pair(from_goal, level_index));
-        if (auto_.standstill_retry && it != exhausted_.end() && !used.turn_at_standstill) {
-          exhausted_.erase(it);
+        if (it != exhausted_.end()) exhausted_.erase(it);  // (raced here, not in the sequence)
+        if (auto_.standstill_retry && exhausted) {
           raced_.push_back({from_goal, level_index, nullptr, false, true});
           entries.push_back(raced_.size() - 1);
           done.push_back(false);
@@ -552,7 +562,9 @@ class Portfolio {
     std::ostringstream detail;
     detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
            << " nodes in " << fe.wall_time_ms << " ms" << note;
-    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill) exhausted_.emplace_back(from_goal, level_index);
+    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill && !region_retry_) {
+      exhausted_.emplace_back(from_goal, level_index);
+    }
     if (fe.status != FrontEndStatus::kFound) {
       PlanAttempt a;
       a.kind = kind;
@@ -572,7 +584,10 @@ class Portfolio {
     last_gap_ = {true, from_goal, level_index, fe.goal_gap_position, fe.goal_gap_angle, fe.goal_region_position,
                  fe.goal_region_angle};
     if (widened) *widened = into_widened;
-    detail << ", " << fe.segments.size() << " primitives, " << Cusps(fe.segments) << " cusps";
+    int turns = 0;
+    for (const FrontEndSegment& g : fe.segments) turns += g.length == 0;
+    detail << ", " << fe.segments.size() - turns << " primitives, " << Cusps(fe.segments) << " cusps";
+    if (turns > 0) detail << ", " << turns << " turns at standstill";
     if (fe.shots_succeeded > 0) {
       detail << ", ends with a goal shot" << (fe.dubins_shot ? " along a Dubins path" : "") << " (" << fe.shots_failed
              << " failed before)";
@@ -791,6 +806,7 @@ class Portfolio {
   double best_badness_ = std::numeric_limits<double>::infinity();
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
+  bool region_retry_ = false;  // a search in another goal region runs (RegionRetry)
 };
 
 }  // namespace

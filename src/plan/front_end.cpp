@@ -876,17 +876,21 @@ class Search {
       // At a direction change near walls and obstacles, the wheels may
       // also turn at standstill to a level further than max_level_change
       // away, held over the primitive (FrontEndOptions::turn_at_standstill).
-      if (o_.turn_at_standstill && current.direction != 0 && current.direction != dir && current.level >= 0 &&
-          current.level < o_.steer_levels && Nearness(current.x) > 0) {
+      // (After a stabilized reverse primitive, whose steering is the
+      // cascade's, from its actual angle; the stabilized reverse primitives
+      // themselves start where the steering is.)
+      if (o_.turn_at_standstill && current.direction != 0 && current.direction != dir &&
+          Nearness(current.x) > 0) {
+        const double steer = current.x[StateIndex::kSteer];
         for (int to = 0; to < o_.steer_levels && goal_node_ < 0; ++to) {
-          if (std::abs(to - current.level) <= o_.max_level_change) continue;
+          if (std::abs(levels_[to] - steer) <= o_.max_level_change * level_step + 1e-12) continue;
           stand_x_ = current.x;
           stand_x_[StateIndex::kSteer] = levels_[to];
           for (double fraction : {1.0, 0.5, 0.25}) {
-            const FrontEndSegment segs[2] = {{dir, 0.0, current.x[StateIndex::kSteer], levels_[to]},
+            const FrontEndSegment segs[2] = {{dir, 0.0, steer, levels_[to]},
                                              {dir, fraction * o_.primitive_length * wb_, levels_[to], levels_[to]}};
             if (Drive(stand_x_, segs[1], &end_)) {
-              consider(dir, to, std::abs(to - current.level), segs, 2, end_);
+              consider(dir, to, std::abs(levels_[to] - steer) / level_step, segs, 2, end_);
               break;
             }
           }

@@ -66,9 +66,11 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
   Require(!segments.empty(), "SegmentStates: the path has no segments");
   for (size_t i = 0; i < segments.size(); ++i) {
     const FrontEndSegment& sg = segments[i];
-    Require(sg.length >= 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1),
+    Require(sg.length >= 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1) &&
+                std::isfinite(sg.steer_start) && std::isfinite(sg.steer_end),
             "SegmentStates: segment " + std::to_string(i) +
-                " needs a finite length >= 0 (0: a turn at standstill) and a direction of +1 or -1");
+                " needs a finite length >= 0 (0: a turn at standstill), finite steering angles and a direction "
+                "of +1 or -1");
   }
   Eigen::MatrixXd states(vehicle.state_dim(), num_steps + 1);
   // The nodes' places along the segments are nondecreasing in s: one pass
@@ -86,17 +88,25 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
     const SegmentPoint at = SegmentAt(segments, s);
     const bool in_turn = segments[static_cast<size_t>(at.segment)].length == 0;
     while (i + 1 < segments.size()) {
+      // A drive is passed by the travel, as ever, and also when the node
+      // lies beyond it with a turn in between (the travel stands still
+      // through a turn, and ties at its ends are rounding's).
       const bool before = static_cast<int>(i) < at.segment;
-      const bool past = segments[i].length == 0 ? before
-                                                : travel > seg_start + segments[i].length || (in_turn && before);
+      const bool past = segments[i].length == 0
+                            ? before
+                            : travel > seg_start + segments[i].length ||
+                                  (before && (in_turn || segments[i + 1].length == 0));
       if (!past) break;
       x = DrivePart(vehicle, x, segments[i], into, (segments[i].length == 0 ? 1.0 : segments[i].length) - into);
       seg_start += segments[i].length;
       into = 0;
       ++i;
     }
-    const double target = segments[i].length == 0 ? std::clamp(at.done, into, 1.0)
-                                                  : std::clamp(travel - seg_start, into, segments[i].length);
+    // (A turn reached by the travel while the node is still in the drive
+    // before it, by rounding, has not begun.)
+    const double target = segments[i].length == 0
+                              ? (static_cast<int>(i) == at.segment ? std::clamp(at.done, into, 1.0) : into)
+                              : std::clamp(travel - seg_start, into, segments[i].length);
     x = DrivePart(vehicle, x, segments[i], into, target - into);
     into = target;
     states.col(k) = x;

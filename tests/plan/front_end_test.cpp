@@ -173,6 +173,12 @@ TEST(FrontEnd, SegmentInputsTurnTheWheelsAtRestInTheirOwnShareOfS) {
   EXPECT_NEAR(turning, (0.5 * Deg(30) + 2 * floor_share) / (1.7 + 0.5 * Deg(30) + 5 * floor_share), 1e-4);
   EXPECT_NEAR(SegmentTravel(segs, 1.0), 1.7, 1e-12);
   EXPECT_THROW(SegmentAt({}, 0.5), Error);
+  std::vector<FrontEndSegment> bad = segs;
+  bad[1].steer_end = NAN;
+  EXPECT_THROW(FitCoefficients(bad, 21), Error);
+  bad[1].steer_end = Deg(-10);
+  bad[1].length = -0.1;
+  EXPECT_THROW(FitCoefficients(bad, 21), Error);
 }
 
 TEST(FrontEnd, FittedCoefficientsReproduceThePathWithTurnsAtStandstill) {
@@ -734,6 +740,36 @@ TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
   EXPECT_GT(turns, 0);
 }
 
+// With a trailer (tests/data/hostile/pickup_trailer_bay.yaml), searched from
+// the bay with one cell size everywhere (the second default level): pulling
+// the train out, it exhausts its reachable space within 1000 expansions;
+// turning the wheels at standstill after its stabilized reverse primitives
+// (which steer by their cascade), it finds a path.
+TEST(FrontEnd, TurningAtStandstillAfterTheStabilizedReversePullsATrailerOutOfItsBay) {
+  const io::Scenario s =
+      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/pickup_trailer_bay.yaml");
+  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+  FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[1];
+  ASSERT_FALSE(o.fine_near_obstacles);
+  const FrontEndResult without = SearchPath(p, o);
+  EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
+  EXPECT_LT(without.nodes_expanded, 1000);
+  o.turn_at_standstill = true;
+  const FrontEndResult with = SearchPath(p, o);
+  ASSERT_EQ(with.status, FrontEndStatus::kFound);
+  ExpectEverySampleClear(p, with);
+  int turns = 0;
+  for (size_t k = 0; k < with.segments.size(); ++k) {
+    if (with.segments[k].length > 0) continue;
+    ++turns;
+    ASSERT_GT(k, 0u);
+    EXPECT_NE(with.segments[k - 1].direction, with.segments[k + 1].direction) << k;
+    EXPECT_NEAR(with.segments[k].steer_start, with.states(StateIndex::kSteer, static_cast<int>(k)), 1e-12);
+  }
+  EXPECT_GT(turns, 0);
+}
+
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
@@ -989,6 +1025,16 @@ TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
     EXPECT_EQ(at.detail.find("standstill"), std::string::npos) << at.detail;
   }
   EXPECT_GT(without.attempts.size(), with.attempts.size());
+  // In turn (no race), the exhausted search runs again right after, turning.
+  a.standstill_retry = true;
+  a.raced_levels = 0;
+  const PlanResult sequence = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(sequence.status, PlanStatus::kConverged) << sequence.message;
+  ASSERT_GE(sequence.attempts.size(), 2u);
+  EXPECT_EQ(sequence.attempts[0].search, "no_path");
+  EXPECT_EQ(sequence.attempts[1].kind, sequence.attempts[0].kind);
+  EXPECT_NE(sequence.attempts[1].detail.find("(turning the wheels at standstill)"), std::string::npos)
+      << sequence.attempts[1].detail;
 }
 
 // The plan with `raced` and with the same options in turn (raced_levels 0).

@@ -268,6 +268,10 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
   bad[2].length = NAN;
   EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
+  bad[2].length = 0;  // a turn at standstill: fine, with finite angles
+  EXPECT_NO_THROW(SegmentStates(v, start, bad, 200));
+  bad[2].steer_end = INFINITY;
+  EXPECT_THROW(SegmentStates(v, start, bad, 200), Error);
   // Each bad option is named in the message.
   auto message = [&](const TrackFitOptions& bad) {
     try {

@@ -132,7 +132,9 @@ struct AutoPlanOptions {
 // first with `stages`; the automatic starts use one stage with every
 // obstacle (or an obstacle-free stage first, for the named guesses). Returns
 // the first converged plan, or the best iterate over every start (lowest
-// goal error plus violation) with `message` saying which part failed.
+// goal error plus violation) with `message` saying which part failed; its
+// status is kTimeLimit when time_limit ran out (the message then gives
+// the best iterate's own).
 // Throws Error for bad input as Plan does.
 PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& stages,
                     const Eigen::VectorXd* given, const PlannerOptions& options,

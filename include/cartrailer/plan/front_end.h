@@ -65,9 +65,10 @@ struct FrontEndOptions {
   // standstill to a steering level more than max_level_change away, then
   // hold it over the primitive (shortened as the others where it
   // collides; a segment of length 0, then the primitive): how a driver
-  // works a car out of a slot barely longer than it. Not for the
-  // stabilized reverse primitives. The turn costs steer_change_cost per
-  // level like a moving one. Where the slot leaves a few centimetres of
+  // works a car out of a slot barely longer than it. Not before the
+  // stabilized reverse primitives of trailers (they steer by their
+  // cascade, from the steering where it is), but after them. The turn
+  // costs steer_change_cost per level like a moving one. Where the slot leaves a few centimetres of
   // play, steering that moves only with the wheels rolling cannot change
   // lock between the moves at all: the paper's parallel park, searched
   // from its slot, exhausted its reachable space after 52 expansions.
@@ -166,7 +167,7 @@ struct FrontEndOptions {
 // A piece of a front-end path: a drive, or (length 0) the wheels turned
 // at standstill from steer_start to steer_end.
 struct FrontEndSegment {
-  int direction = 1;         // +1 forward, -1 reverse (of the drive that follows a turn at standstill)
+  int direction = 1;         // +1 forward, -1 reverse (a turn at standstill: a drive's next to it; unused)
   double length = 0.0;       // distance travelled by the car's rear axle (problem unit), >= 0
   double steer_start = 0.0;  // rad; the steering varies linearly with distance
   double steer_end = 0.0;

@@ -55,7 +55,9 @@ struct TrackFitResult {
 // parametrization SegmentInputs and FitCoefficients use (state_dim x
 // num_steps + 1), driven by DriveSegment from `start` through the segments
 // in order (RK4 sub-steps of at most 0.01 length units: the vehicle's own
-// model, to 1e-9 of a wheelbase). Throws Error when start does not fit the
+// model, to 1e-9 of a wheelbase; through a turn at standstill, a segment
+// of length 0, the vehicle stands while its steering moves as
+// SegmentAt says). Throws Error when start does not fit the
 // vehicle, num_steps < 1 or a segment is not as FitCoefficients requires.
 Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& start,
                               const std::vector<FrontEndSegment>& segments, int num_steps);
