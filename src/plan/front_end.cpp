@@ -1558,6 +1558,18 @@ int RunAt(const std::vector<Run>& runs, double s, double* sigma, double* done) {
   return r;
 }
 
+// The segment of a drive's run that `dist` into the run falls in, and the
+// run's distance before it (*acc).
+int SegmentOfRun(const std::vector<FrontEndSegment>& segs, const Run& run, double dist, double* acc) {
+  *acc = 0;
+  int k = run.first;
+  while (k + 1 < run.last && dist > *acc + segs[k].length) {
+    *acc += segs[k].length;
+    ++k;
+  }
+  return k;
+}
+
 }  // namespace
 
 Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s) {
@@ -1570,13 +1582,8 @@ Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segs, double s
     const FrontEndSegment& seg = segs[run.first];
     return Eigen::Vector2d(0.0, (seg.steer_end - seg.steer_start) * rise / run.ds);
   }
-  const double dist = run.length * done;
-  double acc = 0;
-  int k = run.first;
-  while (k + 1 < run.last && dist > acc + segs[k].length) {
-    acc += segs[k].length;
-    ++k;
-  }
+  double acc;
+  const int k = SegmentOfRun(segs, run, run.length * done, &acc);
   const double speed = run.length * rise / run.ds;  // d dist / ds
   const double steer_per_dist = (segs[k].steer_end - segs[k].steer_start) / segs[k].length;
   return Eigen::Vector2d(run.direction * speed, steer_per_dist * speed);
@@ -1599,12 +1606,8 @@ SegmentPoint SegmentAt(const std::vector<FrontEndSegment>& segs, double s) {
   const Run& run = runs[RunAt(runs, s, &sigma, &done)];
   if (run.direction == 0) return {run.first, done};
   const double dist = run.length * done;
-  double acc = 0;
-  int k = run.first;
-  while (k + 1 < run.last && dist > acc + segs[k].length) {
-    acc += segs[k].length;
-    ++k;
-  }
+  double acc;
+  const int k = SegmentOfRun(segs, run, dist, &acc);
   return {k, std::clamp(dist - acc, 0.0, segs[k].length)};
 }
 

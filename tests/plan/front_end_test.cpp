@@ -181,43 +181,27 @@ TEST(FrontEnd, SegmentInputsTurnTheWheelsAtRestInTheirOwnShareOfS) {
   EXPECT_THROW(FitCoefficients(bad, 21), Error);
 }
 
-TEST(FrontEnd, FittedCoefficientsReproduceThePathWithTurnsAtStandstill) {
-  // The same stated tolerance as for drives alone.
-  for (int trailers : {0, 1}) {
-    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
-    const std::vector<FrontEndSegment> segs = PathWithTurnsAtStandstill(1.0);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
-    for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
-    const int M = 51;
-    const Eigen::VectorXd lambda = FitCoefficients(segs, M);
-    FourierBasis basis(M);
-    PathIntegrator integrator(v, basis, 800);
-    Eigen::MatrixXd nodes;
-    integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
-    const Eigen::VectorXd end = nodes.rightCols(1);
-    EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers";
-    EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1)) << trailers << " trailers";
-  }
-}
-
 TEST(FrontEnd, FittedCoefficientsReproduceTheRoughPath) {
   // Stated tolerance: with 51 terms a three-run path is reproduced within
   // 2 % of a wheelbase in position and 1 degree in every angle (the polish
-  // closes the rest).
+  // closes the rest); the same for a path with turns at standstill.
   for (int trailers : {0, 1}) {
-    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
-    const std::vector<FrontEndSegment> segs = ThreeRunPath(1.0);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
-    for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
-    const int M = 51;
-    const Eigen::VectorXd lambda = FitCoefficients(segs, M);
-    FourierBasis basis(M);
-    PathIntegrator integrator(v, basis, 800);
-    Eigen::MatrixXd nodes;
-    integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
-    const Eigen::VectorXd end = nodes.rightCols(1);
-    EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers";
-    EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1)) << trailers << " trailers";
+    for (bool turns : {false, true}) {
+      const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+      const std::vector<FrontEndSegment> segs = turns ? PathWithTurnsAtStandstill(1.0) : ThreeRunPath(1.0);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+      for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
+      const int M = 51;
+      const Eigen::VectorXd lambda = FitCoefficients(segs, M);
+      FourierBasis basis(M);
+      PathIntegrator integrator(v, basis, 800);
+      Eigen::MatrixXd nodes;
+      integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
+      const Eigen::VectorXd end = nodes.rightCols(1);
+      EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers, turns " << turns;
+      EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1))
+          << trailers << " trailers, turns " << turns;
+    }
   }
 }
 
