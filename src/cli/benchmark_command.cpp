@@ -1,14 +1,38 @@
 // `cartrailer benchmark DIR`: plan every scenario of DIR and tabulate.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "cli/generate_command.h"
 #include "cartrailer/model/error.h"
 #include "cartrailer/report/benchmark.h"
 
 namespace cartrailer::cli {
+
+CLI::Validator Seconds(bool zero_means_scenario) {
+  return CLI::Validator(
+      [zero_means_scenario](std::string& input) -> std::string {
+        const std::string want = zero_means_scenario ? "a number of seconds in [0, 86400] (0: the scenario's)"
+                                                     : "a number of seconds in (0, 86400]";
+        const bool plain = !input.empty() && input.find_first_not_of("0123456789.eE+-") == std::string::npos;
+        double v = NAN;
+        size_t used = 0;
+        try {
+          if (plain) v = std::stod(input, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (!plain || used != input.size() || !std::isfinite(v) || v < 0 || v > 86400 ||
+            (v == 0 && !zero_means_scenario)) {
+          return "--time-limit " + input + ": give " + want;
+        }
+        return std::string();
+      },
+      "SECONDS");
+}
 
 void AddBenchmarkCommand(CLI::App& app, std::function<int()>* run) {
   struct Args {
@@ -24,7 +48,8 @@ void AddBenchmarkCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_flag("--json", a->json, "Print the table as JSON");
   cmd->add_option("-o,--output", a->output, "Also write the table as JSON to this file");
   cmd->add_option("--time-limit", a->time_limit,
-                  "Bound each plan's search in seconds (PlanScenarioOptions::time_limit; 0 = the scenario's)");
+                  "Bound each plan's search in seconds (PlanScenarioOptions::time_limit; 0 = the scenario's)")
+      ->check(Seconds(/*zero_means_scenario=*/true));
   cmd->callback([a, run] {
     *run = [a] {
       namespace fs = std::filesystem;

@@ -13,4 +13,8 @@ void AddGenerateCommand(CLI::App& app, std::function<int()>* run);
 // (benchmark_command.cpp), the same way.
 void AddBenchmarkCommand(CLI::App& app, std::function<int()>* run);
 
+// A --time-limit in seconds: a plain decimal number (no hex, no nan or inf)
+// in (0, 86400], or also 0 when `zero_means_scenario` (the scenario's own).
+CLI::Validator Seconds(bool zero_means_scenario);
+
 }  // namespace cartrailer::cli

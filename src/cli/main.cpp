@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
   double time_limit = 0;
   plan->add_option("--time-limit", time_limit,
                    "Bound on the whole search in seconds (overrides planner.time_limit; default 10)")
-      ->check(CLI::Range(1e-3, 86400.0));
+      ->check(ct::cli::Seconds(/*zero_means_scenario=*/false));
   std::string max_memory = "2G";
   const char* max_memory_help =
       "Refuse (exit 2) a scenario whose estimated memory is above this, e.g. 512M or 8G (default 2G)";

@@ -69,6 +69,8 @@ void AutoPlanOptions::Validate() const {
   Require(stall_window >= 0, "auto planner: stall_window must be >= 0");
   Require(raced_levels >= 0, "auto planner: raced_levels must be >= 0 (0: every level in turn)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
+  Require(standstill_retry_share >= 0 && standstill_retry_share <= 1,
+          "auto planner: standstill_retry_share must be in [0, 1]");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
   Require(tight_region >= 0 && tight_region < 1,
           "auto planner: tight_region must be in [0, 1) (0: no retry in a tight goal region)");
@@ -465,7 +467,8 @@ class Portfolio {
         const bool from_goal = r.from_goal;
         const int level_index = r.level;
         const FrontEndOptions& used = search.options();
-        const bool exhausted = fe.status == FrontEndStatus::kNoPath && !used.turn_at_standstill;
+        const bool exhausted = fe.status == FrontEndStatus::kNoPath && !used.turn_at_standstill &&
+                               fe.nodes_expanded <= auto_.standstill_retry_share * used.max_expansions;
         if (UseSearch(fe, from_goal, level, used, level_index, note.str(), fe.nodes_expanded, fe.wall_time_ms,
                       &widened, false)) {
           return true;
@@ -562,7 +565,8 @@ class Portfolio {
     std::ostringstream detail;
     detail << "level " << level_index << ", " << ToString(fe.status) << ", " << fe.nodes_expanded
            << " nodes in " << fe.wall_time_ms << " ms" << note;
-    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill && !region_retry_) {
+    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill && !region_retry_ &&
+        fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_.emplace_back(from_goal, level_index);
     }
     if (fe.status != FrontEndStatus::kFound) {
@@ -715,6 +719,7 @@ class Portfolio {
   }
 
   PlanResult Finish() {
+    const bool nothing_polished = !have_best_;
     if (!have_best_) {
       // Nothing was polished (no rough path, no time left): the best iterate
       // is one step from the plainest guess, so there is a path to report.
@@ -751,7 +756,12 @@ class Portfolio {
       }
       if (named_tried_) m << "; the named guesses did not converge either";
       if (timed_out) m << "; the time limit (" << auto_.time_limit << " s) ran out";
-      m << "; the best iterate (status " << ToString(r.status) << ") is kept";
+      if (nothing_polished) {
+        m << "; no start was polished, so the path written is one Newton step from the "
+             "forward_backward_forward guess";
+      } else {
+        m << "; the best iterate (status " << ToString(r.status) << ") is kept";
+      }
       r.message = m.str();
       // The outcome of the whole search when its time ran out (the best
       // iterate's own status is in the message and its stages).

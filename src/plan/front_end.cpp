@@ -879,8 +879,9 @@ class Search {
       // (After a stabilized reverse primitive, whose steering is the
       // cascade's, from its actual angle; the stabilized reverse primitives
       // themselves start where the steering is.)
-      if (o_.turn_at_standstill && current.direction != 0 && current.direction != dir &&
-          Nearness(current.x) > 0) {
+      // (From the start too, which has no direction yet: a car parked with
+      // its wheels at full lock in a slot too short to roll them back.)
+      if (o_.turn_at_standstill && current.direction != dir && Nearness(current.x) > 0) {
         const double steer = current.x[StateIndex::kSteer];
         for (int to = 0; to < o_.steer_levels && goal_node_ < 0; ++to) {
           if (std::abs(levels_[to] - steer) <= o_.max_level_change * level_step + 1e-12) continue;

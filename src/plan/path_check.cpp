@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "cartrailer/model/error.h"
 
@@ -82,18 +84,41 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
   return out;
 }
 
+namespace {
+
+// `value` and `bound` with the digits it takes to tell them apart (6 at
+// least): a violation by a rounding's width would otherwise read "clearance
+// 0.027, needs 0.027".
+std::pair<std::string, std::string> Apart(double value, double bound) {
+  std::ostringstream a, b;
+  for (int digits = 6; digits <= 17; ++digits) {
+    a.str("");
+    b.str("");
+    a.precision(digits);
+    b.precision(digits);
+    a << value;
+    b << bound;
+    if (a.str() != b.str()) break;
+  }
+  return {a.str(), b.str()};
+}
+
+}  // namespace
+
 std::string DescribeViolation(const PlanProblem& problem, const Eigen::VectorXd& x, double margin) {
   std::ostringstream m;
   const Vehicle& v = problem.vehicle;
   if (std::abs(x[StateIndex::kSteer]) > problem.steer_limit) {
-    m << "steer " << x[StateIndex::kSteer] * 180 / M_PI << " deg exceeds the steering limit "
-      << problem.steer_limit * 180 / M_PI << " deg";
+    const auto [steer, limit] = Apart(x[StateIndex::kSteer] * 180 / M_PI, problem.steer_limit * 180 / M_PI);
+    m << "steer " << steer << " deg exceeds the steering limit " << limit << " deg";
     return m.str();
   }
   for (int i = 1; i <= v.num_trailers(); ++i) {
     if (std::abs(Vehicle::Jackknife(x, i)) > problem.JackknifeLimit(i)) {
-      m << "jackknife angle " << i << " = " << Vehicle::Jackknife(x, i) * 180 / M_PI
-        << " deg exceeds its limit " << problem.JackknifeLimit(i) * 180 / M_PI << " deg";
+      const double angle = Vehicle::Jackknife(x, i) * 180 / M_PI, limit = problem.JackknifeLimit(i) * 180 / M_PI;
+      const auto [shown, bound] = Apart(std::abs(angle), limit);
+      m << "jackknife angle " << i << " = " << (angle < 0 ? "-" : "") << shown << " deg exceeds its limit " << bound
+        << " deg";
       return m.str();
     }
   }
@@ -104,8 +129,9 @@ std::string DescribeViolation(const PlanProblem& problem, const Eigen::VectorXd&
     if (problem.room) {
       const double d = ClearanceInside(body, *problem.room);
       if (d < margin) {
+        const auto [shown, needed] = Apart(d, margin);
         m << "the " << BodyName(b) << " is " << (d < 0 ? "outside the room" : "too close to the room's wall")
-          << " (clearance " << d << ", needs " << margin << ")";
+          << " (clearance " << shown << ", needs " << needed << ")";
         return m.str();
       }
     }
@@ -113,8 +139,9 @@ std::string DescribeViolation(const PlanProblem& problem, const Eigen::VectorXd&
       for (const ConvexPolygon& piece : o.pieces) {
         const double d = SignedDistance(body, piece);
         if (d < margin) {
+          const auto [shown, needed] = Apart(d, margin);
           m << "the " << BodyName(b) << (d < 0 ? " overlaps obstacle '" : " is too close to obstacle '")
-            << o.name << "' (clearance " << d << ", needs " << margin << ")";
+            << o.name << "' (clearance " << shown << ", needs " << needed << ")";
           return m.str();
         }
       }

@@ -115,7 +115,13 @@ TEST(PlanCli, ATimeLimitTooShortForAnyStartEndsWithStatusTimeLimit) {
   }
   EXPECT_EQ(RunCli("plan " + scenario.string() + " --time-limit 0.001 -o " + out.string()), 1);
   std::ifstream in(out / "plan.json");
-  EXPECT_EQ(nlohmann::json::parse(in)["status"], "time_limit");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "time_limit");
+  // Nothing ran to an iterate: the message says what was written instead.
+  const std::string message = j["message"];
+  EXPECT_NE(message.find("the time limit (0.001 s) ran out"), std::string::npos) << message;
+  EXPECT_NE(message.find("no start was polished"), std::string::npos) << message;
+  EXPECT_EQ(message.find("named guesses"), std::string::npos) << message;
   EXPECT_TRUE(fs::is_regular_file(out / "path.csv"));
   // Limits that end inside the first searches: converged or not, never bad
   // input (2) or an internal error (3).
@@ -123,6 +129,19 @@ TEST(PlanCli, ATimeLimitTooShortForAnyStartEndsWithStatusTimeLimit) {
     const int status = RunCli("plan " + scenario.string() + " --time-limit " + limit + " -o " + out.string());
     EXPECT_TRUE(status == 0 || status == 1) << limit << ": " << status;
   }
+  // Not a number of seconds: bad input, nothing written.
+  fs::remove_all(out);
+  const fs::path empty = TempDir("tl_empty");
+  fs::create_directories(empty);
+  for (const std::string limit : {"nan", "inf", "0x10", "-1", "0", "1e9", "ten"}) {
+    EXPECT_EQ(RunCli("plan " + scenario.string() + " --time-limit " + limit + " -o " + out.string()), 2) << limit;
+    EXPECT_FALSE(fs::exists(out)) << limit;
+    // (0 is the scenario's own limit for the benchmark)
+    if (limit != "0") {
+      EXPECT_EQ(RunCli("benchmark " + empty.string() + " --time-limit " + limit), 2) << limit;
+    }
+  }
+  fs::remove_all(empty);
   fs::remove_all(out);
   fs::remove(scenario);
 }

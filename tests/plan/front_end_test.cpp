@@ -754,6 +754,33 @@ TEST(FrontEnd, TurningAtStandstillAfterTheStabilizedReversePullsATrailerOutOfIts
   EXPECT_GT(turns, 0);
 }
 
+// tests/data/hostile/unpark_full_lock.yaml: a car parked in a garage with
+// its wheels at full lock; every primitive from the start collides (the
+// search ends after its first expansion) until the wheels turn back at
+// standstill before the first move.
+TEST(FrontEnd, TurningAtStandstillAtTheStartUnparksACarLeftAtFullLock) {
+  const io::Scenario s =
+      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/unpark_full_lock.yaml");
+  const PlanProblem p =
+      Translated(s.problem, -s.problem.start.head<2>()).Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
+  const FrontEndResult without = SearchPath(p, o);
+  EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
+  EXPECT_LE(without.nodes_expanded, 1);
+  o.turn_at_standstill = true;
+  const FrontEndResult with = SearchPath(p, o);
+  ASSERT_EQ(with.status, FrontEndStatus::kFound);
+  ExpectEverySampleClear(p, with);
+  ASSERT_FALSE(with.segments.empty());
+  EXPECT_EQ(with.segments.front().length, 0.0);
+  EXPECT_EQ(with.segments.front().steer_start, p.start[StateIndex::kSteer]);
+  // The automatic planner gets there through its retry.
+  AutoPlanOptions a;
+  a.time_limit = 300;
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  EXPECT_EQ(r.status, PlanStatus::kConverged) << r.message;
+}
+
 TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   const PlanProblem p = EnclosedGoal();
   FrontEndOptions o;
@@ -1241,7 +1268,9 @@ TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
   const PlanResult short_run = PlanAuto(p, {PlanStage{}}, nullptr, PlannerOptions{}, a);
   EXPECT_EQ(short_run.status, PlanStatus::kTimeLimit) << short_run.message;
   EXPECT_NE(short_run.message.find("the time limit (0.2 s) ran out"), std::string::npos) << short_run.message;
-  EXPECT_NE(short_run.message.find("the best iterate (status "), std::string::npos) << short_run.message;
+  EXPECT_TRUE(short_run.message.find("the best iterate (status ") != std::string::npos ||
+              short_run.message.find("no start was polished") != std::string::npos)
+      << short_run.message;
   if (r.message.find("time limit") != std::string::npos) {
     EXPECT_EQ(r.status, PlanStatus::kTimeLimit);
   }

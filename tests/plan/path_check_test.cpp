@@ -130,6 +130,38 @@ TEST(CheckPath, EqualsMeasuringEveryPieceAtEveryConfiguration) {
   EXPECT_GT(saved, 0);
 }
 
+// A violation by less than the sixth digit is written with the digits that
+// tell the value from its bound, not as "clearance 0.027, needs 0.027".
+TEST(DescribeViolation, WritesTheDigitsThatTellAValueFromItsBound) {
+  PlanProblem p;
+  p.vehicle = Catmobile(1);
+  p.steer_limit = Deg(12);
+  p.jackknife_limits = {Deg(45)};
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.vehicle.state_dim());
+  x[StateIndex::kSteer] = Deg(12) * (1 + 1e-10);
+  const std::string steer = DescribeViolation(p, x, 0.0);
+  EXPECT_NE(steer.find("exceeds the steering limit 12 deg"), std::string::npos) << steer;
+  EXPECT_EQ(steer.find("steer 12 deg"), std::string::npos) << steer;
+  x[StateIndex::kSteer] = 0;
+  x[StateIndex::Heading(1)] = -Deg(45) * (1 + 1e-10);
+  const std::string jackknife = DescribeViolation(p, x, 0.0);
+  EXPECT_NE(jackknife.find("jackknife angle 1 = 45.0000000"), std::string::npos) << jackknife;
+  EXPECT_NE(jackknife.find("exceeds its limit 45 deg"), std::string::npos) << jackknife;
+  // A box beside the car: its clearance a hair below the margin asked for.
+  x.setZero();
+  std::vector<Pose> poses;
+  p.vehicle.BodyPoses(x, &poses, nullptr);
+  const ConvexPolygon car = FootprintPolygon(poses[0], p.vehicle.BodyFootprint(0));
+  double top = -1e300;
+  for (const Eigen::Vector2d& v : car.vertices()) top = std::max(top, v.y());
+  p.obstacles.push_back({"box", {ConvexPolygon::Box(-10, 10, top + 0.027, top + 5, "box")}});
+  p.room.reset();
+  const std::string close = DescribeViolation(p, x, 0.027 * (1 + 1e-9));
+  EXPECT_NE(close.find("too close to obstacle 'box'"), std::string::npos) << close;
+  EXPECT_EQ(close.find("clearance 0.027, needs 0.027)"), std::string::npos) << close;
+  EXPECT_NE(close.find("needs 0.027000000"), std::string::npos) << close;
+}
+
 TEST(CheckPath, ANegativeOrNaNScreenIsRefused) {
   PlanProblem p;
   p.vehicle = Catmobile(0);

@@ -83,6 +83,13 @@ struct AutoPlanOptions {
   // in the parking lots) for 1 % shorter paths (docs/planner.md). In the
   // race (raced_levels) the exhausted search is replaced by that one.
   bool standstill_retry = true;
+  // ... when it exhausted its space within this share of its budget: a
+  // slot the car cannot roll out of is exhausted within a few hundred
+  // expansions (52, 68 and 340 in the slots of docs/planner.md); a search
+  // that wandered over most of its budget (a hostile test's dead-end bay
+  // with two trailers: 126000 of 150000) ran the same again for 3.8 s
+  // with the turns, to no avail. [0, 1].
+  double standstill_retry_share = 0.25;
   // Named guesses tried last.
   bool named_guesses = true;
   // false: only the given start (the paper's method, for reproducing it);

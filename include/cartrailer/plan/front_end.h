@@ -60,7 +60,7 @@ struct FrontEndOptions {
   // itself (closed-loop primitives as in Ljungqvist et al. 2019). The
   // steering still moves linearly within each sub-step: paths stay exact.
   bool stabilized_reverse = true;
-  // At a direction change near walls and obstacles (where
+  // At a direction change (and at the start) near walls and obstacles (where
   // fine_near_obstacles makes the closed set finer), the wheels may also turn at
   // standstill to a steering level more than max_level_change away, then
   // hold it over the primitive (shortened as the others where it
