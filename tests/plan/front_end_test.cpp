@@ -1036,8 +1036,18 @@ TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
     EXPECT_EQ(at.detail.find("standstill"), std::string::npos) << at.detail;
   }
   EXPECT_GT(without.attempts.size(), with.attempts.size());
-  // In turn (no race), the exhausted search runs again right after, turning.
+  // Only a search that exhausted its space within standstill_retry_share
+  // of its budget is retried.
   a.standstill_retry = true;
+  a.standstill_retry_share = 1e-4;  // 1.5 expansions: the searches exhausted theirs after 5 and 52
+  const PlanResult beyond = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  for (const PlanAttempt& at : beyond.attempts) {
+    EXPECT_EQ(at.detail.find("standstill"), std::string::npos) << at.detail;
+  }
+  a.standstill_retry_share = 1.5;
+  EXPECT_THROW(a.Validate(), Error);
+  a.standstill_retry_share = 0.25;
+  // In turn (no race), the exhausted search runs again right after, turning.
   a.raced_levels = 0;
   const PlanResult sequence = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(sequence.status, PlanStatus::kConverged) << sequence.message;
