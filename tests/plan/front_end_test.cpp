@@ -684,6 +684,37 @@ TEST(FrontEnd, HeadingsAreContinuousAGoalThreeQuartersOfATurnAwayIsNotAQuarterTu
   }
 }
 
+// A scenario's problem as the automatic planner searches it: centred on the
+// start, from the goal (reversed) or the start, in wheelbases.
+PlanProblem SearchedProblem(const std::string& file, bool from_goal) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/" + file);
+  const PlanProblem centred = Translated(s.problem, -s.problem.start.head<2>());
+  return (from_goal ? centred.Reversed() : centred).Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+}
+
+// The steering is continuous through a found path (each segment starts at
+// the steering the one before left), and every turn at standstill but one
+// at the start lies between drives of opposite directions. Returns the
+// turns.
+int ExpectTurnsAtDirectionChanges(const FrontEndResult& r, bool turn_at_start) {
+  int turns = 0;
+  for (size_t k = 0; k < r.segments.size(); ++k) {
+    const FrontEndSegment& g = r.segments[k];
+    EXPECT_NEAR(g.steer_start, r.states(StateIndex::kSteer, static_cast<int>(k)), 1e-12) << k;
+    if (g.length > 0) continue;
+    ++turns;
+    EXPECT_LT(k + 1, r.segments.size()) << k;
+    if (k == 0) {
+      EXPECT_TRUE(turn_at_start);
+      continue;
+    }
+    if (k + 1 >= r.segments.size()) continue;
+    EXPECT_GT(r.segments[k - 1].length, 0.0) << k;
+    EXPECT_NE(r.segments[k - 1].direction, r.segments[k + 1].direction) << k;
+  }
+  return turns;
+}
+
 // The paper's parallel park (scenarios/parallel_park.yaml: a slot 1.31
 // car lengths long, 6.5 inches of play at either end beyond the margin),
 // searched from the slot out to the start: with steering that moves only
@@ -692,9 +723,7 @@ TEST(FrontEnd, HeadingsAreContinuousAGoalThreeQuartersOfATurnAwayIsNotAQuarterTu
 // expansions. Turning the wheels at standstill at each direction change,
 // it works the car out as a driver does.
 TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
-  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/parallel_park.yaml");
-  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
-      1.0 / s.problem.vehicle.params().wheelbase);
+  const PlanProblem p = SearchedProblem("scenarios/parallel_park.yaml", /*from_goal=*/true);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
   ASSERT_FALSE(o.turn_at_standstill);
   const FrontEndResult without = SearchPath(p, o);
@@ -705,23 +734,17 @@ TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
   ASSERT_EQ(with.status, FrontEndStatus::kFound);
   EXPECT_LT(with.nodes_expanded, o.max_expansions);
   ExpectEverySampleClear(p, with);
-  // Every turn at standstill is at a direction change, between drives, and
-  // the steering is continuous through the path (each segment starts at the
-  // steering the one before left).
-  int turns = 0;
-  for (size_t k = 0; k < with.segments.size(); ++k) {
+  // Every turn at standstill is at a direction change, between drives (it
+  // carries the next drive's direction), further than a moving primitive
+  // steers, and the steering is continuous through the path.
+  EXPECT_GT(ExpectTurnsAtDirectionChanges(with, /*turn_at_start=*/false), 0);
+  for (size_t k = 1; k + 1 < with.segments.size(); ++k) {
     const FrontEndSegment& g = with.segments[k];
-    EXPECT_NEAR(g.steer_start, with.states(StateIndex::kSteer, static_cast<int>(k)), 1e-12) << k;
     if (g.length > 0) continue;
-    ++turns;
-    ASSERT_GT(k, 0u);
-    ASSERT_LT(k + 1, with.segments.size());
-    EXPECT_GT(with.segments[k - 1].length, 0.0);
     EXPECT_NE(with.segments[k - 1].direction, g.direction) << k;
     EXPECT_EQ(with.segments[k + 1].direction, g.direction) << k;
     EXPECT_GT(std::abs(g.steer_end - g.steer_start), o.max_level_change * 2 * p.steer_limit / (o.steer_levels - 1));
   }
-  EXPECT_GT(turns, 0);
 }
 
 // With a trailer (tests/data/hostile/pickup_trailer_bay.yaml), searched from
@@ -730,10 +753,7 @@ TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
 // turning the wheels at standstill after its stabilized reverse primitives
 // (which steer by their cascade), it finds a path.
 TEST(FrontEnd, TurningAtStandstillAfterTheStabilizedReversePullsATrailerOutOfItsBay) {
-  const io::Scenario s =
-      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/pickup_trailer_bay.yaml");
-  const PlanProblem p = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
-      1.0 / s.problem.vehicle.params().wheelbase);
+  const PlanProblem p = SearchedProblem("tests/data/hostile/pickup_trailer_bay.yaml", /*from_goal=*/true);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[1];
   ASSERT_FALSE(o.fine_near_obstacles);
   const FrontEndResult without = SearchPath(p, o);
@@ -743,15 +763,7 @@ TEST(FrontEnd, TurningAtStandstillAfterTheStabilizedReversePullsATrailerOutOfIts
   const FrontEndResult with = SearchPath(p, o);
   ASSERT_EQ(with.status, FrontEndStatus::kFound);
   ExpectEverySampleClear(p, with);
-  int turns = 0;
-  for (size_t k = 0; k < with.segments.size(); ++k) {
-    if (with.segments[k].length > 0) continue;
-    ++turns;
-    ASSERT_GT(k, 0u);
-    EXPECT_NE(with.segments[k - 1].direction, with.segments[k + 1].direction) << k;
-    EXPECT_NEAR(with.segments[k].steer_start, with.states(StateIndex::kSteer, static_cast<int>(k)), 1e-12);
-  }
-  EXPECT_GT(turns, 0);
+  EXPECT_GT(ExpectTurnsAtDirectionChanges(with, /*turn_at_start=*/false), 0);
 }
 
 // tests/data/hostile/unpark_full_lock.yaml: a car parked in a garage with
@@ -761,8 +773,7 @@ TEST(FrontEnd, TurningAtStandstillAfterTheStabilizedReversePullsATrailerOutOfIts
 TEST(FrontEnd, TurningAtStandstillAtTheStartUnparksACarLeftAtFullLock) {
   const io::Scenario s =
       io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/unpark_full_lock.yaml");
-  const PlanProblem p =
-      Translated(s.problem, -s.problem.start.head<2>()).Scaled(1.0 / s.problem.vehicle.params().wheelbase);
+  const PlanProblem p = SearchedProblem("tests/data/hostile/unpark_full_lock.yaml", /*from_goal=*/false);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
   const FrontEndResult without = SearchPath(p, o);
   EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
@@ -773,6 +784,7 @@ TEST(FrontEnd, TurningAtStandstillAtTheStartUnparksACarLeftAtFullLock) {
   ExpectEverySampleClear(p, with);
   ASSERT_FALSE(with.segments.empty());
   EXPECT_EQ(with.segments.front().length, 0.0);
+  ExpectTurnsAtDirectionChanges(with, /*turn_at_start=*/true);
   EXPECT_EQ(with.segments.front().steer_start, p.start[StateIndex::kSteer]);
   // The automatic planner gets there through its retry.
   AutoPlanOptions a;
