@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -409,8 +410,11 @@ class Portfolio {
   // recorded at once, as it would be in the sequence; the race stops at the
   // first plan that converged. The searches that ran out of their budget
   // are kept: a later level that repeats one with a larger budget goes on
-  // from it instead of starting again.
-  bool Race(const std::vector<FrontEndOptions>& levels, int count, bool goal_first) {
+  // from it instead of starting again. Between two rounds, while searches
+  // still run, `between_rounds` (when set) takes a turn of its own: true
+  // ends the race with a converged plan.
+  bool Race(const std::vector<FrontEndOptions>& levels, int count, bool goal_first,
+            const std::function<bool()>& between_rounds = nullptr) {
     std::vector<size_t> entries;
     for (bool from_goal : {goal_first, !goal_first}) {
       for (int l = 0; l < count; ++l) {
@@ -485,6 +489,7 @@ class Portfolio {
           running = true;
         }
       }
+      if (running && between_rounds && Remaining() > 0 && between_rounds()) return true;
     }
     return false;
   }
@@ -852,21 +857,29 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
       {"sinusoidal", 6, 0.5, true, 10, inf},
       {"forward_backward_forward", 3, 0, true, 0, 0},
       {"sinusoidal", 10, 0.5, false, 4, 0.5},
+      {"forward_backward_forward", 10, 0.3, true, 0, 0},
   };
   const Named last = {"forward_backward_forward", 10, 0.3, true, 0, 0};
   const auto& levels = auto_options.front_end_levels;
-  // The first levels race (Portfolio::Race), the named guesses come after
-  // them (after the first level when none race), then the other levels in
-  // turn.
+  // The first levels race (Portfolio::Race), the named guesses take turns
+  // with them (one between two rounds of the race) and come after them
+  // (after the first level when none race), then the other levels in turn.
   const size_t raced = std::min(levels.size(), static_cast<size_t>(auto_options.raced_levels));
   const size_t named_before = std::max<size_t>(1, raced);
-  if (raced > 0 && run.Race(levels, static_cast<int>(raced), goal_first)) return run.Finish();
   bool named_pending = auto_options.named_guesses;
+  size_t next_named = 0;
+  // true: the next named guess converged.
+  auto one_named = [&]() { return run.Named(named[next_named++], false); };
+  auto between_rounds = [&]() { return named_pending && next_named < std::size(named) && one_named(); };
+  if (raced > 0 && run.Race(levels, static_cast<int>(raced), goal_first,
+                            auto_options.named_in_race ? std::function<bool()>(between_rounds) : nullptr)) {
+    return run.Finish();
+  }
   // true: a named guess converged or the time ran out.
   auto named_guesses = [&]() {
     named_pending = false;
-    for (const Named& n : named) {
-      if (done() || run.Named(n, false)) return true;
+    while (next_named < std::size(named)) {
+      if (done() || one_named()) return true;
     }
     return false;
   };

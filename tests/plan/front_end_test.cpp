@@ -1029,6 +1029,36 @@ TEST(AutoPlan, IsDeterministic) {
 // race replaces each with the same search turning the wheels at
 // standstill, whose rough path converges (before, only a named guess
 // converged, after every search from the start had spent its budget).
+// A double-trailer train shifted sideways by less than the front end's goal
+// region in a corridor (tests/data/hostile/double_trailer_shift.yaml): no
+// search finds a path within its budget. The named guesses take turns with
+// the race (AutoPlanOptions::named_in_race) and one converges after its
+// first round; after the race, the same guess converges only once every
+// raced search has spent its budget.
+TEST(AutoPlan, NamedGuessesTakeTurnsWithTheRace) {
+  const io::Scenario s =
+      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/double_trailer_shift.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  const PlanResult in_race = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(in_race.status, PlanStatus::kConverged) << in_race.message;
+  const PlanAttempt& won = in_race.attempts.back();
+  EXPECT_EQ(won.status, PlanStatus::kConverged);
+  EXPECT_EQ(won.kind.rfind("front_end", 0), std::string::npos) << won.kind;  // a named guess
+  EXPECT_EQ(in_race.front_end.found, 0);
+  a.named_in_race = false;
+  const PlanResult after = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(after.status, PlanStatus::kConverged) << after.message;
+  EXPECT_EQ(after.attempts.back().kind, won.kind);
+  EXPECT_EQ(after.attempts.back().detail, won.detail);
+  // Raced to the end: every raced search ran to its budget or its end.
+  EXPECT_GT(after.front_end.nodes_expanded, 2 * in_race.front_end.nodes_expanded)
+      << after.front_end.nodes_expanded << " against " << in_race.front_end.nodes_expanded;
+  // The same path either way: the guess and its polish do not depend on
+  // when they ran.
+  EXPECT_EQ(after.coefficients, in_race.coefficients);
+}
+
 TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
   const io::Scenario s = WithoutPlanner("parallel_park");
   AutoPlanOptions a;

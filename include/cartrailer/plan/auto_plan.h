@@ -92,6 +92,14 @@ struct AutoPlanOptions {
   double standstill_retry_share = 0.25;
   // Named guesses tried last.
   bool named_guesses = true;
+  // The named guesses also take turns with the race (raced_levels): one
+  // between two rounds while its searches still run. Where the search
+  // cannot resolve the maneuver (a train of two trailers shifted sideways
+  // by less than a lattice cell in a corridor: 1.1 s of racing for no
+  // path), the first guess then converges within the first rounds; where
+  // the race finds its path in its first round, nothing changes.
+  // false: they come after the race.
+  bool named_in_race = true;
   // false: only the given start (the paper's method, for reproducing it);
   // with no given start, the automatic starts still run.
   bool fallback = true;
