@@ -32,4 +32,4 @@ endif()
 add_test(NAME python_unittest
   COMMAND ${CMAKE_COMMAND} -E env ${ct_python_env} ${Python3_EXECUTABLE} -m unittest -v test_cartrailer
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(python_unittest PROPERTIES TIMEOUT 600)
+set_tests_properties(python_unittest PROPERTIES TIMEOUT 600 COST 100)

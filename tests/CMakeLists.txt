@@ -34,7 +34,11 @@ if(CARTRAILER_TEST_SHARDS GREATER 0)
   foreach(shard RANGE ${last_shard})
     add_test(NAME cartrailer_tests_shard_${shard}_of_${CARTRAILER_TEST_SHARDS} COMMAND cartrailer_tests)
     set_tests_properties(cartrailer_tests_shard_${shard}_of_${CARTRAILER_TEST_SHARDS} PROPERTIES
-      ENVIRONMENT "GTEST_TOTAL_SHARDS=${CARTRAILER_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}" TIMEOUT 3000)
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${CARTRAILER_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}" TIMEOUT 3000
+      # The shards first (ctest -j starts the costliest tests first; a fresh
+      # build has no timings of its own): the small tests fill the cores at
+      # the end instead of delaying a shard of 1-3 minutes.
+      COST 1000)
   endforeach()
 else()
   gtest_discover_tests(cartrailer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -89,5 +93,5 @@ ct_test_sanitizers(cartrailer_alloc_tests)
 add_test(NAME install_example
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_example.cmake)
-set_tests_properties(install_example PROPERTIES TIMEOUT 600)
+set_tests_properties(install_example PROPERTIES TIMEOUT 600 COST 100)
 add_subdirectory(fuzz)

@@ -264,10 +264,22 @@ struct Aabb {
 };
 
 struct Swept {
-  std::vector<ConvexPolygon> polygons;
+  // Each sample's footprints (sample by sample, body by body): corners,
+  // box, and the polygon made on first use (most never come near an
+  // obstacle; making them all was a third of the generator's time).
+  std::vector<std::array<Vec2, 4>> corners;
   std::vector<Aabb> boxes;
+  // The box of each run of kChunk consecutive footprints (consecutive
+  // samples are close, so a piece far from a run's box is far from them).
+  static constexpr size_t kChunk = 32;
+  std::vector<Aabb> chunks;
   std::vector<Vec2> vertices;
   std::vector<Pose> car_poses, last_poses;  // per sample
+  mutable std::vector<std::optional<ConvexPolygon>> polygons;
+  const ConvexPolygon& Polygon(size_t k) const {
+    if (!polygons[k]) polygons[k].emplace(std::vector<Vec2>(corners[k].begin(), corners[k].end()), "footprint");
+    return *polygons[k];
+  }
 };
 
 Swept Sweep(const Vehicle& v, const Witness& w) {
@@ -278,16 +290,20 @@ Swept Sweep(const Vehicle& v, const Witness& w) {
     out.car_poses.push_back(poses.front());
     out.last_poses.push_back(poses.back());
     for (int b = 0; b < v.num_bodies(); ++b) {
-      ConvexPolygon poly = FootprintPolygon(poses[b], v.BodyFootprint(b));
+      const std::array<Vec2, 4> c = FootprintCorners(poses[b], v.BodyFootprint(b));
       Aabb box;
-      for (const Vec2& p : poly.vertices()) {
+      for (const Vec2& p : c) {
         box.Add(p);
         out.vertices.push_back(p);
       }
-      out.polygons.push_back(std::move(poly));
+      if (out.corners.size() % Swept::kChunk == 0) out.chunks.emplace_back();
+      out.chunks.back().Add({box.x0, box.y0});
+      out.chunks.back().Add({box.x1, box.y1});
+      out.corners.push_back(c);
       out.boxes.push_back(box);
     }
   }
+  out.polygons.resize(out.corners.size());
   return out;
 }
 
@@ -300,10 +316,15 @@ bool Clear(const Swept& sw, const std::vector<Poly>& pieces, const Vec2& shift, 
       p += shift;
       box.Add(p);
     }
-    const ConvexPolygon poly(moved, "generated obstacle");
-    for (size_t k = 0; k < sw.polygons.size(); ++k) {
-      if (box.Gap(sw.boxes[k]) >= c) continue;
-      if (!SignedDistanceAtLeast(poly, sw.polygons[k], c)) return false;
+    std::optional<ConvexPolygon> poly;  // made when a footprint's box comes near
+    for (size_t chunk = 0; chunk < sw.chunks.size(); ++chunk) {
+      if (box.Gap(sw.chunks[chunk]) >= c) continue;
+      const size_t end = std::min(sw.corners.size(), (chunk + 1) * Swept::kChunk);
+      for (size_t k = chunk * Swept::kChunk; k < end; ++k) {
+        if (box.Gap(sw.boxes[k]) >= c) continue;
+        if (!poly) poly.emplace(moved, "generated obstacle");
+        if (!SignedDistanceAtLeast(*poly, sw.Polygon(k), c)) return false;
+      }
     }
   }
   return true;

@@ -69,6 +69,7 @@ void AutoPlanOptions::Validate() const {
           "planner.time_limit = " + std::to_string(time_limit) + " must be > 0 seconds; try 10");
   Require(stall_window >= 0, "auto planner: stall_window must be >= 0");
   Require(raced_levels >= 0, "auto planner: raced_levels must be >= 0 (0: every level in turn)");
+  Require(named_in_race >= 0, "auto planner: named_in_race must be >= 0 (0: the named guesses after the race)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
   Require(standstill_retry_share >= 0 && standstill_retry_share <= 1,
           "auto planner: standstill_retry_share must be in [0, 1]");
@@ -410,11 +411,11 @@ class Portfolio {
   // recorded at once, as it would be in the sequence; the race stops at the
   // first plan that converged. The searches that ran out of their budget
   // are kept: a later level that repeats one with a larger budget goes on
-  // from it instead of starting again. Between two rounds, while searches
-  // still run, `between_rounds` (when set) takes a turn of its own: true
-  // ends the race with a converged plan.
+  // from it instead of starting again. After each round (1, 2, ...) while
+  // searches still run, `between_rounds` (when set) takes a turn of its
+  // own, given the round's number: true ends the race with a converged plan.
   bool Race(const std::vector<FrontEndOptions>& levels, int count, bool goal_first,
-            const std::function<bool()>& between_rounds = nullptr) {
+            const std::function<bool(int)>& between_rounds = nullptr) {
     std::vector<size_t> entries;
     for (bool from_goal : {goal_first, !goal_first}) {
       for (int l = 0; l < count; ++l) {
@@ -427,7 +428,8 @@ class Portfolio {
     long long cap = auto_.race_slice;
     int race_nodes = 0;
     double race_ms = 0;
-    for (bool running = true; running; cap *= 2) {
+    int round = 1;
+    for (bool running = true; running; cap *= 2, ++round) {
       running = false;
       for (size_t e = 0; e < entries.size(); ++e) {
         if (done[e]) continue;
@@ -489,7 +491,7 @@ class Portfolio {
           running = true;
         }
       }
-      if (running && between_rounds && Remaining() > 0 && between_rounds()) return true;
+      if (running && between_rounds && Remaining() > 0 && between_rounds(round)) return true;
     }
     return false;
   }
@@ -870,9 +872,11 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   size_t next_named = 0;
   // true: the next named guess converged.
   auto one_named = [&]() { return run.Named(named[next_named++], false); };
-  auto between_rounds = [&]() { return named_pending && next_named < std::size(named) && one_named(); };
-  if (raced > 0 && run.Race(levels, static_cast<int>(raced), goal_first,
-                            auto_options.named_in_race ? std::function<bool()>(between_rounds) : nullptr)) {
+  auto between_rounds = [&](int round) {
+    return auto_options.named_in_race > 0 && round >= auto_options.named_in_race && named_pending &&
+           next_named < std::size(named) && one_named();
+  };
+  if (raced > 0 && run.Race(levels, static_cast<int>(raced), goal_first, between_rounds)) {
     return run.Finish();
   }
   // true: a named guess converged or the time ran out.

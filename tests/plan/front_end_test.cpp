@@ -1032,31 +1032,44 @@ TEST(AutoPlan, IsDeterministic) {
 // A double-trailer train shifted sideways by less than the front end's goal
 // region in a corridor (tests/data/hostile/double_trailer_shift.yaml): no
 // search finds a path within its budget. The named guesses take turns with
-// the race (AutoPlanOptions::named_in_race) and one converges after its
-// first round; after the race, the same guess converges only once every
-// raced search has spent its budget.
+// the race from its second round (AutoPlanOptions::named_in_race) and the
+// first converges there; after the race, the same guess converges only once
+// every raced search has spent its budget.
 TEST(AutoPlan, NamedGuessesTakeTurnsWithTheRace) {
   const io::Scenario s =
       io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/double_trailer_shift.yaml");
   AutoPlanOptions a;
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  // The raced levels with 6000 expansions (rounds to 2000, 4000 and 6000):
+  // the same order of starts for half the test's time.
+  for (int l = 0; l < a.raced_levels; ++l) a.front_end_levels[l].max_expansions = 6000;
+  ASSERT_EQ(a.named_in_race, 2);
   const PlanResult in_race = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(in_race.status, PlanStatus::kConverged) << in_race.message;
   const PlanAttempt& won = in_race.attempts.back();
   EXPECT_EQ(won.status, PlanStatus::kConverged);
   EXPECT_EQ(won.kind.rfind("front_end", 0), std::string::npos) << won.kind;  // a named guess
   EXPECT_EQ(in_race.front_end.found, 0);
-  a.named_in_race = false;
+  a.named_in_race = 0;
   const PlanResult after = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(after.status, PlanStatus::kConverged) << after.message;
   EXPECT_EQ(after.attempts.back().kind, won.kind);
   EXPECT_EQ(after.attempts.back().detail, won.detail);
-  // Raced to the end: every raced search ran to its budget or its end.
-  EXPECT_GT(after.front_end.nodes_expanded, 2 * in_race.front_end.nodes_expanded)
+  // Raced to the end: the two coarse searches, which do not end, expanded
+  // 2000 nodes more each (4000 -> 6000).
+  EXPECT_GE(after.front_end.nodes_expanded, in_race.front_end.nodes_expanded + 4000)
       << after.front_end.nodes_expanded << " against " << in_race.front_end.nodes_expanded;
   // The same path either way: the guess and its polish do not depend on
   // when they ran.
   EXPECT_EQ(after.coefficients, in_race.coefficients);
+  // From the first round on, the guess has its turn sooner.
+  a.named_in_race = 1;
+  const PlanResult first = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(first.status, PlanStatus::kConverged) << first.message;
+  EXPECT_EQ(first.coefficients, in_race.coefficients);
+  EXPECT_LT(first.front_end.nodes_expanded, in_race.front_end.nodes_expanded);
+  a.named_in_race = -1;
+  EXPECT_THROW(a.Validate(), Error);
 }
 
 TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {

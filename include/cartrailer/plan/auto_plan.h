@@ -93,13 +93,15 @@ struct AutoPlanOptions {
   // Named guesses tried last.
   bool named_guesses = true;
   // The named guesses also take turns with the race (raced_levels): one
-  // between two rounds while its searches still run. Where the search
-  // cannot resolve the maneuver (a train of two trailers shifted sideways
-  // by less than a lattice cell in a corridor: 1.1 s of racing for no
-  // path), the first guess then converges within the first rounds; where
-  // the race finds its path in its first round, nothing changes.
-  // false: they come after the race.
-  bool named_in_race = true;
+  // after each of its rounds from this one on (1: after the first), while
+  // its searches still run. Where the search cannot resolve the maneuver
+  // (a train of two trailers shifted sideways by less than a lattice cell
+  // in a corridor: 1.1 s of racing for no path), a guess then converges
+  // after a few rounds; where the race finds its path in its first rounds,
+  // nothing changes. From the second: after the first, a guess that did not
+  // converge delayed the paper's parallel park (its path found in the third
+  // round) by 174 ms. 0: none in the race, they come after it. >= 0.
+  int named_in_race = 2;
   // false: only the given start (the paper's method, for reproducing it);
   // with no given start, the automatic starts still run.
   bool fallback = true;
