@@ -576,6 +576,10 @@ class Portfolio {
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_.emplace_back(from_goal, level_index);
     }
+    if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill &&
+        fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
+      exhausted_turning_ = true;
+    }
     if (fe.status != FrontEndStatus::kFound) {
       PlanAttempt a;
       a.kind = kind;
@@ -778,6 +782,9 @@ class Portfolio {
   }
 
   const PlanProblem& local() const { return local_; }
+  // A search turning the wheels at standstill exhausted its reachable space
+  // within AutoPlanOptions::standstill_retry_share of its budget.
+  bool exhausted_turning() const { return exhausted_turning_; }
 
  private:
   const PlannerOptions& options_;
@@ -823,6 +830,7 @@ class Portfolio {
   double best_badness_ = std::numeric_limits<double>::infinity();
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
+  bool exhausted_turning_ = false;  // exhausted_turning()
   bool region_retry_ = false;  // a search in another goal region runs (RegionRetry)
 };
 
@@ -897,6 +905,21 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
     if (Portfolio::RepeatsAnEarlierLevel(levels, level)) order.push_back(level);
   }
   for (size_t level = raced; level < levels.size(); ++level) order.push_back(level);
+  // A search that exhausted its space even turning the wheels at standstill
+  // (a slot with a few centimetres of play beyond the margin, where no
+  // coarse primitive fits): the finest level first
+  // (AutoPlanOptions::finest_first_when_exhausted), not after the long
+  // coarse searches, which cannot enter such a slot either.
+  if (auto_options.finest_first_when_exhausted && run.exhausted_turning() && !order.empty()) {
+    size_t finest = order.front();
+    for (size_t level : order) {
+      if (levels[level].cell_size <= levels[finest].cell_size) finest = level;
+    }
+    if (levels[finest].cell_size < levels[0].cell_size) {
+      order.erase(std::find(order.begin(), order.end(), finest));
+      order.insert(order.begin(), finest);
+    }
+  }
   for (size_t level : order) {
     if (named_pending && (level >= named_before || level < raced) && named_guesses()) return run.Finish();
     for (bool from_goal : {goal_first, !goal_first}) {

@@ -1072,6 +1072,45 @@ TEST(AutoPlan, NamedGuessesTakeTurnsWithTheRace) {
   EXPECT_THROW(a.Validate(), Error);
 }
 
+// A slot too tight for any primitive (tests/data/hostile/slot_too_tight.yaml):
+// the search from the goal exhausts its space, turning at standstill too.
+// The level with the finest cells then runs before the longer coarse one
+// (AutoPlanOptions::finest_first_when_exhausted); without the option, in
+// the levels' order.
+TEST(AutoPlan, AfterASearchTurningAtStandstillExhaustedItsSpaceTheFinestLevelRunsFirst) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/slot_too_tight.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  a.named_guesses = false;
+  const std::vector<FrontEndOptions> d = AutoPlanOptions::DefaultFrontEndLevels();
+  // Small budgets: coarse, uniform (raced), the coarse again with more,
+  // and the fine level (the finest cells).
+  a.front_end_levels = {d[0], d[1], d[0], d.back()};
+  for (int l : {0, 1, 3}) a.front_end_levels[l].max_expansions = 2000;
+  a.front_end_levels[2].max_expansions = 3000;
+  ASSERT_LT(d.back().cell_size, d[0].cell_size);
+  auto first_of = [](const PlanResult& r, const std::string& level) {
+    for (size_t i = 0; i < r.attempts.size(); ++i) {
+      if (r.attempts[i].detail.rfind(level + ",", 0) == 0) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  const PlanResult with = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  EXPECT_NE(with.status, PlanStatus::kConverged);
+  bool exhausted_turning = false;
+  for (const PlanAttempt& at : with.attempts) {
+    exhausted_turning |= at.search == "no_path" && at.detail.find("(turning the wheels at standstill)") != std::string::npos;
+  }
+  ASSERT_TRUE(exhausted_turning);
+  ASSERT_GE(first_of(with, "level 3"), 0);
+  ASSERT_GE(first_of(with, "level 2"), 0);
+  EXPECT_LT(first_of(with, "level 3"), first_of(with, "level 2"));
+  a.finest_first_when_exhausted = false;
+  const PlanResult without = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  EXPECT_GT(first_of(without, "level 3"), first_of(without, "level 2"));
+  EXPECT_EQ(without.attempts.size(), with.attempts.size());
+}
+
 TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
   const io::Scenario s = WithoutPlanner("parallel_park");
   AutoPlanOptions a;
