@@ -144,6 +144,18 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
       << (s.problem.goal[h0] - 2 * M_PI * whole) / s.units.angle << " " << s.units.angle_name
       << (s.problem.vehicle.num_trailers() > 0 ? " (and its trailers' alike)" : "");
     out.warnings.push_back(w.str());
+  } else if (std::abs(turns) > 0.5 + 1e-9) {
+    // More than half a turn: the long way round (270 written for -90 is a
+    // three-quarter loop), which may be meant (a roundabout) but often is not.
+    std::ostringstream w;
+    w.precision(6);
+    const double degrees = std::abs(turns) * 360;
+    w << "goal.heading[0] is " << degrees << " degrees " << (turns > 0 ? "counter-clockwise" : "clockwise")
+      << " from start.heading[0]: headings are continuous, so the car turns that far, the long way round; "
+      << "for the short way (" << 360 - degrees << " degrees " << (turns > 0 ? "clockwise" : "counter-clockwise")
+      << ") give goal.heading[0] = " << (s.problem.goal[h0] - 2 * M_PI * (turns > 0 ? 1 : -1)) / s.units.angle << " "
+      << s.units.angle_name << (s.problem.vehicle.num_trailers() > 0 ? " (and its trailers' alike)" : "");
+    out.warnings.push_back(w.str());
   }
   out.json["warnings"] = out.warnings;
   out.json["objective"] = ImproveJson(improved, s.improve);

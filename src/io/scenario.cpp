@@ -430,7 +430,20 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   const Field room = top["room"];
   if (room.defined()) {
     room.AllowOnly({"box", "polygon"});
-    s.problem.room = ReadConvex(room, u);
+    try {
+      s.problem.room = ReadConvex(room, u);
+    } catch (const Error& e) {
+      // The room is one convex polygon (obstacles may be unions of pieces):
+      // "split it into convex pieces" is not a fix here.
+      std::string what = e.what();
+      const std::string split = "split it into convex pieces";
+      const size_t at = what.find(split);
+      if (at == std::string::npos) throw;
+      what.replace(at, split.size(),
+                   "the room must be one convex polygon: give its convex hull (or a convex part) as the room "
+                   "and the parts outside the free space as obstacles");
+      throw Error(what);
+    }
   }
   const Field obs = top["obstacles"];
   if (obs.defined()) {
@@ -516,6 +529,17 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   } catch (const YAML::Exception& e) {
     std::ostringstream m;
     m << file << ":" << e.mark.line + 1 << ": not valid YAML: " << e.msg;
+    // YAML forbids tabs in indentation; yaml-cpp says only "illegal map
+    // value" or the like.
+    std::istringstream lines(text);
+    std::string line;
+    for (int k = 0; std::getline(lines, line); ++k) {
+      const size_t first = line.find_first_not_of(" \t");
+      if (first != std::string::npos && line.find('\t') < first) {
+        m << " (line " << k + 1 << " is indented with a tab; YAML indents with spaces only)";
+        break;
+      }
+    }
     throw Error(m.str());
   }
   CheckKeys(root, file);

@@ -580,6 +580,12 @@ class Portfolio {
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_turning_ = true;
     }
+    EndRecord& end = ends_[from_goal ? 1 : 0];
+    end.searches += 1;
+    if (fe.status == FrontEndStatus::kNoPath) {
+      end.exhausted += 1;
+      end.most_nodes = std::max(end.most_nodes, fe.nodes_expanded);
+    }
     if (fe.status != FrontEndStatus::kFound) {
       PlanAttempt a;
       a.kind = kind;
@@ -760,6 +766,17 @@ class Portfolio {
       if (front_end_.runs > 0 && front_end_.found == 0) {
         m << "the front end found no path (" << front_end_.runs << " searches, last: "
           << front_end_.last_status << ")";
+        // Every search from one end ran out of places to go: no primitive
+        // from there is clear, turning the wheels at standstill or not.
+        for (int e : {1, 0}) {
+          const EndRecord& end = ends_[e];
+          if (end.searches == 0 || end.exhausted < end.searches) continue;
+          m << "; every search from the " << (e == 1 ? "goal" : "start") << " (" << end.searches
+            << ") exhausted the space it can reach within " << end.most_nodes
+            << " expansions: the " << (e == 1 ? "goal" : "start")
+            << " may be enclosed, or too tight for the vehicle at the clearance margin";
+          break;
+        }
       } else if (front_end_.runs > 0) {
         m << "the front end found " << front_end_.found << " rough path(s) but the polish did not converge";
       } else {
@@ -831,6 +848,13 @@ class Portfolio {
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
   bool exhausted_turning_ = false;  // exhausted_turning()
+  // The searches from each end (from the start, from the goal) and how many
+  // of them exhausted their reachable space (FrontEndStatus::kNoPath),
+  // after at most most_nodes expansions.
+  struct EndRecord {
+    int searches = 0, exhausted = 0, most_nodes = 0;
+  };
+  EndRecord ends_[2];
   bool region_retry_ = false;  // a search in another goal region runs (RegionRetry)
 };
 

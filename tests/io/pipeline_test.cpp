@@ -262,7 +262,8 @@ TEST(PlanScenario, StagesWithoutANamedGuessAreWarnedAboutAsUnused) {
 
 // Headings are continuous: a goal a full turn or more from the start's
 // heading is planned as that many turns, and the plan's warnings say so,
-// with the heading that means the same pose. Less than a turn: nothing.
+// with the heading that means the same pose. More than half a turn: the
+// long way round, with the heading of the short way. Less: nothing.
 TEST(PlanScenario, AGoalHeadingAFullTurnFromTheStartsIsWarnedAbout) {
   auto TurnWarning = [](const ScenarioPlan& p) -> std::string {
     for (const std::string& w : p.warnings) {
@@ -287,8 +288,14 @@ TEST(PlanScenario, AGoalHeadingAFullTurnFromTheStartsIsWarnedAbout) {
   EXPECT_NE(ww.find("1 turns clockwise"), std::string::npos) << ww;
   EXPECT_NE(ww.find("goal.heading[0] = -354 degree"), std::string::npos) << ww;
   EXPECT_EQ(ww.find("trailers"), std::string::npos) << ww;
+  std::string long_way = turned;
+  long_way.replace(long_way.find("[-370]"), 6, "[-350]");
+  const std::string wl = TurnWarning(PlanScenario(ParseScenario(long_way, "long_way.yaml")));
+  EXPECT_NE(wl.find("350 degrees clockwise"), std::string::npos) << wl;
+  EXPECT_NE(wl.find("the long way round"), std::string::npos) << wl;
+  EXPECT_NE(wl.find("give goal.heading[0] = 10 degree"), std::string::npos) << wl;
   std::string half = turned;
-  half.replace(half.find("[-370]"), 6, "[-350]");
+  half.replace(half.find("[-370]"), 6, "[-170]");
   EXPECT_EQ(TurnWarning(PlanScenario(ParseScenario(half, "half.yaml"))), "");
 }
 

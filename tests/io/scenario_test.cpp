@@ -219,7 +219,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner.improve_merge_run: must be >= 0 wheelbases"},
         BadCase{"unknown rough path fit", "clearance_margin: 1.0}", "clearance_margin: 1.0, rough_path_fit: spline}",
                 "planner.rough_path_fit: 'spline' is not a fit; use states"},
-        BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"}));
+        BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"},
+        // The room is one convex polygon: the obstacles' fix (pieces) is not offered for it.
+        BadCase{"non-convex room", "room: {box: {x: [-122, 90], y: [-64, 110]}}",
+                "room: {polygon: [[-122, -64], [90, -64], [90, 110], [0, 20], [-122, 110]]}",
+                "room.polygon: the polygon is not strictly convex at vertex 3 (or is self-intersecting); the room "
+                "must be one convex polygon: give its convex hull (or a convex part) as the room and the parts "
+                "outside the free space as obstacles"},
+        BadCase{"tab indentation", "name: t", "name: t\nlimits2:\n\tsteer: 3",
+                "is indented with a tab; YAML indents with spaces only"}));
 
 }  // namespace
 }  // namespace cartrailer::io::scenario_test

@@ -1356,6 +1356,9 @@ TEST(AutoPlan, AnEnclosedGoalEndsWithinTheTimeLimitAndSaysWhy) {
   // its next iteration.
   EXPECT_LT(seconds, a.time_limit + 1.0);
   EXPECT_NE(r.message.find("front end found no path"), std::string::npos) << r.message;
+  // ... and that every search from the goal ran out of places to go.
+  EXPECT_NE(r.message.find(") exhausted the space it can reach within "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the goal may be enclosed"), std::string::npos) << r.message;
   EXPECT_GT(r.nodes.cols(), 1);  // a best iterate to write
   EXPECT_FALSE(r.attempts.empty());
   // Every front-end start says why nothing was polished: no search finds a
