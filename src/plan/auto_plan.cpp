@@ -576,7 +576,10 @@ class Portfolio {
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_.emplace_back(from_goal, level_index);
     }
-    if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill &&
+    // (with the finer cells near obstacles: one cell size everywhere
+    // exhausts a corridor a few cells wide, which the finest level does not
+    // enter any better; measured on the generated corridors)
+    if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill && fo.fine_near_obstacles &&
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_turning_ = true;
     }
@@ -799,8 +802,9 @@ class Portfolio {
   }
 
   const PlanProblem& local() const { return local_; }
-  // A search turning the wheels at standstill exhausted its reachable space
-  // within AutoPlanOptions::standstill_retry_share of its budget.
+  // A search turning the wheels at standstill, with the finer cells near
+  // obstacles, exhausted its reachable space within
+  // AutoPlanOptions::standstill_retry_share of its budget.
   bool exhausted_turning() const { return exhausted_turning_; }
 
  private:

@@ -90,13 +90,16 @@ struct AutoPlanOptions {
   // with two trailers: 126000 of 150000) ran the same again for 3.8 s
   // with the turns, to no avail. [0, 1].
   double standstill_retry_share = 0.25;
-  // When a search turning the wheels at standstill exhausted its space too
-  // (within that share of its budget), the level with the finest cells
-  // runs first after the race and the named guesses: the long coarse
-  // searches (150000 expansions, 2 s each) cannot enter the slot either. A
-  // parallel park 4.7 in longer than the car at each end, at 12 degrees:
-  // the fine level found its path (turning at standstill) after 6.2 s of
-  // other searches.
+  // When a search turning the wheels at standstill, with the finer cells
+  // near obstacles (FrontEndOptions::fine_near_obstacles), exhausted its
+  // space too (within that share of its budget), the level with the
+  // finest cells runs first after the race and the named guesses: the long
+  // coarse searches (150000 expansions, 2 s each) cannot enter the slot
+  // either. A parallel park 4.7 in longer than the car at each end, at 12
+  // degrees: the fine level found its path (turning at standstill) after
+  // 6.2 s of other searches. (One cell size everywhere exhausts a corridor
+  // a few cells wide, where the finest level first cost 7 generated
+  // corridors and mixed scenes 1-3 s each.)
   bool finest_first_when_exhausted = true;
   // Named guesses tried last.
   bool named_guesses = true;
