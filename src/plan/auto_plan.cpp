@@ -584,7 +584,8 @@ class Portfolio {
       exhausted_turning_ = true;
     }
     EndRecord& end = ends_[from_goal ? 1 : 0];
-    end.searches += 1;
+    // (a search the clock stopped says nothing of the space it would reach)
+    if (fe.status != FrontEndStatus::kTimeLimit) end.searches += 1;
     if (fe.status == FrontEndStatus::kNoPath) {
       end.exhausted += 1;
       end.most_nodes = std::max(end.most_nodes, fe.nodes_expanded);
@@ -776,7 +777,7 @@ class Portfolio {
           if (end.searches == 0 || end.exhausted < end.searches) continue;
           m << "; every search from the " << (e == 1 ? "goal" : "start") << " (" << end.searches
             << ") exhausted the space it can reach within " << end.most_nodes
-            << " expansions: the " << (e == 1 ? "goal" : "start")
+            << (end.most_nodes == 1 ? " expansion" : " expansions") << ": the " << (e == 1 ? "goal" : "start")
             << " may be enclosed, or too tight for the vehicle at the clearance margin";
           break;
         }
@@ -852,9 +853,10 @@ class Portfolio {
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
   bool exhausted_turning_ = false;  // exhausted_turning()
-  // The searches from each end (from the start, from the goal) and how many
-  // of them exhausted their reachable space (FrontEndStatus::kNoPath),
-  // after at most most_nodes expansions.
+  // The searches from each end (from the start, from the goal) that ended
+  // by themselves (not by the time limit) and how many of them exhausted
+  // their reachable space (FrontEndStatus::kNoPath), after at most
+  // most_nodes expansions.
   struct EndRecord {
     int searches = 0, exhausted = 0, most_nodes = 0;
   };
@@ -900,8 +902,9 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   const Named last = {"forward_backward_forward", 10, 0.3, true, 0, 0};
   const auto& levels = auto_options.front_end_levels;
   // The first levels race (Portfolio::Race), the named guesses take turns
-  // with them (one between two rounds of the race) and come after them
-  // (after the first level when none race), then the other levels in turn.
+  // with them (one after each round from AutoPlanOptions::named_in_race on)
+  // and the rest come after them (after the first level when none race),
+  // then the other levels in turn.
   const size_t raced = std::min(levels.size(), static_cast<size_t>(auto_options.raced_levels));
   const size_t named_before = std::max<size_t>(1, raced);
   bool named_pending = auto_options.named_guesses;

@@ -101,7 +101,7 @@ struct AutoPlanOptions {
   // a few cells wide, where the finest level first cost 7 generated
   // corridors and mixed scenes 1-3 s each.)
   bool finest_first_when_exhausted = true;
-  // Named guesses tried last.
+  // The named guesses (after the race, and in it: named_in_race).
   bool named_guesses = true;
   // The named guesses also take turns with the race (raced_levels): one
   // after each of its rounds from this one on (1: after the first), while
