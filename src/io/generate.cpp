@@ -273,7 +273,6 @@ struct Swept {
   // samples are close, so a piece far from a run's box is far from them).
   static constexpr size_t kChunk = 32;
   std::vector<Aabb> chunks;
-  std::vector<Vec2> vertices;
   std::vector<Pose> car_poses, last_poses;  // per sample
   mutable std::vector<std::optional<ConvexPolygon>> polygons;
   const ConvexPolygon& Polygon(size_t k) const {
@@ -292,10 +291,7 @@ Swept Sweep(const Vehicle& v, const Witness& w) {
     for (int b = 0; b < v.num_bodies(); ++b) {
       const std::array<Vec2, 4> c = FootprintCorners(poses[b], v.BodyFootprint(b));
       Aabb box;
-      for (const Vec2& p : c) {
-        box.Add(p);
-        out.vertices.push_back(p);
-      }
+      for (const Vec2& p : c) box.Add(p);
       if (out.corners.size() % Swept::kChunk == 0) out.chunks.emplace_back();
       out.chunks.back().Add({box.x0, box.y0});
       out.chunks.back().Add({box.x1, box.y1});
@@ -373,7 +369,9 @@ bool Slide(const Swept& sw, std::vector<Named*> group, const Vec2& direction, do
 Poly RoomAround(const Swept& sw, const Frame& f, const std::array<double, 4>& clearance,
                 const std::vector<Named>& include = {}) {
   Aabb box;
-  for (const Vec2& p : sw.vertices) box.Add(f.Local(p));
+  for (const auto& corners : sw.corners) {
+    for (const Vec2& p : corners) box.Add(f.Local(p));
+  }
   for (const Named& o : include) {
     for (const Poly& piece : o.pieces) {
       Vec2 c = Vec2::Zero();
@@ -386,7 +384,9 @@ Poly RoomAround(const Swept& sw, const Frame& f, const std::array<double, 4>& cl
 
 Aabb LocalBox(const Swept& sw, const Frame& f) {
   Aabb box;
-  for (const Vec2& p : sw.vertices) box.Add(f.Local(p));
+  for (const auto& corners : sw.corners) {
+    for (const Vec2& p : corners) box.Add(f.Local(p));
+  }
   return box;
 }
 

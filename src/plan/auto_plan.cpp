@@ -899,7 +899,8 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
       {"sinusoidal", 10, 0.5, false, 4, 0.5},
       {"forward_backward_forward", 10, 0.3, true, 0, 0},
   };
-  const Named last = {"forward_backward_forward", 10, 0.3, true, 0, 0};
+  // The last start: the eighth again, without stall detection.
+  const Named& last = named[std::size(named) - 1];
   const auto& levels = auto_options.front_end_levels;
   // The first levels race (Portfolio::Race), the named guesses take turns
   // with them (one after each round from AutoPlanOptions::named_in_race on)
