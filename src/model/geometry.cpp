@@ -175,6 +175,12 @@ ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp) {
   return ConvexPolygon({c.begin(), c.end()}, "footprint");
 }
 
+void FootprintPolygon(const Pose& pose, const Footprint& fp, ConvexPolygon* out) {
+  const auto c = FootprintCorners(pose, fp);
+  out->vertices_.assign(c.begin(), c.end());
+  out->CacheEdges();
+}
+
 double FootprintGap(const Pose& pose, const Footprint& fp, const ConvexPolygon& polygon,
                     Eigen::RowVector3d* J_gap_pose) {
   return FootprintGap(pose, Eigen::Vector2d(std::cos(pose.heading), std::sin(pose.heading)), fp, polygon,

@@ -40,8 +40,11 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
       piece_circles.back().push_back({c, r});
     }
   }
+  // (one state and one polygon per body for every configuration)
+  Eigen::VectorXd x(configurations.rows());
+  std::vector<ConvexPolygon> bodies(v.num_bodies());
   for (int k = 0; k < configurations.cols(); ++k) {
-    const Eigen::VectorXd x = configurations.col(k);
+    x = configurations.col(k);
     out.steer_excess = std::max(out.steer_excess, std::abs(x[StateIndex::kSteer]) - problem.steer_limit);
     for (int i = 1; i <= v.num_trailers(); ++i) {
       out.jackknife_excess = std::max(
@@ -50,7 +53,8 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
     v.BodyPoses(x, &poses, nullptr);
     for (int b = 0; b < v.num_bodies(); ++b) {
       const Footprint fp = v.BodyFootprint(b);
-      const ConvexPolygon body = FootprintPolygon(poses[b], fp);
+      FootprintPolygon(poses[b], fp, &bodies[b]);
+      const ConvexPolygon& body = bodies[b];
       if (problem.room) {
         const double d = ClearanceInside(body, *problem.room);
         out.min_wall_clearance = std::min(out.min_wall_clearance, d);

@@ -22,6 +22,7 @@
 #include "cartrailer/io/pipeline.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/model/error.h"
+#include "cartrailer/model/geometry.h"
 #include "cartrailer/plan/constraints.h"
 #include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/plan/path_integrator.h"
@@ -154,6 +155,17 @@ TEST(VehicleAllocation, DriveColumnWithAndWithoutJacobianAllocatesNothing) {
   Eigen::MatrixXd J(v.state_dim(), v.state_dim());
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, nullptr); }), 0);
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, &J); }), 0);
+}
+
+// The exact checks' footprint polygon, written in place: nothing once it
+// holds four vertices (CheckPath places every body at every configuration).
+TEST(GeometryAllocation, FootprintPolygonInPlaceAllocatesNothingOnceSized) {
+  const Pose pose{Eigen::Vector2d(1.0, 2.0), 0.3};
+  const Footprint fp{1.4, 0.35, 0.7};
+  ConvexPolygon out;
+  FootprintPolygon(pose, fp, &out);
+  EXPECT_EQ(AllocationsOf([&] { FootprintPolygon(pose, fp, &out); }), 0);
+  EXPECT_EQ(out.size(), 4);
 }
 
 // What a planner iteration's inner loop works on: the dock's plan, its

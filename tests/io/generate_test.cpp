@@ -27,6 +27,7 @@ const std::vector<std::string> kConcrete = {"parallel_park", "dock", "corridor",
 struct Instance {
   GeneratedScenario g;
   Scenario s;
+  PathCheck witness_check;  // CheckPath of the witness in the loaded scenario
 };
 
 // Ten instances of `family`, generated once per test process (ctest runs
@@ -41,6 +42,9 @@ const std::vector<Instance>& Instances(const std::string& family) {
     Instance in;
     in.g = GenerateScenario(family, i, 2024);
     in.s = ParseScenario(in.g.yaml, in.g.name + ".yaml");
+    // (once: two of the checks below read it, and the witness's samples
+    // are dense, a few thousand exact distances to every obstacle)
+    in.witness_check = CheckPath(in.s.problem, in.g.witness);
     out.push_back(std::move(in));
   }
   return out;
@@ -70,7 +74,7 @@ void EveryWitnessKeepsTheMarginInTheLoadedScenario(const Instance& in) {
   // Samples dense enough that the check at them holds between them.
   const double motion = CornerMotion(p.vehicle, in.g.witness);
   EXPECT_LE(motion, 0.1 * m) << in.g.name;
-  const PathCheck c = CheckPath(p, in.g.witness);
+  const PathCheck& c = in.witness_check;
   EXPECT_FALSE(c.collided) << in.g.name;
   EXPECT_GE(c.min_clearance, m + motion) << in.g.name;
   EXPECT_LE(c.steer_excess, -in.g.steer_tightening + 1e-12) << in.g.name;
@@ -80,7 +84,7 @@ void EveryWitnessKeepsTheMarginInTheLoadedScenario(const Instance& in) {
 }
 
 void TheNearestWallOrObstacleIsWithinOneToThreeMargins(const Instance& in) {
-  const PathCheck c = CheckPath(in.s.problem, in.g.witness);
+  const PathCheck& c = in.witness_check;
   EXPECT_LE(c.min_clearance, 3 * in.s.problem.clearance_margin) << in.g.name;
   EXPECT_FALSE(in.s.problem.obstacles.empty()) << in.g.name;
   EXPECT_TRUE(in.s.problem.room.has_value()) << in.g.name;

@@ -37,6 +37,30 @@ double SampledDistance(const ConvexPolygon& a, const ConvexPolygon& b) {
   return best;
 }
 
+// The in-place footprint polygon (the exact checks' form) is the validated
+// one to the last bit: the same vertices in the same order, the same edge
+// normals and offsets, whatever the polygon held before.
+TEST(Geometry, FootprintPolygonInPlaceIsTheValidatedPolygonBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-50, 50), th(-7, 7);
+  ConvexPolygon out = ConvexPolygon::Box(0, 1, 0, 1, "box");
+  ConvexPolygon fresh;  // (empty at first: the call sizes it)
+  for (int trial = 0; trial < 40; ++trial) {
+    const Pose pose{Eigen::Vector2d(u(rng), u(rng)) * (trial % 5 == 0 ? 1e7 : 1.0), th(rng)};
+    const Footprint fp{0.5 + 0.01 * trial, 0.1 + 0.005 * trial, 0.3 + 0.02 * trial};
+    const ConvexPolygon want = FootprintPolygon(pose, fp);
+    for (ConvexPolygon* got : {&out, &fresh}) {
+      FootprintPolygon(pose, fp, got);
+      ASSERT_EQ(got->size(), want.size());
+      for (int i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(got->vertices()[i], want.vertices()[i]) << trial << " " << i;
+        EXPECT_EQ(got->EdgeNormal(i), want.EdgeNormal(i)) << trial << " " << i;
+        EXPECT_EQ(got->EdgeOffset(i), want.EdgeOffset(i)) << trial << " " << i;
+      }
+    }
+  }
+}
+
 TEST(Geometry, SignedDistanceMatchesSampledDistanceWhenApartAndIsNegativeWhenOverlapping) {
   const ConvexPolygon box = ConvexPolygon::Box(0, 1, 0, 0.5, "box");
   std::mt19937 rng(5);

@@ -39,6 +39,7 @@ class ConvexPolygon {
   ConvexPolygon Translated(const Eigen::Vector2d& offset) const;
 
  private:
+  friend void FootprintPolygon(const Pose& pose, const Footprint& fp, ConvexPolygon* out);
   void CacheEdges();
   std::vector<Eigen::Vector2d> vertices_;
   std::vector<Eigen::Vector2d> normals_;
@@ -49,6 +50,12 @@ class ConvexPolygon {
 // the front-right corner.
 std::array<Eigen::Vector2d, 4> FootprintCorners(const Pose& pose, const Footprint& fp);
 ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp);
+// The same polygon (the same numbers) written into *out, without the
+// checks of a polygon given by a user (the corners of a footprint, whose
+// length and width are positive, are strictly convex and counter-clockwise
+// by construction). Allocates nothing once *out holds four vertices: the
+// exact checks place every body at every configuration this way.
+void FootprintPolygon(const Pose& pose, const Footprint& fp, ConvexPolygon* out);
 
 // Separating-axis gap between a footprint at `pose` and `polygon` (see the
 // file comment). When `J_gap_pose` is not null it receives the gradient with
