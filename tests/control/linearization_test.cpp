@@ -139,15 +139,20 @@ Eigen::MatrixXd IntegrateHeld(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B
   Eigen::MatrixXd x = x0;
   const double dt = h / steps;
   const Eigen::MatrixXd Bu = B * u;
-  Eigen::MatrixXd k1, k2, k3, k4;
+  // (the stage points in one buffer: the same numbers as A * (x + c k),
+  // without a temporary per product)
+  Eigen::MatrixXd k1, k2, k3, k4, y;
   for (int i = 0; i < steps; ++i) {
     k1.noalias() = A * x;
     k1 += Bu;
-    k2.noalias() = A * (x + 0.5 * dt * k1);
+    y = x + 0.5 * dt * k1;
+    k2.noalias() = A * y;
     k2 += Bu;
-    k3.noalias() = A * (x + 0.5 * dt * k2);
+    y = x + 0.5 * dt * k2;
+    k3.noalias() = A * y;
     k3 += Bu;
-    k4.noalias() = A * (x + dt * k3);
+    y = x + dt * k3;
+    k4.noalias() = A * y;
     k4 += Bu;
     x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
