@@ -45,6 +45,10 @@ PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configura
   std::vector<ConvexPolygon> bodies(v.num_bodies());
   for (int k = 0; k < configurations.cols(); ++k) {
     x = configurations.col(k);
+    Require(x.allFinite(), [&] {
+      return "CheckPath: configuration " + std::to_string(k) + " of " + std::to_string(configurations.cols()) +
+             " is not finite (a diverged path); give finite states";
+    });
     out.steer_excess = std::max(out.steer_excess, std::abs(x[StateIndex::kSteer]) - problem.steer_limit);
     for (int i = 1; i <= v.num_trailers(); ++i) {
       out.jackknife_excess = std::max(

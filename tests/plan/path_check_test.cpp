@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "../common/catmobile.h"
@@ -168,6 +169,28 @@ TEST(CheckPath, ANegativeOrNaNScreenIsRefused) {
   const Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 2);
   EXPECT_THROW(CheckPath(p, x, -0.1), Error);
   EXPECT_THROW(CheckPath(p, x, std::nan("")), Error);
+}
+
+// A diverged path (a NaN or an infinity in any state, the steering too) is
+// refused naming the configuration, not reported clear: the clearance of a
+// NaN footprint reads +inf, and a NaN steering angle is lost by max().
+TEST(CheckPath, ANonFiniteConfigurationIsRefusedNamingIt) {
+  PlanProblem p;
+  p.vehicle = Catmobile(0);
+  p.room = ConvexPolygon::Box(-10, 10, -10, 10, "room");
+  for (int row = 0; row < 4; ++row) {
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+      Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 3);
+      x(row, 1) = bad;
+      try {
+        CheckPath(p, x);
+        ADD_FAILURE() << "no exception for row " << row;
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("configuration 1 of 3 is not finite"), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_FALSE(CheckPath(p, Eigen::MatrixXd::Zero(4, 3)).collided);
 }
 
 }  // namespace

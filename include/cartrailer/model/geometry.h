@@ -50,11 +50,13 @@ class ConvexPolygon {
 // the front-right corner.
 std::array<Eigen::Vector2d, 4> FootprintCorners(const Pose& pose, const Footprint& fp);
 ConvexPolygon FootprintPolygon(const Pose& pose, const Footprint& fp);
-// The same polygon (the same numbers) written into *out, without the
-// checks of a polygon given by a user (the corners of a footprint, whose
-// length and width are positive, are strictly convex and counter-clockwise
-// by construction). Allocates nothing once *out holds four vertices: the
-// exact checks place every body at every configuration this way.
+// The same polygon (the same numbers, for a finite pose and a footprint
+// with front + rear > 0 and width > 0, as every Vehicle's) written into
+// *out, without the checks of a polygon given by a user: such a footprint's
+// corners are strictly convex and counter-clockwise by construction. Checks
+// nothing (the caller gives finite poses: CheckPath checks its states).
+// Allocates nothing once *out holds four vertices: the exact checks place
+// every body at every configuration this way.
 void FootprintPolygon(const Pose& pose, const Footprint& fp, ConvexPolygon* out);
 
 // Separating-axis gap between a footprint at `pose` and `polygon` (see the

@@ -32,7 +32,8 @@ struct PathCheck {
 // its margin. The obstacle and overall clearances (and worst_index) are
 // then exact wherever they are below screen_above and otherwise only known
 // to be >= it; every other figure, and `collided`, is exact either way.
-// Throws Error when screen_above < 0 or is NaN.
+// Throws Error when screen_above < 0 or is NaN, or when a configuration is
+// not finite (naming its column): a diverged path has no clearance to report.
 PathCheck CheckPath(const PlanProblem& problem, const Eigen::MatrixXd& configurations,
                     double screen_above = 1e300);
 
