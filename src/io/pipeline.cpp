@@ -58,9 +58,11 @@ nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options
   // Costs are in wheelbases (length, cusps_and_length) or seconds (time).
   return {{"name", ToString(options.objective)}, {"status", ToString(r.status)}, {"history", r.objective},
           {"trials", r.trials}, {"accepted", r.accepted}, {"shortened", r.shortened},
-          {"wall_time_ms", r.wall_time_ms},
+          {"wall_time_ms", r.wall_time_ms}, {"trials_ms", r.trials_ms},
           {"cleanup",
            {{"accepted", r.cleaned},
+            {"wall_time_ms", r.cleanup_ms},
+            {"merges_ms", r.merges_ms},
             {"cusps_before", r.cusps_before},
             {"cusps_after", r.cusps_after},
             {"merges_tried", r.merges_tried},

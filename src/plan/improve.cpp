@@ -369,6 +369,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
         MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run, window, &rest, &kept);
     if (kept < max_cusps) try_pattern(pattern, rest, false, improve.cleanup_iterations, 3);
   }
+  out.cleanup_ms = 1e3 * Seconds(t0);
   // Then the runs shorter than merge_run, one at a time, the shortest
   // first: the clean-up above merges every run below min_run at once, and
   // fails as a whole when one of them cannot go; a run of a tenth of a
@@ -405,6 +406,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
       }
     }
   }
+  out.merges_ms = 1e3 * Seconds(t0) - out.cleanup_ms;
   // The corrections hold the current plan's direction pattern (every run
   // kept, the ends at rest when their directions differ), and the step is
   // projected with its rows: otherwise a step moves u(0) off zero, the
@@ -486,6 +488,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     radius *= 0.25;
   }
   out.wall_time_ms = 1e3 * Seconds(t0);
+  out.trials_ms = out.wall_time_ms - out.cleanup_ms - out.merges_ms;
   out.plan.wall_time_ms = plan.wall_time_ms + out.wall_time_ms;
   return out;
 }

@@ -46,6 +46,18 @@ TEST(PlanCli, WritesPathCoefficientsAndPlanJsonWithTheContractColumns) {
   EXPECT_EQ(j["stages"][0]["name"], "without_dock");
   EXPECT_EQ(j["stages"][0]["residual_norm"].size(), j["stages"][0]["iterations"].get<size_t>() + 1);
   EXPECT_EQ(j["max_violation"], 0.0);
+  // The improvement's record (issue 9), with the time of each of its parts.
+  const nlohmann::json& objective = j["objective"];
+  for (const char* key : {"name", "status", "history", "trials", "accepted", "wall_time_ms", "trials_ms"}) {
+    EXPECT_TRUE(objective.contains(key)) << "objective." << key;
+  }
+  for (const char* key : {"accepted", "cusps_before", "cusps_after", "merges_tried", "merges_accepted",
+                          "wall_time_ms", "merges_ms"}) {
+    EXPECT_TRUE(objective["cleanup"].contains(key)) << "objective.cleanup." << key;
+  }
+  EXPECT_LE(objective["trials_ms"].get<double>() + objective["cleanup"]["wall_time_ms"].get<double>() +
+                objective["cleanup"]["merges_ms"].get<double>(),
+            objective["wall_time_ms"].get<double>() * (1 + 1e-9));
   // The coefficients are a valid initial guess: re-planning from them converges at once.
   const fs::path again = TempDir("again");
   ASSERT_EQ(RunCli("plan " + std::string(CT_SOURCE_DIR) + "/scenarios/dock_trailer.yaml --initial " +

@@ -60,6 +60,11 @@ TEST_P(ImproveScenario, KeepsExactFeasibilityAndLowersTheCost) {
   EXPECT_EQ(r.cleaned, cleanups > 0);
   EXPECT_GE(cleanups, static_cast<size_t>(r.merges_accepted));
   EXPECT_LE(r.merges_accepted, r.merges_tried);
+  // The parts' times: each measured, and together the whole.
+  EXPECT_GE(r.cleanup_ms, 0.0);
+  EXPECT_GE(r.merges_ms, 0.0);
+  EXPECT_GT(r.trials_ms, 0.0);
+  EXPECT_NEAR(r.cleanup_ms + r.merges_ms + r.trials_ms, r.wall_time_ms, 1e-6 * r.wall_time_ms);
   const size_t first = 1 + cleanups;
   if (r.cleaned) {
     EXPECT_LT(r.cusps_after, r.cusps_before);

@@ -80,9 +80,18 @@ TEST_P(BrowserTest, ReportPlaysToTheEndWithoutErrorsAndShowsEveryPlot) {
   const int expected_plots = 3 + trailers + static_cast<int>(plan["stages"].size());
 
   const std::string url = "file://" + html.string() + "?autoplay=1&speed=max";
+  // One Chromium run dumps the played-out page and takes its screenshot,
+  // kept in the build tree: both come after the virtual time budget.
+  const fs::path shots = fs::path(CT_CLI).parent_path().parent_path() / "report_screenshots";
+  fs::create_directories(shots);
+  const fs::path png = shots / (e.scenario + (e.tracked ? "_tracked" : "_plan") + ".png");
+  fs::remove(png);
   TempDir profile("chromium_profile");
   const fs::path dom = run.path() / "dom.html", err = run.path() / "chromium.err";
-  const int rc = RunChromium(chromium, url, "--virtual-time-budget=30000 --dump-dom", profile.path(), dom, err);
+  const int rc = RunChromium(chromium, url,
+                             "--virtual-time-budget=30000 --hide-scrollbars --window-size=1400,1000 --screenshot=\"" +
+                                 png.string() + "\" --dump-dom",
+                             profile.path(), dom, err);
   ASSERT_EQ(rc, 0) << "chromium failed:\n" << ReadFile(err);
   const std::string page = ReadFile(dom);
 
@@ -103,17 +112,6 @@ TEST_P(BrowserTest, ReportPlaysToTheEndWithoutErrorsAndShowsEveryPlot) {
   // Chromium's own log: no uncaught exception in the page.
   EXPECT_EQ(ReadFile(err).find("Uncaught"), std::string::npos) << ReadFile(err);
 
-  // A screenshot of the played-out page, kept in the build tree.
-  const fs::path shots = fs::path(CT_CLI).parent_path().parent_path() / "report_screenshots";
-  fs::create_directories(shots);
-  const fs::path png = shots / (e.scenario + (e.tracked ? "_tracked" : "_plan") + ".png");
-  fs::remove(png);
-  TempDir profile2("chromium_profile");
-  const int rc2 = RunChromium(chromium, url,
-                              "--virtual-time-budget=30000 --hide-scrollbars --window-size=1400,1000 --screenshot=\"" +
-                                  png.string() + "\"",
-                              profile2.path(), run.path() / "shot.out", err);
-  ASSERT_EQ(rc2, 0) << "chromium --screenshot failed:\n" << ReadFile(err);
   const std::string image = ReadFile(png);
   ASSERT_GT(image.size(), 20000u) << png << " is missing or nearly empty";
   EXPECT_EQ(image.substr(1, 3), "PNG");

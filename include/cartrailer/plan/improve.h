@@ -128,6 +128,10 @@ struct ImproveResult {
   int merges_tried = 0;
   int merges_accepted = 0;
   double wall_time_ms = 0;
+  // Of wall_time_ms: the clean-up, the merges and the gradient trials.
+  double cleanup_ms = 0;
+  double merges_ms = 0;
+  double trials_ms = 0;
 };
 
 // The direction pattern of a speed profile `speed` (one value per node,
