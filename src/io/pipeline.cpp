@@ -59,6 +59,7 @@ nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options
   return {{"name", ToString(options.objective)}, {"status", ToString(r.status)}, {"history", r.objective},
           {"trials", r.trials}, {"accepted", r.accepted}, {"shortened", r.shortened},
           {"wall_time_ms", r.wall_time_ms}, {"trials_ms", r.trials_ms},
+          {"second_order_corrections", r.corrections},
           {"cleanup",
            {{"accepted", r.cleaned},
             {"wall_time_ms", r.cleanup_ms},

@@ -339,11 +339,13 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     clean.rest_at_ends = rest;
     clean.max_iterations = iterations;
     PlannerOptions o = options;
+    o.second_order_correction = improve.second_order_correction;
     o.time_limit = std::max(1e-3, improve.time_limit - Seconds(t0));
     o.stall_window = stall;  // a clean-up that does not close gives up early
     Eigen::VectorXd from = lambda;
     if (clip) from = ClipSpeedToPattern(basis, lambda, pattern);
     const PlanResult cleaned = Plan(problem, {clean}, from, o);
+    for (const StageResult& st : cleaned.stages) out.corrections += st.corrections;
     const int cusps = CountCusps(cleaned);
     if (cleaned.status != PlanStatus::kConverged || cusps >= max_cusps) return false;
     Eigen::VectorXd cleaned_gradient;
@@ -464,7 +466,10 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     ++out.trials;
     // The Newton correction back onto psi = 0 is the planner's own, and
     // converged means its exact check passed at the corrected point.
-    const PlanResult corrected = Plan(problem, {correction}, trial, options);
+    PlannerOptions o = options;
+    o.second_order_correction = improve.second_order_correction;
+    const PlanResult corrected = Plan(problem, {correction}, trial, o);
+    for (const StageResult& st : corrected.stages) out.corrections += st.corrections;
     if (corrected.status == PlanStatus::kConverged && CountCusps(corrected) <= max_cusps) {
       Eigen::VectorXd trial_gradient;
       const double trial_cost = PlanCost(improve, basis, L0, cusp_scale, corrected.coefficients, &trial_gradient);

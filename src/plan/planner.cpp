@@ -509,6 +509,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
   std::vector<int> active;
   Eigen::MatrixXd G_active;
   Eigen::VectorXd target_active;
+  Eigen::VectorXd corrected_delta;  // the step with its second-order correction
   // Best ||psi|| after each iteration, for the stall test (reset when the
   // rows change form).
   std::vector<double> best_history;
@@ -576,7 +577,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     const double phi0 = psi.squaredNorm();
     const double slope = -2.0 * psi.dot(G * delta);  // d/dt ||psi(lambda - t delta)||^2 at 0
     double t = 1.0;
-    bool accepted = false, out_of_time = false;
+    bool accepted = false, out_of_time = false, corrected = false;
     // trial_G: the full step's Jacobian, its adjoint pass pending.
     bool full_with_jacobian = false;
     auto trial_jacobian = StageSolver::Jacobian::kStale;
@@ -600,6 +601,26 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
         accepted = true;
         break;
       }
+      if (t == 1.0 && options.second_order_correction && trial_psi.allFinite()) {
+        // The same equations for the residual at the full step, with the
+        // same Jacobian and active rows (rows that became active there are
+        // left to the next iteration).
+        for (int i = 0; i < static_cast<int>(active.size()); ++i) target_active[i] = trial_psi[active[i]];
+        const double trial_goal = trial_psi.head(solver.goal_rows()).norm();
+        if (trial_goal > options.max_goal_step) {
+          target_active.head(solver.goal_rows()) *= options.max_goal_step / trial_goal;
+        }
+        corrected_delta = delta + NewtonStep(G_active, target_active, *lambda, options);
+        if (corrected_delta.allFinite()) {
+          solver.Evaluate(*lambda - corrected_delta, &trial_psi, nullptr, &trial_violation);
+          const double phi_c = trial_psi.squaredNorm();
+          if (std::isfinite(phi_c) && phi_c <= phi0 + 1e-4 * std::min(slope, 0.0) && phi_c < phi0) {
+            corrected = accepted = true;
+            ++result.corrections;
+            break;
+          }
+        }
+      }
     }
     if (out_of_time) {
       result.status = PlanStatus::kTimeLimit;
@@ -610,8 +631,12 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       break;
     }
     result.history.back().step = t;
-    *lambda -= t * delta;
-    if (t == 1.0 && full_with_jacobian && trial_jacobian == StageSolver::Jacobian::kPending) {
+    if (corrected) {
+      *lambda -= corrected_delta;
+    } else {
+      *lambda -= t * delta;
+    }
+    if (!corrected && t == 1.0 && full_with_jacobian && trial_jacobian == StageSolver::Jacobian::kPending) {
       // (the same numbers as evaluating again at the new lambda)
       solver.FinishJacobian(&trial_psi, &trial_G);
       psi.swap(trial_psi);
@@ -620,7 +645,7 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
     } else {
       solver.Evaluate(*lambda, &psi, &G, &violation);
     }
-    last_full = t == 1.0;
+    last_full = t == 1.0 && !corrected;
     if (psi.norm() < best_norm) {
       best_norm = psi.norm();
       best = *lambda;

@@ -48,7 +48,8 @@ TEST(PlanCli, WritesPathCoefficientsAndPlanJsonWithTheContractColumns) {
   EXPECT_EQ(j["max_violation"], 0.0);
   // The improvement's record (issue 9), with the time of each of its parts.
   const nlohmann::json& objective = j["objective"];
-  for (const char* key : {"name", "status", "history", "trials", "accepted", "wall_time_ms", "trials_ms"}) {
+  for (const char* key : {"name", "status", "history", "trials", "accepted", "wall_time_ms", "trials_ms",
+                          "second_order_corrections"}) {
     EXPECT_TRUE(objective.contains(key)) << "objective." << key;
   }
   for (const char* key : {"accepted", "cusps_before", "cusps_after", "merges_tried", "merges_accepted",

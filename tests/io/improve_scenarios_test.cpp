@@ -177,6 +177,37 @@ TEST(ImproveScenarioMerges, TheDoubleTrailersLastShortRunIsMergedAlone) {
   EXPECT_EQ(ImproveScenarioPlan(s, plan).merges_tried, 0);
 }
 
+// ImproveOptions::second_order_correction: where a correction's full
+// Newton step meets its linear rows (the direction pattern's) but misses
+// the nonlinear goal rows, the step corrected once more with the same
+// Jacobian is tried before the step is cut. On the paper's double trailer
+// park one such step is taken, and the improved path is shorter than with
+// the paper's line search alone; both exactly checked; off, none is taken.
+TEST(ImproveScenarioCorrections, TheDoubleTrailersImprovementTakesASecondOrderCorrectionAndEndsShorter) {
+  Scenario s = Paper("double_trailer_park");
+  const PlanResult plan = PlanFromItsGuess(s);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged);
+  s.improve.time_limit = 1e3;
+  ASSERT_TRUE(s.improve.second_order_correction) << "on by default";
+  const ImproveResult on = ImproveScenarioPlan(s, plan);
+  s.improve.second_order_correction = false;
+  const ImproveResult off = ImproveScenarioPlan(s, plan);
+  EXPECT_EQ(off.corrections, 0);
+  EXPECT_GE(on.corrections, 1);
+  for (const ImproveResult* r : {&on, &off}) {
+    ASSERT_EQ(r->plan.status, PlanStatus::kConverged);
+    const PathCheck check = CheckPlan(s, r->plan);
+    EXPECT_LE(check.steer_excess, 0.0);
+    EXPECT_LE(check.jackknife_excess, 0.0);
+    EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+    EXPECT_FALSE(check.collided);
+    EXPECT_LE(CountCusps(r->plan), CountCusps(plan));
+  }
+  EXPECT_LE(CountCusps(on.plan), CountCusps(off.plan));
+  EXPECT_LT(PathLength(on.plan), PathLength(off.plan));
+  EXPECT_LT(on.objective.back(), off.objective.back());
+}
+
 INSTANTIATE_TEST_SUITE_P(Paper, ImproveScenario,
                          ::testing::Values("parallel_park", "dock_trailer", "double_trailer_park"));
 

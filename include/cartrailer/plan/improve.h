@@ -86,6 +86,10 @@ struct ImproveOptions {
   int merge_tries = 6;
   // Newton iterations of each merge's correction. >= 1.
   int merge_iterations = 12;
+  // The clean-up's, the merges' and the trials' corrections take the
+  // line search's second-order correction
+  // (PlannerOptions::second_order_correction).
+  bool second_order_correction = true;
   void Validate() const;
 };
 
@@ -127,6 +131,10 @@ struct ImproveResult {
   // and accepted (each accepted one is also counted in `cleaned`).
   int merges_tried = 0;
   int merges_accepted = 0;
+  // Newton iterations of the clean-up's, the merges' and the trials'
+  // corrections whose step was the second-order correction's
+  // (ImproveOptions::second_order_correction).
+  int corrections = 0;
   double wall_time_ms = 0;
   // Of wall_time_ms: the clean-up, the merges and the gradient trials.
   double cleanup_ms = 0;

@@ -128,6 +128,17 @@ struct PlannerOptions {
   SpeedStep speed_step = SpeedStep::kMinimumNorm;
   // kSignPreserving: the weight b of the additive part, in (0, inf).
   double sign_preserving_blend = 0.3;
+  // When the full Newton step fails the line search's test, a
+  // second-order correction is tried before the step is cut: the step's
+  // equations solved once more with the same Jacobian for the residual at
+  // the full step (Nocedal & Wright, Numerical Optimization, 18.3), i.e.
+  // lambda - delta - G^+ psi(lambda - delta), kept when it passes the
+  // same test. Where the linear rows of a direction pattern (PlanStage)
+  // are met by the full step and the goal rows, nonlinear, are not, the
+  // cut steps (1/8-1/16 of the step) gain a few per cent an iteration and
+  // the correction stalls. Costs one evaluation and one solve, and only
+  // when the full step failed. false: the paper's line search.
+  bool second_order_correction = false;
   // Checks every field; throws Error naming it.
   void Validate() const;
 };
@@ -194,6 +205,9 @@ struct StageResult {
   std::string name;
   PlanStatus status = PlanStatus::kMaxIterations;
   int iterations = 0;
+  // Iterations whose step was the second-order correction's
+  // (PlannerOptions::second_order_correction).
+  int corrections = 0;
   double wall_time_ms = 0;
   std::vector<IterationRecord> history;
 };
