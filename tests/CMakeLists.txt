@@ -14,11 +14,13 @@ target_compile_definitions(cartrailer_tests PRIVATE
   CT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CT_CLI="$<TARGET_FILE:cartrailer>")
 add_dependencies(cartrailer_tests cartrailer)
 # Unity batches: the test files share Eigen's and gtest's instantiations
-# (compiling them one by one took 640 s of CPU under the sanitizers).
+# (compiling them one by one took 640 s of CPU under the sanitizers; in
+# batches of 6, 215 s; two batches of 6 merged compile in 18-47 % less
+# time than the two apart).
 # Each file's helpers live in a namespace named after the file, so the files
 # of one batch do not clash. GCC takes the files of a batch for headers and
 # warns when a fixture derives from a type of an anonymous namespace there.
-set_target_properties(cartrailer_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+set_target_properties(cartrailer_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(cartrailer_tests PRIVATE -Wno-subobject-linkage)
 endif()
