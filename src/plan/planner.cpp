@@ -604,10 +604,14 @@ StageResult SolveStage(const PlanProblem& problem, const PlanStage& stage,
       // The rows that became active at the full step (an obstacle's, a
       // piece of the pattern's) are not in the correction's equations: when
       // they alone hold as much as the whole residual before the step, no
-      // correction of the others passes the test, and it is not tried.
+      // correction of the others passes the test, and it is not tried. Nor
+      // past the time limit (the bound of PlannerOptions::time_limit).
       double active_part = 0;
-      for (const int i : active) active_part += trial_psi[i] * trial_psi[i];
-      if (t == 1.0 && options.second_order_correction && std::isfinite(phi) && phi - active_part < phi0) {
+      if (t == 1.0 && options.second_order_correction) {
+        for (const int i : active) active_part += trial_psi[i] * trial_psi[i];
+      }
+      if (t == 1.0 && options.second_order_correction && std::isfinite(phi) && phi - active_part < phi0 &&
+          !(options.time_limit > 0 && Clock::now() > deadline)) {
         // The same equations for the residual at the full step, with the
         // same Jacobian and active rows (rows that became active there are
         // left to the next iteration).
