@@ -86,7 +86,11 @@ target_compile_options(cartrailer_alloc_tests PRIVATE -Wno-mismatched-new-delete
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(cartrailer_alloc_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
 endif()
-gtest_discover_tests(cartrailer_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# One process for the whole file: its tests share one fixture, the paper's
+# dock planned once (Dock() in the file). Discovered as a ctest test each,
+# it was planned in eight processes, about 3 s each under the sanitizers.
+add_test(NAME cartrailer_alloc_tests COMMAND cartrailer_alloc_tests)
+set_tests_properties(cartrailer_alloc_tests PROPERTIES TIMEOUT 300)
 ct_test_sanitizers(cartrailer_alloc_tests)
 
 # The installed package, consumed from outside the tree (cmake/install.cmake,
