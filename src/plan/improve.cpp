@@ -429,6 +429,8 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   // moved (a refused trial only shrinks the radius).
   Eigen::VectorXd projected;
   bool projected_fresh = false;
+  PlannerOptions trial_options = options;
+  trial_options.second_order_correction = improve.second_order_correction;
   while (out.trials < improve.iterations && Seconds(t0) < improve.time_limit) {
     if (!projected_fresh) {
       // Null space of the active rows of G: the goal rows and every
@@ -466,9 +468,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     ++out.trials;
     // The Newton correction back onto psi = 0 is the planner's own, and
     // converged means its exact check passed at the corrected point.
-    PlannerOptions o = options;
-    o.second_order_correction = improve.second_order_correction;
-    const PlanResult corrected = Plan(problem, {correction}, trial, o);
+    const PlanResult corrected = Plan(problem, {correction}, trial, trial_options);
     for (const StageResult& st : corrected.stages) out.corrections += st.corrections;
     if (corrected.status == PlanStatus::kConverged && CountCusps(corrected) <= max_cusps) {
       Eigen::VectorXd trial_gradient;
