@@ -366,10 +366,16 @@ class Portfolio {
   // A level's options for a search from one end. From the goal (the
   // reversed problem) no Dubins shots: driven forward there, they are the
   // train backed all the way in the problem itself (a U turn of three
-  // trailers in reverse for 900 inches, where the forward drive is 740).
+  // trailers in reverse for 900 inches, where the forward drive is 740);
+  // and reversing there, the train driven forward along a path planned
+  // for its last trailer (on a generated test dock, a rough path of 389
+  // primitives that the fit could not follow).
   static FrontEndOptions ForEnd(const FrontEndOptions& level, bool from_goal) {
     FrontEndOptions fo = level;
-    if (from_goal) fo.dubins_shots = false;
+    if (from_goal) {
+      fo.dubins_shots = false;
+      fo.reverse_dubins_shots = false;
+    }
     return fo;
   }
 
@@ -614,7 +620,9 @@ class Portfolio {
     detail << ", " << fe.segments.size() - turns << " primitives, " << Cusps(fe.segments) << " cusps";
     if (turns > 0) detail << ", " << turns << " turns at standstill";
     if (fe.shots_succeeded > 0) {
-      detail << ", ends with a goal shot" << (fe.dubins_shot ? " along a Dubins path" : "") << " (" << fe.shots_failed
+      detail << ", ends with a goal shot" << (fe.reverse_dubins_shot ? " in reverse along a Dubins path of the last trailer"
+                                                       : fe.dubins_shot ? " along a Dubins path"
+                                                                        : "") << " (" << fe.shots_failed
              << " failed before)";
     }
     if (!level.goal_region_by_clearance) detail << ", plain goal region";

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <sstream>
 #include <unordered_set>
@@ -141,6 +142,253 @@ double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double
   return 0.0;  // not reached: i == 1 returns
 }
 
+namespace {
+
+// Fixed capacity: no heap allocation where the tracker runs (29 trailers).
+using TrackerVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
+
+Eigen::Vector2d Axis(double heading) { return Eigen::Vector2d(std::cos(heading), std::sin(heading)); }
+
+// The steady turn of ReversePathTracker::SteadyTurn into `steady`
+// (beta_n, ..., beta_1, delta).
+bool SteadyTurnOf(const VehicleParams& p, double curvature, TrackerVector* steady) {
+  const int n = static_cast<int>(p.trailers.size());
+  steady->setZero(n + 1);
+  if (!std::isfinite(curvature)) return false;
+  if (curvature == 0.0) return true;
+  double k = curvature;  // of body i's heading, per distance along it
+  for (int i = n; i >= 1; --i) {
+    const TrailerParams& t = p.trailers[i - 1];
+    const double L = t.hitch_to_axle, M = t.hitch_offset;
+    // Body i's axle on radius 1/|k|; the hitch and the axle of body i - 1
+    // on one circle: R_{i-1}^2 + M^2 = R_i^2 + L^2.
+    const double r2 = 1.0 / (k * k) + L * L - M * M;
+    if (!(r2 > 0)) {
+      steady->setZero(n + 1);
+      return false;
+    }
+    const double kp = std::copysign(1.0 / std::sqrt(r2), k);
+    const double s = kp * L / std::hypot(1.0, kp * M);
+    if (std::abs(s) > 1) {
+      steady->setZero(n + 1);
+      return false;
+    }
+    (*steady)[n - i] = std::atan2(kp * M, 1.0) + std::asin(s);
+    if (std::abs((*steady)[n - i]) >= 0.5 * M_PI) {  // jackknifed
+      steady->setZero(n + 1);
+      return false;
+    }
+    k = kp;
+  }
+  (*steady)[n] = std::atan(p.wheelbase * k);
+  return true;
+}
+
+// The error state of ReversePathTracker of state x against a reference
+// pose (the last axle's position and body heading): (e, psi, beta_n, ...,
+// beta_1, delta).
+void TrackerError(const VehicleParams& p, const Eigen::VectorXd& x, const Pose& reference, TrackerVector* z) {
+  const int n = static_cast<int>(p.trailers.size());
+  z->resize(n + 3);
+  Eigen::Vector2d axle(x[StateIndex::kX], x[StateIndex::kY]);
+  for (int i = 1; i <= n; ++i) {
+    const TrailerParams& t = p.trailers[i - 1];
+    axle -= t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]) + t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]);
+  }
+  const Eigen::Vector2d left(-std::sin(reference.heading), std::cos(reference.heading));
+  (*z)[0] = (axle - reference.position).dot(left);
+  (*z)[1] = std::remainder(x[StateIndex::Heading(n)] - reference.heading, 2.0 * M_PI);
+  for (int i = n; i >= 1; --i) (*z)[2 + n - i] = Vehicle::Jackknife(x, i);
+  (*z)[n + 2] = x[StateIndex::kSteer];
+}
+
+// exp(M) by scaling and squaring a Taylor series (M small: a control step).
+Eigen::MatrixXd Exponential(const Eigen::MatrixXd& M) {
+  const double norm = M.cwiseAbs().rowwise().sum().maxCoeff();
+  const int squarings = norm > 0.5 ? static_cast<int>(std::ceil(std::log2(norm / 0.5))) : 0;
+  const Eigen::MatrixXd S = M / std::ldexp(1.0, squarings);
+  Eigen::MatrixXd term = Eigen::MatrixXd::Identity(M.rows(), M.cols()), sum = term;
+  for (int k = 1; k <= 20; ++k) {
+    term = term * S / k;
+    sum += term;
+  }
+  for (int k = 0; k < squarings; ++k) sum = sum * sum;
+  return sum;
+}
+
+}  // namespace
+
+ReversePathTracker::ReversePathTracker(const Vehicle& vehicle, double step, double max_rate,
+                                       const std::vector<double>& curvatures,
+                                       const std::vector<double>& jackknife_limits)
+    : params_(vehicle.params()), step_(step), max_rate_(max_rate) {
+  const int n = vehicle.num_trailers();
+  Require(n >= 1 && n <= 29, "ReversePathTracker: the vehicle needs 1 to 29 trailers");
+  Require(std::isfinite(step) && step > 0, "ReversePathTracker: step must be finite and > 0");
+  Require(std::isfinite(max_rate) && max_rate > 0, "ReversePathTracker: max_rate must be finite and > 0");
+  Require(!curvatures.empty(), "ReversePathTracker: curvatures must not be empty");
+  for (double k : curvatures) Require(std::isfinite(k), "ReversePathTracker: curvatures must be finite");
+  Require(jackknife_limits.empty() || static_cast<int>(jackknife_limits.size()) >= n,
+          "ReversePathTracker: jackknife_limits needs one entry per trailer (or none)");
+  for (double l : jackknife_limits) Require(l > 0, "ReversePathTracker: jackknife_limits must be > 0");
+  const int m = n + 3;
+  // Bryson's rule: a wheelbase of offset, 0.3 rad of heading, half of each
+  // hitch angle's limit (at most pi/2), 0.5 rad of steering and max_rate.
+  Eigen::VectorXd q(m);
+  q[0] = 1.0 / (params_.wheelbase * params_.wheelbase);
+  q[1] = 1.0 / (0.3 * 0.3);
+  for (int i = 0; i < n; ++i) {
+    // (z holds beta_n first)
+    const double limit = jackknife_limits.empty() ? M_PI / 2 : std::min(M_PI / 2, jackknife_limits[n - 1 - i]);
+    q[2 + i] = 1.0 / std::pow(0.5 * limit, 2);
+  }
+  q[m - 1] = 1.0 / (0.5 * 0.5);
+  const Eigen::MatrixXd Q = q.asDiagonal();
+  const double R = 1.0 / (max_rate * max_rate);
+  for (double k : curvatures) {
+    TrackerVector steady;
+    if (!SteadyTurnOf(params_, k, &steady)) continue;
+    // The reference: the circle of curvature k (the line for k = 0)
+    // through the origin with heading 0 there, the last axle's reference
+    // point; the error state of a full state against it.
+    auto error_of = [&](const Eigen::VectorXd& x) {
+      Pose ref;  // the nearest point of the circle and its heading
+      if (k != 0.0) {
+        const Eigen::Vector2d c(0.0, 1.0 / k);
+        Eigen::Vector2d axle(x[StateIndex::kX], x[StateIndex::kY]);
+        for (int i = 1; i <= n; ++i) {
+          const TrailerParams& t = params_.trailers[i - 1];
+          axle -= t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]) + t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]);
+        }
+        const Eigen::Vector2d d = axle - c;
+        const double angle = std::atan2(d.y(), d.x());
+        ref.position = c + std::abs(1.0 / k) * Axis(angle);
+        ref.heading = angle + std::copysign(0.5 * M_PI, k);
+      }
+      TrackerVector z;
+      TrackerError(params_, x, ref, &z);
+      return Eigen::VectorXd(z);
+    };
+    // The full state of an error state: the last axle e to the left of the
+    // origin, the bodies' headings from psi and the hitch angles.
+    auto state_of = [&](const Eigen::VectorXd& z) {
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(vehicle.state_dim());
+      x[StateIndex::Heading(n)] = z[1];
+      for (int i = n; i >= 1; --i) x[StateIndex::Heading(i - 1)] = x[StateIndex::Heading(i)] + z[2 + n - i];
+      Eigen::Vector2d axle(0.0, z[0]);
+      for (int i = n; i >= 1; --i) {
+        const TrailerParams& t = params_.trailers[i - 1];
+        axle += t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]) + t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]);
+      }
+      x[StateIndex::kX] = axle.x();
+      x[StateIndex::kY] = axle.y();
+      x[StateIndex::kSteer] = z[m - 1];
+      return x;
+    };
+    // dz/ds reversing with the steering held (the input moves delta alone).
+    auto rate = [&](const Eigen::VectorXd& z) {
+      const Eigen::VectorXd x = state_of(z);
+      Eigen::VectorXd f1;
+      vehicle.DriveColumn(x, &f1, nullptr);
+      const double eps = 1e-6 * params_.wheelbase;
+      return Eigen::VectorXd((error_of(x - eps * f1) - error_of(x + eps * f1)) / (2 * eps));
+    };
+    Eigen::VectorXd z0 = Eigen::VectorXd::Zero(m);
+    z0.segment(2, n + 1) = steady;
+    Eigen::MatrixXd A(m, m);
+    for (int j = 0; j < m; ++j) {
+      Eigen::VectorXd dz = Eigen::VectorXd::Zero(m);
+      dz[j] = 1e-5 * (j == 0 ? params_.wheelbase : 1.0);
+      A.col(j) = (rate(z0 + dz) - rate(z0 - dz)) / (2 * dz[j]);
+    }
+    Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(m + 1, m + 1);
+    augmented.topLeftCorner(m, m) = A * step;
+    augmented(m - 1, m) = step;
+    const Eigen::MatrixXd E = Exponential(augmented);
+    const Eigen::MatrixXd Ad = E.topLeftCorner(m, m);
+    const Eigen::VectorXd Bd = E.topRightCorner(m, 1);
+    // The discrete Riccati equation by iteration.
+    Eigen::MatrixXd P = Q;
+    Eigen::RowVectorXd K = Eigen::RowVectorXd::Zero(m);
+    for (int it = 0; it < 100000; ++it) {
+      const Eigen::RowVectorXd BtP = Bd.transpose() * P;
+      K = (BtP * Ad) / (R + BtP.dot(Bd));
+      const Eigen::MatrixXd next = Q + Ad.transpose() * P * (Ad - Bd * K);
+      const double change = (next - P).norm();
+      P = 0.5 * (next + next.transpose());
+      if (change <= 1e-13 * P.norm()) break;
+    }
+    schedule_.push_back({k, K, (Ad - Bd * K).eigenvalues().cwiseAbs().maxCoeff()});
+  }
+  Require(!schedule_.empty(), "ReversePathTracker: no curvature of the schedule has a steady turn");
+}
+
+bool ReversePathTracker::BacksOntoCircle(double curvature, const std::vector<double>& jackknife_limits,
+                                         double steer_limit) const {
+  const int n = static_cast<int>(params_.trailers.size());
+  Require(static_cast<int>(jackknife_limits.size()) >= n, "BacksOntoCircle: jackknife_limits needs one entry per trailer");
+  TrackerVector steady;
+  if (!SteadyTurnOf(params_, curvature, &steady) || curvature == 0.0) return false;
+  const Vehicle vehicle(params_);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(vehicle.state_dim());
+  // The last axle of the straight train at the origin, heading 0; the
+  // circle's centre to its left (k > 0) or right.
+  Eigen::Vector2d axle = Eigen::Vector2d::Zero();
+  for (const TrailerParams& t : params_.trailers) axle.x() += t.hitch_offset + t.hitch_to_axle;
+  x[StateIndex::kX] = axle.x();
+  const Eigen::Vector2d centre(0.0, 1.0 / curvature);
+  const double radius = std::abs(1.0 / curvature);
+  std::vector<Pose> poses;
+  double turned = 0, last_angle = std::atan2(-centre.y(), -centre.x());
+  for (int i = 0; i < 100000 && turned < 2 * M_PI; ++i) {
+    vehicle.BodyPoses(x, &poses, nullptr);
+    const Eigen::Vector2d d = poses.back().position - centre;
+    const double angle = std::atan2(d.y(), d.x());
+    turned += std::abs(std::remainder(angle - last_angle, 2 * M_PI));
+    last_angle = angle;
+    const Pose reference{centre + radius * Axis(angle), angle + std::copysign(0.5 * M_PI, curvature)};
+    const double now = x[StateIndex::kSteer];
+    const double next = std::clamp(now + SteerRate(x, reference, curvature) * step_, -steer_limit, steer_limit);
+    x = DriveSegment(vehicle, x, FrontEndSegment{-1, step_, now, next}, 1);
+    for (int t = 1; t <= n; ++t) {
+      if (std::abs(Vehicle::Jackknife(x, t)) > jackknife_limits[t - 1]) return false;
+    }
+  }
+  vehicle.BodyPoses(x, &poses, nullptr);
+  if (std::abs((poses.back().position - centre).norm() - radius) > 0.05 * params_.wheelbase) return false;
+  for (int t = 1; t <= n; ++t) {
+    if (std::abs(Vehicle::Jackknife(x, t) - steady[n - t]) > 0.02) return false;
+  }
+  return true;
+}
+
+double ReversePathTracker::closed_loop_radius() const {
+  double r = 0;
+  for (const Scheduled& g : schedule_) r = std::max(r, g.radius);
+  return r;
+}
+
+bool ReversePathTracker::SteadyTurn(double curvature, Eigen::VectorXd* steady) const {
+  TrackerVector s;
+  const bool ok = SteadyTurnOf(params_, curvature, &s);
+  *steady = s;
+  return ok;
+}
+
+double ReversePathTracker::SteerRate(const Eigen::VectorXd& x, const Pose& reference, double curvature) const {
+  const int n = static_cast<int>(params_.trailers.size());
+  TrackerVector z, steady;
+  TrackerError(params_, x, reference, &z);
+  SteadyTurnOf(params_, curvature, &steady);
+  z.segment(2, n + 1) -= steady;
+  // The gain of the scheduled curvature nearest the reference's.
+  const Scheduled* g = &schedule_.front();
+  for (const Scheduled& c : schedule_) {
+    if (std::abs(c.curvature - curvature) < std::abs(g->curvature - curvature)) g = &c;
+  }
+  return std::clamp(-g->gain.dot(z.transpose()), -max_rate_, max_rate_);
+}
+
 double TrainSteerLimit(const Vehicle& vehicle, double steer_limit, const std::vector<double>& jackknife_limits,
                        double fraction) {
   const int n = vehicle.num_trailers();
@@ -270,6 +518,16 @@ Pose DubinsPose(const Pose& from, const DubinsPath& path, double s) {
 }
 
 namespace {
+
+// The turn (+1 left, -1 right, 0 straight) of `path` at distance s along it.
+int DubinsTurnAt(const DubinsPath& path, double s) {
+  double end = 0;
+  for (int k = 0; k < 3; ++k) {
+    end += path.length[k];
+    if (s < end) return path.turn[k];
+  }
+  return path.turn[2];
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -621,10 +879,23 @@ class Search {
     // turns allow (TrainSteerLimit), within the steering's range, and only
     // where the train has a steady turn at all (a jackknife limit within
     // tighten_angle of zero leaves it none).
-    dubins_shots_ = o.dubins_shots && nb_ > 1 && limit < 0.5 * M_PI;
-    if (dubins_shots_) {
+    const bool steady_turn = nb_ > 1 && limit < 0.5 * M_PI;
+    const bool want_reverse = o.reverse_dubins_shots && o.stabilized_reverse;
+    if (steady_turn && (o.dubins_shots || want_reverse)) {
       fwd_shot_steer_ = TrainSteerLimit(p.vehicle, limit, jk_limit_, 0.8);
-      dubins_shots_ = fwd_shot_steer_ > 1e-6;
+    }
+    dubins_shots_ = o.dubins_shots && steady_turn && fwd_shot_steer_ > 1e-6;
+    reverse_dubins_shots_ = want_reverse && steady_turn && fwd_shot_steer_ > 1e-6;
+    if (reverse_dubins_shots_) {
+      // The radius of the last trailer's axle at that steady turn: each
+      // axle's radius R_i = sqrt(R_{i-1}^2 + M^2 - L^2) (TrainSteerLimit's
+      // steady state; > 0 there, or the turn would not be steady).
+      double r2 = std::pow(wb_ / std::tan(fwd_shot_steer_), 2);
+      for (const TrailerParams& t : p.vehicle.params().trailers) {
+        r2 += t.hitch_offset * t.hitch_offset - t.hitch_to_axle * t.hitch_to_axle;
+      }
+      reverse_dubins_shots_ = r2 > 0;
+      if (reverse_dubins_shots_) rev_shot_radius_ = std::sqrt(r2);
     }
     train_length_ = 0;
     for (const TrailerParams& t : p.vehicle.params().trailers) train_length_ += t.hitch_offset + t.hitch_to_axle;
@@ -639,6 +910,29 @@ class Search {
       for (int t = 1; t + 1 < nb_; ++t) jk_caps_.push_back(0.8 * jk_limit_[t - 1]);
     }
     max_rate_ = o.max_level_change * (levels_[1] - levels_[0]) / (o.primitive_length * wb_);
+    // The reverse Dubins shots' tracker, at the shots' steps, and their
+    // radii: the two smallest of kReverseFactors times the steady turn's
+    // radius onto whose circle the tracker backs the straight train within
+    // the limits (ReversePathTracker::BacksOntoCircle; by symmetry one
+    // side). None where the tracker's linear closed loop is not stable or
+    // no radius passes.
+    if (reverse_dubins_shots_) {
+      std::vector<double> curvatures{0.0};
+      for (double factor : kReverseFactors) {
+        curvatures.push_back(1.0 / (factor * rev_shot_radius_));
+        curvatures.push_back(-1.0 / (factor * rev_shot_radius_));
+      }
+      tracker_.emplace(veh_, 2 * o.sample_spacing * wb_, max_rate_, curvatures, jk_limit_);
+      if (tracker_->closed_loop_radius() < 1) {
+        for (double factor : kReverseFactors) {
+          if (rev_factors_.size() < 2 &&
+              tracker_->BacksOntoCircle(1.0 / (factor * rev_shot_radius_), jk_limit_, levels_.back())) {
+            rev_factors_.push_back(factor);
+          }
+        }
+      }
+      reverse_dubins_shots_ = !rev_factors_.empty();
+    }
     for (int b = 0; b < nb_; ++b) {
       fp_.push_back(veh_.BodyFootprint(b));
       const Footprint& fp = fp_.back();
@@ -780,7 +1074,8 @@ class Search {
     // neighbouring poses fail alike; the first of each is the one worth
     // its cost).
     bool dubins_shot = false;
-    if (o_.goal_shots && dubins_shots_ && static_cast<int>(dubins_tried_.size()) < o_.dubins_shot_cells &&
+    if (o_.goal_shots && (dubins_shots_ || reverse_dubins_shots_) &&
+        static_cast<int>(dubins_tried_.size()) < o_.dubins_shot_cells &&
         (nodes_[id].x.head<2>() - goal_poses_[0].position).norm() <= o_.shot_radius * wb_ + 2.0 * train_length_) {
       const Eigen::VectorXd& x = nodes_[id].x;
       const double cell = o_.dubins_shot_cell * wb_;
@@ -922,33 +1217,46 @@ class Search {
     veh_.BodyPoses(x0, &poses_, nullptr);
     // (poses_ is overwritten by every shot driven below)
     const Pose car = poses_[0];
+    // The last trailer's axle as it moves in reverse (heading turned by pi).
+    const Pose last_back{poses_[nb_ - 1].position, poses_[nb_ - 1].heading + M_PI};
     const double dist = (car.position - goal_poses_[0].position).norm();
     if (dist > o_.shot_radius * wb_ + (dubins_shot ? 2.0 * train_length_ : 0.0)) return false;
     // 0: reversing onto the last trailer's goal line; 1: forward onto the
     // car's goal line; 2: forward along a Dubins path to the car's goal line
-    // a train's length before the goal.
+    // a train's length before the goal; 3: reversing along a Dubins path of
+    // the last trailer's axle to its goal line a train's length before the
+    // goal.
     dubins_paths_.clear();
+    rev_paths_.clear();
     const double lead = train_length_ + wb_;
     Pose pre = goal_poses_[0];
     pre.position -= lead * Eigen::Vector2d(std::cos(pre.heading), std::sin(pre.heading));
-    if (dubins_shot) {
-      // Every word at 1.2 and 1.6 times the train's turning radius, shortest
-      // first (the shortest often clips an obstacle its neighbour misses),
-      // but those whose net turn ends a full turn (or more) from the goal's
-      // heading: headings are continuous, and such a shot cannot end in the
-      // goal region.
-      for (double factor : {1.2, 1.6}) {
-        for (const DubinsPath& path : DubinsPaths(car, pre, factor * wb_ / std::tan(fwd_shot_steer_))) {
-          if (std::abs(DubinsPose(car, path, path.total()).heading - pre.heading) < M_PI) {
-            dubins_paths_.push_back(path);
-          }
+    Pose pre_back = goal_poses_[nb_ - 1];
+    pre_back.position += lead * Eigen::Vector2d(std::cos(pre_back.heading), std::sin(pre_back.heading));
+    pre_back.heading += M_PI;
+    // Every word at each factor times the turning radius (forward 1.2 and
+    // 1.6; reversing rev_factors_), shortest first for each (the shortest
+    // often clips an obstacle its neighbour misses), but
+    // those whose net turn ends a full turn (or more) from the goal's
+    // heading: headings are continuous, and such a shot cannot end in the
+    // goal region.
+    auto words = [](const Pose& from, const Pose& to, double radius, std::vector<DubinsPath>* out,
+                    const std::vector<double>& factors) {
+      for (double factor : factors) {
+        for (const DubinsPath& path : DubinsPaths(from, to, factor * radius)) {
+          if (std::abs(DubinsPose(from, path, path.total()).heading - to.heading) < M_PI) out->push_back(path);
         }
       }
+    };
+    if (dubins_shot && dubins_shots_) words(car, pre, wb_ / std::tan(fwd_shot_steer_), &dubins_paths_, {1.2, 1.6});
+    if (dubins_shot && reverse_dubins_shots_) {
+      words(last_back, pre_back, rev_shot_radius_, &rev_paths_, rev_factors_);
     }
-    const int num_attempts = 2 + static_cast<int>(dubins_paths_.size());
+    const int num_forward = static_cast<int>(dubins_paths_.size());
+    const int num_attempts = 2 + num_forward + static_cast<int>(rev_paths_.size());
     for (int attempt = 0; attempt < num_attempts; ++attempt) {
-      const int mode = std::min(attempt, 2);
-      const int dir = mode == 0 ? -1 : 1;
+      const int mode = attempt < 2 ? attempt : (attempt < 2 + num_forward ? 2 : 3);
+      const int dir = mode == 0 || mode == 3 ? -1 : 1;
       if (mode == 0 && !stabilized_) continue;  // reversing without trailers: the search's own primitives
       if (mode < 2 && (!line_shot || dist > o_.shot_radius * wb_)) continue;
       const int body = dir < 0 ? nb_ - 1 : 0;
@@ -961,8 +1269,16 @@ class Search {
       }
       double budget = 1.5 * dist + wb_;
       if (mode == 2) {
-        if (!DubinsReference(car, dubins_paths_[attempt - 2], lead + pos_tol_ + 2.0 * wb_, lead)) continue;
+        if (!DubinsReference(car, dubins_paths_[attempt - 2], lead + pos_tol_ + 2.0 * wb_, lead, false)) continue;
         budget = ref_length_ - 1.5 * wb_;
+      } else if (mode == 3) {
+        if (!DubinsReference(last_back, rev_paths_[attempt - 2 - num_forward], lead + pos_tol_ + 2.0 * wb_, lead,
+                             true)) {
+          continue;
+        }
+        // (the car drives further than the last trailer's axle in a turn:
+        // the trailers' axles are slower there)
+        budget = 1.5 * ref_length_;
       }
       Eigen::VectorXd x = x0, next;
       shot_segs_.clear();
@@ -973,7 +1289,7 @@ class Search {
       double best_gap = std::numeric_limits<double>::infinity(), best_driven = 0;
       Eigen::VectorXd best_x;
       size_t best_count = 0;
-      int near = 0;  // mode 2: the reference point nearest the car (searched forward)
+      int near = 0;  // modes 2 and 3: the reference point nearest the axle (searched forward)
       // poses_ holds x's body poses at the top of every step (GoalGap below
       // places next's, which becomes x).
       veh_.BodyPoses(x, &poses_, nullptr);
@@ -984,7 +1300,7 @@ class Search {
         const double a = dir < 0 ? (p - goal.position).dot(eg) : (goal.position - p).dot(eg);
         // (past the goal; a Dubins shot may pass the goal's line before
         // its path ends there)
-        if (a < -pos_tol_ && (mode != 2 || near >= ref_goal_index_)) break;
+        if (a < -pos_tol_ && (mode < 2 || near >= ref_goal_index_)) break;
         const double heading = poses_[body].heading;
         double steer;
         if (mode == 0) {
@@ -995,17 +1311,17 @@ class Search {
           const double error = WrapAngle(wanted - heading);
           const double reference = std::clamp(-2.0 * error, references_.front(), references_.back());
           steer = StabilizingSteer(veh_, x, reference, levels_.back(), jk_caps_);
+        } else if (mode == 3) {
+          // The last trailer's axle follows the reference (ReversePathTracker).
+          AdvanceNearest(p, &near);
+          const double rate = tracker_->SteerRate(x, Pose{reference_[near], ref_heading_[near]}, ref_curvature_[near]);
+          steer = x[StateIndex::kSteer] + rate * h;
         } else {
           Eigen::Vector2d target;
           if (mode == 1) {
             target = goal.position - (a - lookahead) * eg;
           } else {
-            const int last = static_cast<int>(reference_.size()) - 1;
-            const int window = std::min(last, near + 40);
-            for (int k = near + 1; k <= window; ++k) {
-              if ((reference_[k] - p).squaredNorm() < (reference_[near] - p).squaredNorm()) near = k;
-            }
-            target = reference_[std::min(last, near + static_cast<int>(std::lround(lookahead / ref_spacing_)))];
+            target = PursuitTarget(p, lookahead, &near);
           }
           const Eigen::Vector2d to = target - p;
           const double alpha = WrapAngle(std::atan2(to.y(), to.x()) - heading);
@@ -1052,7 +1368,8 @@ class Search {
       nodes_.push_back(std::move(goal_node));
       goal_node_ = static_cast<int>(nodes_.size()) - 1;
       ++out_.shots_succeeded;
-      out_.dubins_shot = mode == 2;
+      out_.dubins_shot = mode >= 2;
+      out_.reverse_dubins_shot = mode == 3;
       return true;
     }
     ++out_.shots_failed;
@@ -1072,41 +1389,87 @@ class Search {
   // body's rectangle holds the disc of half its width about its centre;
   // the distances are the field's upper bounds), less a tenth of a
   // wheelbase for the tracking, which cuts corners.
-  bool DubinsReference(const Pose& from, const DubinsPath& path, double extend, double lead) {
+  // Reversing (`reverse`), `from` and `path` are the last trailer's axle
+  // moving backwards (headings turned by pi): its centre is checked along
+  // the path, and on the last wheelbase before the goal the bodies
+  // straight ahead of it.
+  bool DubinsReference(const Pose& from, const DubinsPath& path, double extend, double lead, bool reverse) {
     const double total = path.total();
     const int n = std::max(1, static_cast<int>(std::lround(total / (0.1 * wb_))));
     ref_spacing_ = std::max(total / n, 0.05 * wb_);
     ref_length_ = total + extend;
     reference_.clear();
+    ref_heading_.clear();
+    ref_curvature_.clear();
     const double slack = 0.1 * wb_;
     auto clear = [&](const Eigen::Vector2d& c, int body) {
       return (!p_.room || grid_.Inside(c)) && grid_.ClearanceAbove(c) >= 0.5 * fp_[body].width - slack;
     };
     auto heading_axis = [](double th) { return Eigen::Vector2d(std::cos(th), std::sin(th)); };
+    // The body that follows the path, and its axis against the motion's.
+    const int body = reverse ? nb_ - 1 : 0;
+    const double sign = reverse ? -1.0 : 1.0;
     for (int k = 0; k <= n; ++k) {
       const Pose q = DubinsPose(from, path, k * ref_spacing_);
-      if (!clear(q.position + offset_[0] * heading_axis(q.heading), 0)) return false;
+      if (!clear(q.position + sign * offset_[body] * heading_axis(q.heading), body)) return false;
       reference_.push_back(q.position);
+      if (reverse) {
+        // The body's heading is the motion's turned by pi, and its
+        // curvature along the body's heading the motion's negated.
+        ref_heading_.push_back(q.heading - M_PI);
+        ref_curvature_.push_back(-DubinsTurnAt(path, k * ref_spacing_) / path.radius);
+      }
     }
     ref_goal_index_ = n;
     const Pose end = DubinsPose(from, path, total);
     const Eigen::Vector2d e = heading_axis(end.heading);
+    const Eigen::Vector2d axis = sign * e;  // the bodies' axis on the goal's line
     const int m = static_cast<int>(std::ceil(extend / ref_spacing_));
     for (int k = 1; k <= m; ++k) {
       const double along = k * ref_spacing_;
       const Eigen::Vector2d q = end.position + along * e;
       reference_.push_back(q);
+      if (reverse) {
+        ref_heading_.push_back(end.heading - M_PI);
+        ref_curvature_.push_back(0.0);
+      }
       if (along > lead + pos_tol_) continue;  // past the goal: driven only while it gets closer
-      if (!clear(q + offset_[0] * e, 0)) return false;
+      if (!clear(q + offset_[body] * axis, body)) return false;
       if (along < train_length_) continue;
       Eigen::Vector2d axle = q;
-      for (int b = 1; b < nb_; ++b) {
-        const TrailerParams& t = veh_.params().trailers[b - 1];
-        axle -= (t.hitch_offset + t.hitch_to_axle) * e;
-        if (!clear(axle + offset_[b] * e, b)) return false;
+      if (!reverse) {
+        for (int b = 1; b < nb_; ++b) {
+          const TrailerParams& t = veh_.params().trailers[b - 1];
+          axle -= (t.hitch_offset + t.hitch_to_axle) * axis;
+          if (!clear(axle + offset_[b] * axis, b)) return false;
+        }
+      } else {
+        for (int b = nb_ - 1; b >= 1; --b) {
+          const TrailerParams& t = veh_.params().trailers[b - 1];
+          axle += (t.hitch_offset + t.hitch_to_axle) * axis;
+          if (!clear(axle + offset_[b - 1] * axis, b - 1)) return false;
+        }
       }
     }
     return true;
+  }
+
+  // The reference sample nearest an axle at p, searched forward from
+  // *near (at most 40 samples on) and kept there.
+  void AdvanceNearest(const Eigen::Vector2d& p, int* near) const {
+    const int last = static_cast<int>(reference_.size()) - 1;
+    const int window = std::min(last, *near + 40);
+    for (int k = *near + 1; k <= window; ++k) {
+      if ((reference_[k] - p).squaredNorm() < (reference_[*near] - p).squaredNorm()) *near = k;
+    }
+  }
+
+  // Pure pursuit's target on reference_ for an axle at p: the sample
+  // `lookahead` past the nearest one (AdvanceNearest).
+  Eigen::Vector2d PursuitTarget(const Eigen::Vector2d& p, double lookahead, int* near) const {
+    AdvanceNearest(p, near);
+    const int last = static_cast<int>(reference_.size()) - 1;
+    return reference_[std::min(last, *near + static_cast<int>(std::lround(lookahead / ref_spacing_)))];
   }
 
   // The path of a search that found one: the chain of primitives to the
@@ -1392,8 +1755,14 @@ class Search {
   std::vector<Eigen::Vector2d> reference_;
   double ref_spacing_ = 1, ref_length_ = 0;
   int ref_goal_index_ = 0;
-  bool dubins_shots_ = false;
-  std::vector<DubinsPath> dubins_paths_;
+  bool dubins_shots_ = false, reverse_dubins_shots_ = false;
+  static constexpr std::array<double, 5> kReverseFactors{1.2, 1.6, 2.0, 2.8, 4.0};
+  double rev_shot_radius_ = 1;
+  std::vector<double> rev_factors_;
+  std::optional<ReversePathTracker> tracker_;
+  // Reversing, the reference's body heading and curvature at each sample.
+  std::vector<double> ref_heading_, ref_curvature_;
+  std::vector<DubinsPath> dubins_paths_, rev_paths_;
   std::unordered_set<uint64_t> dubins_tried_;
   bool stabilized_ = false;
   std::vector<double> references_, jk_caps_;

@@ -25,6 +25,7 @@
 #include "cartrailer/model/geometry.h"
 #include "cartrailer/plan/constraints.h"
 #include "cartrailer/plan/fourier_basis.h"
+#include "cartrailer/plan/front_end.h"
 #include "cartrailer/plan/path_integrator.h"
 #include "cartrailer/sim/lower_level.h"
 #include "cartrailer/trajectory/trajectory.h"
@@ -155,6 +156,18 @@ TEST(VehicleAllocation, DriveColumnWithAndWithoutJacobianAllocatesNothing) {
   Eigen::MatrixXd J(v.state_dim(), v.state_dim());
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, nullptr); }), 0);
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, &J); }), 0);
+}
+
+// The reverse shots' tracker runs at every step of every shot.
+TEST(FrontEndAllocation, ReversePathTrackerSteerRateAllocatesNothing) {
+  const Planned& d = Dock();
+  const Vehicle& v = d.scenario.problem.vehicle;
+  const ReversePathTracker tracker(v, 0.1, 0.05, {0.0, 0.01, -0.01}, {1.2});
+  const Eigen::VectorXd x = d.plan.result.nodes.col(d.plan.result.nodes.cols() / 2);
+  const Pose reference{Eigen::Vector2d(1.0, 2.0), 0.4};
+  double rate = 0;
+  EXPECT_EQ(AllocationsOf([&] { rate = tracker.SteerRate(x, reference, 0.008); }), 0);
+  EXPECT_TRUE(std::isfinite(rate));
 }
 
 // The exact checks' footprint polygon, written in place: nothing once it

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <regex>
@@ -619,6 +620,158 @@ TEST(FrontEnd, TrainSteerLimitHoldsTheSteadyHitchAnglesAtTheFractionOfTheirLimit
   EXPECT_EQ(TrainSteerLimit(Catmobile(0), Deg(30), {}, 0.8), Deg(30));
 }
 
+// The steady turn of a curvature against the model: driven forward at its
+// steering angle for long, the train settles onto its hitch angles (the
+// model's own answer, by integration), and the last trailer's axle then
+// turns with that curvature. A curvature no steady turn has: false.
+TEST(FrontEnd, ReversePathTrackersSteadyTurnIsTheModelsSettledForwardTurn) {
+  for (int trailers : {1, 2, 3}) {
+    SCOPED_TRACE(trailers);
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const ReversePathTracker tracker(v, 0.16, 0.8);
+    for (double k : {0.12, -0.2}) {
+      SCOPED_TRACE(k);
+      Eigen::VectorXd steady;
+      ASSERT_TRUE(tracker.SteadyTurn(k, &steady));
+      ASSERT_EQ(steady.size(), trailers + 1);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+      x[StateIndex::kSteer] = steady[trailers];
+      x = DriveSegment(v, x, FrontEndSegment{1, 200.0, x[StateIndex::kSteer], x[StateIndex::kSteer]}, 8000);
+      for (int t = 1; t <= trailers; ++t) {
+        EXPECT_NEAR(Vehicle::Jackknife(x, t), steady[trailers - t], 1e-6) << "trailer " << t;
+      }
+      // The last axle's heading turned per its distance driven.
+      Eigen::MatrixXd samples;
+      DriveSegment(v, x, FrontEndSegment{1, 2.0, x[StateIndex::kSteer], x[StateIndex::kSteer]}, 400, &samples);
+      double travelled = 0, turned = 0;
+      std::vector<Pose> a, b;
+      v.BodyPoses(x, &a, nullptr);
+      for (int c = 0; c < samples.cols(); ++c) {
+        v.BodyPoses(samples.col(c), &b, nullptr);
+        travelled += (b.back().position - a.back().position).norm();
+        turned += b.back().heading - a.back().heading;
+        a = b;
+      }
+      EXPECT_NEAR(turned / travelled, k, 1e-6 * std::abs(k) + 1e-9);
+    }
+    Eigen::VectorXd none;  // (the first hitch angle would pass 90 degrees)
+    EXPECT_FALSE(tracker.SteadyTurn(5.0, &none));
+    EXPECT_EQ(none, Eigen::VectorXd::Zero(trailers + 1));
+    Eigen::VectorXd straight;
+    EXPECT_TRUE(tracker.SteadyTurn(0.0, &straight));
+    EXPECT_EQ(straight, Eigen::VectorXd::Zero(trailers + 1));
+  }
+}
+
+// The tracker against the model in closed loop, reversing at its own
+// steps: onto a straight line from 0.5 wheelbases aside and 10 degrees
+// askew, and from a straight train onto a circle it cannot turn onto at
+// once (1.2 times the radius of the steady turn that holds the hitch
+// angles at 80 % of 50-degree limits; with three trailers, whose transient
+// there jackknifes, 2.8 times), with 1 to 3 trailers; the hitch angles
+// stay within their limits throughout, and BacksOntoCircle agrees. The
+// cascade the search's reverse primitives use (StabilizingSteer, holding
+// the last hitch angle at the steady one) jackknifes on the two-trailer
+// circle.
+TEST(FrontEnd, AReversePathTrackerBacksATrainOntoALineAndOntoACircle) {
+  for (int trailers : {1, 2, 3}) {
+    SCOPED_TRACE(trailers);
+    const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+    const std::vector<double> limits(trailers, Deg(50));
+    const double steer = TrainSteerLimit(v, Deg(30), limits, 0.8);
+    double r2 = std::pow(1.0 / std::tan(steer), 2);
+    for (const TrailerParams& t : v.params().trailers) r2 += t.hitch_offset * t.hitch_offset - t.hitch_to_axle * t.hitch_to_axle;
+    ASSERT_GT(r2, 0.0);
+    const double tight = 1.0 / (1.2 * std::sqrt(r2));
+    const double k = trailers < 3 ? tight : 1.0 / (2.8 * std::sqrt(r2));
+    const double step = 0.16, max_rate = 0.8;
+    const ReversePathTracker tracker(v, step, max_rate, {0.0, tight, -tight, k, -k}, limits);
+    EXPECT_LT(tracker.closed_loop_radius(), 1.0);
+    ASSERT_EQ(tracker.schedule().size(), 5u);
+    // Reverses `distance` with the tracker against `reference` (the
+    // nearest reference pose of the last axle and the curvature there);
+    // the largest hitch angle on the way.
+    auto drive = [&](Eigen::VectorXd* x, double distance,
+                     const std::function<std::pair<Pose, double>(const Eigen::Vector2d&)>& reference) {
+      double worst = 0;
+      std::vector<Pose> poses;
+      for (int i = 0; i < static_cast<int>(distance / step); ++i) {
+        v.BodyPoses(*x, &poses, nullptr);
+        const auto [ref, curvature] = reference(poses.back().position);
+        const double rate = tracker.SteerRate(*x, ref, curvature);
+        EXPECT_LE(std::abs(rate), max_rate);
+        const double now = (*x)[StateIndex::kSteer];
+        *x = DriveSegment(v, *x, FrontEndSegment{-1, step, now, std::clamp(now + rate * step, -Deg(30), Deg(30))}, 1);
+        for (int t = 1; t <= trailers; ++t) worst = std::max(worst, std::abs(Vehicle::Jackknife(*x, t)));
+        if (worst > M_PI / 2) break;  // jackknifed
+      }
+      return worst;
+    };
+    // The line y = 0, heading 0 (the train backs towards -x).
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+    x[StateIndex::kY] = 0.5;
+    for (int b = 0; b <= trailers; ++b) x[StateIndex::Heading(b)] = Deg(10);
+    EXPECT_LT(drive(&x, 40.0, [](const Eigen::Vector2d& p) { return std::pair{Pose{Eigen::Vector2d(p.x(), 0.0), 0.0}, 0.0}; }),
+              Deg(50));
+    std::vector<Pose> poses;
+    v.BodyPoses(x, &poses, nullptr);
+    EXPECT_LT(std::abs(poses.back().position.y()), 0.02);
+    EXPECT_LT(std::abs(poses.back().heading), 0.01);
+    for (int t = 1; t <= trailers; ++t) EXPECT_LT(std::abs(Vehicle::Jackknife(x, t)), 0.01);
+    // The circle of curvature c through the last axle, tangent to the
+    // straight train there.
+    auto circle = [&](double c) {
+      Eigen::VectorXd y = Eigen::VectorXd::Zero(v.state_dim());
+      std::vector<Pose> q;
+      v.BodyPoses(y, &q, nullptr);
+      const Eigen::Vector2d centre = q.back().position + Eigen::Vector2d(0.0, 1.0 / c);
+      const double worst = drive(&y, 8.0 / c, [&](const Eigen::Vector2d& p) {
+        const Eigen::Vector2d d = p - centre;
+        const double angle = std::atan2(d.y(), d.x());
+        return std::pair{Pose{centre + (1.0 / c) * Eigen::Vector2d(std::cos(angle), std::sin(angle)), angle + M_PI / 2}, c};
+      });
+      v.BodyPoses(y, &q, nullptr);
+      return std::tuple{worst, std::abs((q.back().position - centre).norm() - 1.0 / c), y};
+    };
+    const auto [worst, off, y] = circle(k);
+    EXPECT_LT(worst, Deg(50));
+    EXPECT_LT(off, 0.05);
+    Eigen::VectorXd steady;
+    ASSERT_TRUE(tracker.SteadyTurn(k, &steady));
+    for (int t = 1; t <= trailers; ++t) EXPECT_NEAR(Vehicle::Jackknife(y, t), steady[trailers - t], 0.01) << t;
+    EXPECT_TRUE(tracker.BacksOntoCircle(k, limits, Deg(30)));
+    EXPECT_TRUE(tracker.BacksOntoCircle(-k, limits, Deg(30)));
+    if (trailers == 3) {
+      EXPECT_GT(std::get<0>(circle(tight)), Deg(50));
+      EXPECT_FALSE(tracker.BacksOntoCircle(tight, limits, Deg(30)));
+    }
+    if (trailers == 2) {
+      // The cascade on the same circle: the hitch angle it holds is the
+      // steady one, and the train jackknifes in the transient.
+      Eigen::VectorXd z = Eigen::VectorXd::Zero(v.state_dim());
+      double cascade_worst = 0;
+      for (int i = 0; i < static_cast<int>(8.0 / k / step); ++i) {
+        const double now = z[StateIndex::kSteer];
+        const double cmd = StabilizingSteer(v, z, steady[0], Deg(30), {0.8 * Deg(50)});
+        z = DriveSegment(v, z, FrontEndSegment{-1, step, now, std::clamp(cmd, now - max_rate * step, now + max_rate * step)}, 1);
+        for (int t = 1; t <= trailers; ++t) cascade_worst = std::max(cascade_worst, std::abs(Vehicle::Jackknife(z, t)));
+      }
+      EXPECT_GT(cascade_worst, Deg(50));
+    }
+  }
+  const Vehicle car = Catmobile(0);
+  EXPECT_THROW(ReversePathTracker(car, 0.16, 0.8), Error);
+  const Vehicle two = Catmobile(2);
+  EXPECT_THROW(ReversePathTracker(two, 0.0, 0.8), Error);
+  EXPECT_THROW(ReversePathTracker(two, 0.16, std::numeric_limits<double>::infinity()), Error);
+  EXPECT_THROW(ReversePathTracker(two, 0.16, 0.8, {}), Error);
+  EXPECT_THROW(ReversePathTracker(two, 0.16, 0.8, {0.0}, {Deg(50)}), Error);
+  EXPECT_THROW(ReversePathTracker(two, 0.16, 0.8, {0.0}, {Deg(50), 0.0}), Error);
+  EXPECT_THROW(ReversePathTracker(two, 0.16, 0.8, {1e3}), Error);  // no steady turn under 90 degrees
+  const ReversePathTracker ok(two, 0.16, 0.8);
+  EXPECT_THROW(ok.BacksOntoCircle(0.1, {Deg(50)}, Deg(30)), Error);
+}
+
 // A U turn with two trailers in an open room: the search alone fills the
 // basin around the car's goal with bent trains; the Dubins shot drives the
 // train around onto the goal's line a train's length out and straight in.
@@ -650,6 +803,7 @@ TEST(FrontEnd, ADubinsShotDrivesATrainThroughAUTurnOntoTheGoalsLine) {
   ExpectEverySampleClear(mirrored, m);
   FrontEndOptions without = o;
   without.dubins_shots = false;
+  without.reverse_dubins_shots = false;
   const FrontEndResult q = SearchPath(p, without);
   EXPECT_GT(q.nodes_expanded, 10 * r.nodes_expanded) << ToString(q.status);
   // No cells, no Dubins shot.
@@ -658,6 +812,42 @@ TEST(FrontEnd, ADubinsShotDrivesATrainThroughAUTurnOntoTheGoalsLine) {
   EXPECT_EQ(SearchPath(p, none).nodes_expanded, q.nodes_expanded);
   ExpectRejected(o, [](FrontEndOptions& b) { b.dubins_shot_cell = 0; });
   ExpectRejected(o, [](FrontEndOptions& b) { b.dubins_shot_cells = -1; });
+}
+
+// A train of two trailers backed a quarter turn into a dock across an open
+// yard: the reverse Dubins shot (the last trailer as the car, followed by
+// ReversePathTracker) reaches the goal straight in after a few hundred
+// expansions; the search alone needs more than three times as many (331
+// against 1381 when this was written). Mirrored, it turns the other way.
+TEST(FrontEnd, AReverseDubinsShotBacksATrainAlongACurveIntoADock) {
+  FrontEndOptions o;
+  o.time_limit = 600;  // bounded by expansions
+  o.max_expansions = 20000;
+  for (const double side : {1.0, -1.0}) {
+    SCOPED_TRACE(side);
+    const double train = (9.0 + 33.0 + 6.0 + 33.0) / 26.5;  // hitch offsets and hitch-to-axle lengths
+    const double y = side * (-train - 4.0);                 // the dock's axis
+    PlanProblem p = OpenLot(2, Eigen::Vector2d(-10.0 + train, y));
+    p.room = ConvexPolygon::Box(-14, 14, -10, 10, "room");
+    for (int b = 0; b <= 2; ++b) p.start[StateIndex::Heading(b)] = side * M_PI / 2;
+    const double half = 22.5 / 26.5 / 2 + 0.3;  // the trailers' half width and 0.3 of play
+    p.obstacles.push_back({"dock_a", {ConvexPolygon::Box(-13, -8.5, y - half - 2, y - half, "dock_a")}});
+    p.obstacles.push_back({"dock_b", {ConvexPolygon::Box(-13, -8.5, y + half, y + half + 2, "dock_b")}});
+    const FrontEndResult r = SearchPath(p, o);
+    ASSERT_EQ(r.status, FrontEndStatus::kFound) << r.nodes_expanded << " nodes";
+    EXPECT_EQ(r.shots_succeeded, 1);
+    EXPECT_TRUE(r.dubins_shot);
+    EXPECT_TRUE(r.reverse_dubins_shot);
+    EXPECT_EQ(r.segments.back().direction, -1);
+    ExpectEverySampleClear(p, r);
+    const Eigen::VectorXd end = r.states.col(r.states.cols() - 1);
+    for (int b = 0; b <= 2; ++b) EXPECT_LE(std::abs(end[StateIndex::Heading(b)]), r.goal_region_angle);
+    FrontEndOptions without = o;
+    without.reverse_dubins_shots = false;
+    const FrontEndResult q = SearchPath(p, without);
+    EXPECT_FALSE(q.reverse_dubins_shot);
+    EXPECT_GT(q.nodes_expanded, 3 * r.nodes_expanded) << ToString(q.status);
+  }
 }
 
 // Headings are continuous: a goal heading of 270 degrees from 0 is three

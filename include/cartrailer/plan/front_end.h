@@ -154,6 +154,21 @@ struct FrontEndOptions {
   // off in its searches from the goal: there a forward drive is the train
   // backed all the way.)
   bool dubins_shots = true;
+  // With trailers (and stabilized_reverse), also reverse shots along
+  // Dubins paths of the last trailer's axle: the last trailer treated as
+  // the car (every word at 1.2 and 1.6 times the radius its axle turns
+  // with at the train's steady turn of dubins_shots), to its goal line a
+  // train's length plus a wheelbase before the goal, then along the line.
+  // The last trailer's axle pursues the path, the pursuit's curvature
+  // sets its jackknife reference (the steady hitch angle of that turn),
+  // and StabilizingSteer holds it. Tried from the same nodes as the
+  // forward Dubins shots, with a cheap filter of the same kind (the last
+  // trailer's centre half its width clear along the path, the straight
+  // train ahead of it on the goal's line). They find the long reverse of
+  // a train into a dock across a yard, which the search alone reaches
+  // only after tens of thousands of expansions (docs/planner.md). false:
+  // none.
+  bool reverse_dubins_shots = true;
   double dubins_shot_cell = 0.5;  // wheelbases
   int dubins_shot_cells = 500;
   // Search budget.
@@ -193,8 +208,10 @@ struct FrontEndResult {
   int shots_failed = 0;
   int shots_succeeded = 0;
   // Whether the shot that reached the goal followed a Dubins path
-  // (FrontEndOptions::dubins_shots).
+  // (FrontEndOptions::dubins_shots or reverse_dubins_shots), and whether
+  // it was a reverse one.
   bool dubins_shot = false;
+  bool reverse_dubins_shot = false;
   double wall_time_ms = 0.0;
   // Largest distance of an axle from its goal position at the path's end
   // (problem unit), and the largest heading error (rad).
@@ -297,6 +314,72 @@ Eigen::VectorXd DriveSegment(const Vehicle& vehicle, const Eigen::VectorXd& x,
 // n - 1 entries.
 double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double reference, double steer_cap,
                         const std::vector<double>& jackknife_caps);
+
+// A path-following controller for a train reversing along a reference
+// path of its last trailer's axle (as the closed-loop reversing controllers
+// of Ljungqvist et al. 2019): a discrete LQR gain on the linearized error
+// dynamics about the steady turns of a few curvatures (gain scheduling),
+// plus the steady turn of the reference's curvature as feedforward.
+//
+// The error state is z = (e, psi, beta_n, ..., beta_1, delta) less its
+// steady value: e the last trailer's axle's offset to the left of the
+// reference point along the reference's heading, psi its heading's error,
+// beta_i the hitch angles and delta the steering angle; the input is the
+// steering's rate per unit distance driven by the car's rear axle. The
+// linear model is the vehicle's own (its drive column reversed,
+// differentiated at each steady turn by central differences), held over
+// steps of `step` (the distance of one control step) exactly (a matrix
+// exponential); the weights follow Bryson's rule: a wheelbase of offset,
+// 0.3 rad of heading, half of each hitch angle's limit (jackknife_limits,
+// one per trailer; pi/2 without) and 0.5 rad of steering against
+// `max_rate` of steering rate (tighter weights saturated the steering in
+// the transient into a tight turn, and the train jackknifed). At a reference curvature k
+// (of the reference heading per unit distance along it; k > 0 turning
+// left as seen along the trailer's heading) the steady state is the
+// train's steady turn there (TrainSteerLimit's relations, last trailer
+// first), or the straight train where no steady turn has that curvature.
+class ReversePathTracker {
+ public:
+  // Gains scheduled at `curvatures` (those with a steady turn; the
+  // nearest one's gain is used). Throws Error when the vehicle has no
+  // trailers (or more than 29), step or max_rate is not finite and > 0, a
+  // curvature is not finite, jackknife_limits is short or not > 0, or no
+  // curvature has a steady turn. Keeps a copy of the vehicle's parameters.
+  ReversePathTracker(const Vehicle& vehicle, double step, double max_rate,
+                     const std::vector<double>& curvatures = {0.0},
+                     const std::vector<double>& jackknife_limits = {});
+  // The steering rate for state x against the reference pose (the last
+  // trailer's axle position and its body heading there, rad) of curvature
+  // k, clamped to +-max_rate. Allocates nothing.
+  double SteerRate(const Eigen::VectorXd& x, const Pose& reference, double curvature) const;
+  // The steady hitch angles (beta_n first) and steering angle of the
+  // turn of curvature k; false (and the straight train's zeros) where no
+  // steady turn has it with every hitch angle under pi/2.
+  bool SteadyTurn(double curvature, Eigen::VectorXd* steady) const;
+  // Whether the tracker, reversing from the straight train at rest on the
+  // tangent, brings its last axle onto the circle of `curvature` through
+  // it within a turn (the axle within 0.05 wheelbases of the circle
+  // and every hitch angle within 0.02 rad of the steady turn's) while
+  // every hitch angle stays within jackknife_limits (one per trailer) and
+  // with the steering clamped to +-steer_limit: a closed-loop simulation
+  // of the model at the tracker's steps (RK4, DriveSegment). Throws Error
+  // when jackknife_limits is short.
+  bool BacksOntoCircle(double curvature, const std::vector<double>& jackknife_limits, double steer_limit) const;
+  // A scheduled gain K (1 x (n + 3)): the rate is -K (z - z_steady).
+  struct Scheduled {
+    double curvature;
+    Eigen::RowVectorXd gain;
+    double radius;  // the discrete linear closed loop's spectral radius (< 1: stable)
+  };
+  const std::vector<Scheduled>& schedule() const { return schedule_; }
+  // The largest closed-loop spectral radius of the schedule.
+  double closed_loop_radius() const;
+
+ private:
+  VehicleParams params_;
+  double step_, max_rate_;
+  std::vector<Scheduled> schedule_;
+};
 
 // The tightest steering angle, at most steer_limit (rad, in (0, pi/2)),
 // whose steady forward turn keeps every hitch angle within `fraction` of
