@@ -368,8 +368,9 @@ class Portfolio {
   // train backed all the way in the problem itself (a U turn of three
   // trailers in reverse for 900 inches, where the forward drive is 740);
   // and reversing there, the train driven forward along a path planned
-  // for its last trailer (on a generated test dock, a rough path of 389
-  // primitives that the fit could not follow).
+  // for its last trailer (on 4 of 200 generated docks they ended the
+  // search; polished, dock_155's path was 346 inches against 304 from the
+  // start's search).
   static FrontEndOptions ForEnd(const FrontEndOptions& level, bool from_goal) {
     FrontEndOptions fo = level;
     if (from_goal) {
@@ -620,10 +621,10 @@ class Portfolio {
     detail << ", " << fe.segments.size() - turns << " primitives, " << Cusps(fe.segments) << " cusps";
     if (turns > 0) detail << ", " << turns << " turns at standstill";
     if (fe.shots_succeeded > 0) {
-      detail << ", ends with a goal shot" << (fe.reverse_dubins_shot ? " in reverse along a Dubins path of the last trailer"
-                                                       : fe.dubins_shot ? " along a Dubins path"
-                                                                        : "") << " (" << fe.shots_failed
-             << " failed before)";
+      const char* along = fe.reverse_dubins_shot ? " in reverse along a Dubins path of the last trailer"
+                          : fe.dubins_shot         ? " along a Dubins path"
+                                                   : "";
+      detail << ", ends with a goal shot" << along << " (" << fe.shots_failed << " failed before)";
     }
     if (!level.goal_region_by_clearance) detail << ", plain goal region";
     // A towed trailer is unstable in reverse: inputs that follow the rough

@@ -847,6 +847,25 @@ TEST(FrontEnd, AReverseDubinsShotBacksATrainAlongACurveIntoADock) {
     const FrontEndResult q = SearchPath(p, without);
     EXPECT_FALSE(q.reverse_dubins_shot);
     EXPECT_GT(q.nodes_expanded, 3 * r.nodes_expanded) << ToString(q.status);
+    if (side > 0) {
+      // The automatic planner polishes the search from the start that ends
+      // with the shot; its searches from the goal shoot none (there the
+      // train would be driven forward along its last trailer's path).
+      AutoPlanOptions a;
+      a.time_limit = 300;
+      PlannerOptions po;
+      const PlanResult plan = PlanAuto(p, {}, nullptr, po, a);
+      EXPECT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+      bool shot_polished = false;
+      for (const PlanAttempt& at : plan.attempts) {
+        const bool reverse_shot = at.detail.find("in reverse along a Dubins path") != std::string::npos;
+        if (at.kind == "front_end_reversed") {
+          EXPECT_FALSE(reverse_shot) << at.detail;
+        }
+        if (at.kind == "front_end" && at.status == PlanStatus::kConverged) shot_polished = reverse_shot;
+      }
+      EXPECT_TRUE(shot_polished);
+    }
   }
 }
 
@@ -992,6 +1011,30 @@ TEST(FrontEnd, FindsNoPathToAnEnclosedGoal) {
   EXPECT_NE(r.status, FrontEndStatus::kFound);
   EXPECT_TRUE(r.segments.empty());
   EXPECT_LE(r.nodes_expanded, o.max_expansions);
+}
+
+// tests/data/generated/dock_155.yaml (instance 155 of `cartrailer generate
+// dock --count 200 --seed 2026`, one trailer): searched from the goal, the
+// reverse Dubins shots reach the start (the train driven forward along a
+// path planned for its last trailer); polished, that path was 346 inches
+// against 304 from the start's search. So the automatic planner's searches
+// from the goal shoot none.
+TEST(FrontEnd, TheAutomaticPlannersSearchesFromTheGoalShootNoReverseDubinsShots) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_155.yaml");
+  const PlanProblem from_goal = Translated(s.problem, -s.problem.start.head<2>()).Reversed().Scaled(
+      1.0 / s.problem.vehicle.params().wheelbase);
+  const FrontEndResult r = SearchPath(from_goal, AutoPlanOptions::DefaultFrontEndLevels()[0]);
+  ASSERT_EQ(r.status, FrontEndStatus::kFound);
+  EXPECT_TRUE(r.reverse_dubins_shot);
+  AutoPlanOptions a;
+  a.time_limit = 300;
+  const PlanResult plan = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  EXPECT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+  for (const PlanAttempt& at : plan.attempts) {
+    if (at.kind == "front_end_reversed") {
+      EXPECT_EQ(at.detail.find("in reverse along a Dubins path"), std::string::npos) << at.detail;
+    }
+  }
 }
 
 // tests/data/generated/dock_39.yaml (instance 39 of `cartrailer generate

@@ -156,18 +156,19 @@ struct FrontEndOptions {
   bool dubins_shots = true;
   // With trailers (and stabilized_reverse), also reverse shots along
   // Dubins paths of the last trailer's axle: the last trailer treated as
-  // the car (every word at 1.2 and 1.6 times the radius its axle turns
-  // with at the train's steady turn of dubins_shots), to its goal line a
-  // train's length plus a wheelbase before the goal, then along the line.
-  // The last trailer's axle pursues the path, the pursuit's curvature
-  // sets its jackknife reference (the steady hitch angle of that turn),
-  // and StabilizingSteer holds it. Tried from the same nodes as the
-  // forward Dubins shots, with a cheap filter of the same kind (the last
-  // trailer's centre half its width clear along the path, the straight
-  // train ahead of it on the goal's line). They find the long reverse of
-  // a train into a dock across a yard, which the search alone reaches
-  // only after tens of thousands of expansions (docs/planner.md). false:
-  // none.
+  // the car, to its goal line a train's length plus a wheelbase before the
+  // goal, then along the line, followed by ReversePathTracker (a
+  // path-following LQR). The radii: the two smallest of 1.2, 1.6, 2, 2.8
+  // and 4 times the radius the last axle turns with at the train's steady
+  // turn of dubins_shots, whose circle the tracker backs the straight
+  // train onto within the limits (ReversePathTracker::BacksOntoCircle).
+  // Tried from the same nodes as the forward Dubins shots, with a cheap
+  // filter of the same kind (the last trailer's centre half its width
+  // clear along the path, the straight train ahead of it on the goal's
+  // line). They find the long reverse of a train into a dock across a
+  // yard, which the search alone reaches only after thousands of
+  // expansions (docs/planner.md). PlanAuto turns them off in its searches
+  // from the goal. false: none.
   bool reverse_dubins_shots = true;
   double dubins_shot_cell = 0.5;  // wheelbases
   int dubins_shot_cells = 500;
@@ -333,11 +334,12 @@ double StabilizingSteer(const Vehicle& vehicle, const Eigen::VectorXd& x, double
 // 0.3 rad of heading, half of each hitch angle's limit (jackknife_limits,
 // one per trailer; pi/2 without) and 0.5 rad of steering against
 // `max_rate` of steering rate (tighter weights saturated the steering in
-// the transient into a tight turn, and the train jackknifed). At a reference curvature k
-// (of the reference heading per unit distance along it; k > 0 turning
-// left as seen along the trailer's heading) the steady state is the
-// train's steady turn there (TrainSteerLimit's relations, last trailer
-// first), or the straight train where no steady turn has that curvature.
+// the transient into a tight turn, and the train jackknifed). At a
+// reference curvature k (of the reference heading per unit distance along
+// it; k > 0 turning left as seen along the trailer's heading) the steady
+// state is the train's steady turn there (TrainSteerLimit's relations,
+// last trailer first), or the straight train where no steady turn has
+// that curvature.
 class ReversePathTracker {
  public:
   // Gains scheduled at `curvatures` (those with a steady turn; the
@@ -356,8 +358,8 @@ class ReversePathTracker {
   // turn of curvature k; false (and the straight train's zeros) where no
   // steady turn has it with every hitch angle under pi/2.
   bool SteadyTurn(double curvature, Eigen::VectorXd* steady) const;
-  // Whether the tracker, reversing from the straight train at rest on the
-  // tangent, brings its last axle onto the circle of `curvature` through
+  // Whether the tracker, reversing from the straight train (wheels
+  // straight) on the tangent, brings its last axle onto the circle of `curvature` through
   // it within a turn (the axle within 0.05 wheelbases of the circle
   // and every hitch angle within 0.02 rad of the steady turn's) while
   // every hitch angle stays within jackknife_limits (one per trailer) and
