@@ -184,17 +184,24 @@ bool SteadyTurnOf(const VehicleParams& p, double curvature, TrackerVector* stead
   return true;
 }
 
+// The last trailer's axle of state x, as Vehicle::BodyPoses places it
+// (the same expressions, without its allocation).
+Eigen::Vector2d LastAxle(const VehicleParams& p, const Eigen::VectorXd& x) {
+  Eigen::Vector2d axle(x[StateIndex::kX], x[StateIndex::kY]);
+  for (int i = 1; i <= static_cast<int>(p.trailers.size()); ++i) {
+    const TrailerParams& t = p.trailers[i - 1];
+    axle -= t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]) + t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]);
+  }
+  return axle;
+}
+
 // The error state of ReversePathTracker of state x against a reference
 // pose (the last axle's position and body heading): (e, psi, beta_n, ...,
 // beta_1, delta).
 void TrackerError(const VehicleParams& p, const Eigen::VectorXd& x, const Pose& reference, TrackerVector* z) {
   const int n = static_cast<int>(p.trailers.size());
   z->resize(n + 3);
-  Eigen::Vector2d axle(x[StateIndex::kX], x[StateIndex::kY]);
-  for (int i = 1; i <= n; ++i) {
-    const TrailerParams& t = p.trailers[i - 1];
-    axle -= t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]) + t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]);
-  }
+  const Eigen::Vector2d axle = LastAxle(p, x);
   const Eigen::Vector2d left(-std::sin(reference.heading), std::cos(reference.heading));
   (*z)[0] = (axle - reference.position).dot(left);
   (*z)[1] = std::remainder(x[StateIndex::Heading(n)] - reference.heading, 2.0 * M_PI);
@@ -255,12 +262,7 @@ ReversePathTracker::ReversePathTracker(const Vehicle& vehicle, double step, doub
       Pose ref;  // the nearest point of the circle and its heading
       if (k != 0.0) {
         const Eigen::Vector2d c(0.0, 1.0 / k);
-        Eigen::Vector2d axle(x[StateIndex::kX], x[StateIndex::kY]);
-        for (int i = 1; i <= n; ++i) {
-          const TrailerParams& t = params_.trailers[i - 1];
-          axle -= t.hitch_offset * Axis(x[StateIndex::Heading(i - 1)]) + t.hitch_to_axle * Axis(x[StateIndex::Heading(i)]);
-        }
-        const Eigen::Vector2d d = axle - c;
+        const Eigen::Vector2d d = LastAxle(params_, x) - c;
         const double angle = std::atan2(d.y(), d.x());
         ref.position = c + std::abs(1.0 / k) * Axis(angle);
         ref.heading = angle + std::copysign(0.5 * M_PI, k);
@@ -1405,13 +1407,12 @@ class Search {
     auto clear = [&](const Eigen::Vector2d& c, int body) {
       return (!p_.room || grid_.Inside(c)) && grid_.ClearanceAbove(c) >= 0.5 * fp_[body].width - slack;
     };
-    auto heading_axis = [](double th) { return Eigen::Vector2d(std::cos(th), std::sin(th)); };
     // The body that follows the path, and its axis against the motion's.
     const int body = reverse ? nb_ - 1 : 0;
     const double sign = reverse ? -1.0 : 1.0;
     for (int k = 0; k <= n; ++k) {
       const Pose q = DubinsPose(from, path, k * ref_spacing_);
-      if (!clear(q.position + sign * offset_[body] * heading_axis(q.heading), body)) return false;
+      if (!clear(q.position + sign * offset_[body] * Axis(q.heading), body)) return false;
       reference_.push_back(q.position);
       if (reverse) {
         // The body's heading is the motion's turned by pi, and its
@@ -1422,7 +1423,7 @@ class Search {
     }
     ref_goal_index_ = n;
     const Pose end = DubinsPose(from, path, total);
-    const Eigen::Vector2d e = heading_axis(end.heading);
+    const Eigen::Vector2d e = Axis(end.heading);
     const Eigen::Vector2d axis = sign * e;  // the bodies' axis on the goal's line
     const int m = static_cast<int>(std::ceil(extend / ref_spacing_));
     for (int k = 1; k <= m; ++k) {
