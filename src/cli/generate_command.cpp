@@ -22,7 +22,7 @@ void AddGenerateCommand(CLI::App& app, std::function<int()>* run) {
   CLI::App* cmd = app.add_subcommand(
       "generate", "Write COUNT scenarios of FAMILY, each feasible by construction, as DIR/<family>_<index>.yaml");
   cmd->add_option("family", a->family,
-                  "parallel_park, dock, corridor, parking_lot, cluttered, mixed or open")
+                  "parallel_park, dock, corridor, parking_lot, cluttered, mixed, open or street")
       ->required()
       ->check(CLI::IsMember(io::GeneratorFamilies()));
   cmd->add_option("--count", a->count, "Number of scenarios (>= 1)")->required();

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -82,12 +83,19 @@ struct Frame {
 // With `settle`, a piece goes on past `length` (up to 4 x length) until the
 // vehicle has straightened: every jackknife and the steering below 2 deg, as
 // a parked vehicle is.
+// With `standstill`, the piece only swings the steering to knob kappa's
+// command, at most kStandstillSteerStep a sample, the car not moving (the
+// model's steering rate is free of its speed: a driver steering at rest).
+// With `until`, it ends early, as soon as until(state) holds.
 struct Piece {
   double kappa = 0.0;
   double length = 0.0;
   double turn = 0.0;
   bool settle = false;
+  bool standstill = false;
+  std::function<bool(const Eigen::VectorXd&)> until = nullptr;
 };
+constexpr double kStandstillSteerStep = 1.0 * M_PI / 180.0;
 struct Segment {
   double direction = 1.0;  // +1 forward, -1 reverse
   std::vector<Piece> pieces;
@@ -125,12 +133,15 @@ double TotalLength(const VehicleParams& p) {
   return l;
 }
 
+// The families of a full-size car alone, in metres.
+bool FullSizeCar(const std::string& family) { return family == "parking_lot" || family == "street"; }
+
 // Vehicle dimensions within +-30 % of the CATmobile's (../../scenarios), in
-// inches; the car alone and full-size, in metres, for parking_lot.
+// inches; the car alone and full-size, in metres, for parking_lot and street.
 void DrawVehicle(Rng& rng, int trailers, Draw* d) {
   auto near = [&](double nominal) { return Quantize(nominal * rng.Uniform(0.7, 1.3), 4); };
   VehicleParams& p = d->params;
-  if (d->family == "parking_lot") {
+  if (FullSizeCar(d->family)) {
     p.wheelbase = Quantize(rng.Uniform(2.5, 3.0), 4);
     p.rear_overhang = Quantize(rng.Uniform(0.8, 1.1), 4);
     p.front_overhang = Quantize(rng.Uniform(0.8, 1.0), 4);
@@ -150,11 +161,11 @@ void DrawVehicle(Rng& rng, int trailers, Draw* d) {
     t.width = near(22.5);
     p.trailers.push_back(t);
   }
-  const double steer_deg = d->family == "parking_lot" ? rng.Uniform(28, 35) : rng.Uniform(10, 35);
+  const double steer_deg = FullSizeCar(d->family) ? rng.Uniform(28, 35) : rng.Uniform(10, 35);
   d->steer_limit = Quantize(steer_deg, 2) * kDeg;
   d->jackknife_limits.clear();
   for (int i = 0; i < trailers; ++i) d->jackknife_limits.push_back(Quantize(rng.Uniform(15, 80), 2) * kDeg);
-  d->margin = d->family == "parking_lot" ? Quantize(rng.Uniform(0.05, 0.1), 3) : Quantize(rng.Uniform(0.75, 1.25), 2);
+  d->margin = FullSizeCar(d->family) ? Quantize(rng.Uniform(0.05, 0.1), 3) : Quantize(rng.Uniform(0.75, 1.25), 2);
 }
 
 // ---------------------------------------------------------------------------
@@ -201,19 +212,29 @@ bool WithinLimits(const Vehicle& v, const Draw& d, const Eigen::VectorXd& x) {
   return true;
 }
 
-// `h`: the arc length of one RK4 step, which is also the sample spacing.
-std::optional<Witness> Drive(const Vehicle& v, const Draw& d, const std::vector<Segment>& segments, double h) {
+// Drives `seg` on from the witness's last state; false when it broke a
+// limit or a piece did not end as asked. `h`: the arc length of one RK4
+// step, which is also the sample spacing.
+bool Extend(const Vehicle& v, const Draw& d, const Segment& seg, double h, Witness* out) {
   // Steering follows its command as a first-order lag in distance, at most
   // 1.5 rad per wheelbase: continuous steering with a bounded rate.
   const double tau = 0.15 * v.params().wheelbase;
   const double max_rate = 1.5 / v.params().wheelbase;
-  Witness w;
-  Eigen::VectorXd x = d.start;
-  w.states.push_back(x);
-  w.arc.push_back(0.0);
-  double s = 0.0;
-  for (const Segment& seg : segments) {
+  Witness& w = *out;
+  Eigen::VectorXd x = w.states.back();
+  double s = w.arc.back();
+  {
     for (const Piece& piece : seg.pieces) {
+      if (piece.standstill) {
+        const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
+        while (std::abs(cmd - x[StateIndex::kSteer]) > 1e-12) {
+          x[StateIndex::kSteer] += std::clamp(cmd - x[StateIndex::kSteer], -kStandstillSteerStep, kStandstillSteerStep);
+          if (!WithinLimits(v, d, x)) return false;
+          w.states.push_back(x);
+          w.arc.push_back(s);
+        }
+        continue;
+      }
       const double heading0 = LeadHeading(v, x, seg.direction);
       double travelled = 0.0;
       bool turned = piece.turn <= 0;
@@ -230,6 +251,10 @@ std::optional<Witness> Drive(const Vehicle& v, const Draw& d, const std::vector<
           turned = true;
           break;
         }
+        if (piece.until && piece.until(x)) {
+          turned = true;
+          break;
+        }
         const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
         const double rate = std::clamp((cmd - x[StateIndex::kSteer]) / tau, -max_rate, max_rate);
         const Eigen::Vector2d u(seg.direction, rate);
@@ -240,12 +265,27 @@ std::optional<Witness> Drive(const Vehicle& v, const Draw& d, const std::vector<
         x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
         travelled += h;
         s += h;
-        if (!WithinLimits(v, d, x)) return std::nullopt;
+        if (!WithinLimits(v, d, x)) return false;
         w.states.push_back(x);
         w.arc.push_back(s);
       }
-      if (!turned || (piece.settle && !settled())) return std::nullopt;
+      if (!turned || (piece.settle && !settled())) return false;
     }
+  }
+  return true;
+}
+
+Witness Begin(const Draw& d) {
+  Witness w;
+  w.states.push_back(d.start);
+  w.arc.push_back(0.0);
+  return w;
+}
+
+std::optional<Witness> Drive(const Vehicle& v, const Draw& d, const std::vector<Segment>& segments, double h) {
+  Witness w = Begin(d);
+  for (const Segment& seg : segments) {
+    if (!Extend(v, d, seg, h, &w)) return std::nullopt;
   }
   return w;
 }
@@ -408,7 +448,7 @@ int TrailerCount(Rng& rng, const std::string& family) {
   if (family == "corridor") return rng.Int(1, 3);
   if (family == "cluttered") return rng.Int(0, 2);
   if (family == "open") return rng.Int(0, 3);
-  return 0;  // parking_lot: the car alone
+  return 0;  // parking_lot, street: the car alone
 }
 
 // Drive forward past the slot, back in along an S that shifts the vehicle
@@ -779,6 +819,110 @@ void OpenScene(Rng& rng, const Draw& d, const Swept& sw, const std::string& kind
   scene->note = "open yard, " + kind;
 }
 
+// Turning round in a street, as a driver does it: wheels turned at rest,
+// then forward at nearly full lock until the car's front comes to the far
+// side of a band across the street, the wheels turned the other way, back
+// until its rear comes to the near side, and so on (a three-, five- or
+// nine-point turn, as many moves as the band's width needs) until the car
+// has turned by 165-180 deg; then the wheels straightened and a short
+// straight. The band is 1.1-1.7 car lengths wide, the car starting in its
+// lane 0.2-0.6 m off the near side. Empty when the car is stuck (a move of
+// under a twentieth of a wheelbase) or not round in nine moves.
+struct Street {
+  double side = 1.0;  // +1: turning left (the far side on the car's left)
+  double lo = 0.0, hi = 0.0;  // the band, across the start's heading, times side
+  double kappa = 1.0;
+  double first = 0.0, straight = 0.0;
+  double turn = M_PI;
+};
+
+Street DrawStreet(Rng& rng, const Draw& d) {
+  const double car = Length(d.params);
+  Street st;
+  st.side = rng.Sign();
+  st.lo = -(0.5 * d.params.width + rng.Uniform(0.2, 0.6));
+  st.hi = st.lo + rng.Uniform(1.1, 1.7) * car;
+  st.kappa = rng.Uniform(0.9, 1.0);
+  st.first = rng.Uniform(0.0, 0.5) * car;
+  st.straight = rng.Uniform(0.2, 0.8) * car;
+  st.turn = rng.Uniform(165, 180) * kDeg;
+  return st;
+}
+
+std::optional<Witness> DriveStreet(const Vehicle& v, const Draw& d, const Street& st, double h, int* moves) {
+  const Frame f{d.start.head<2>(), d.start[StateIndex::Heading(0)]};
+  const double h0 = d.start[StateIndex::Heading(0)];
+  std::vector<Pose> poses;
+  // The footprint's extent across the street, times side.
+  auto across = [&](const Eigen::VectorXd& x, double* lo, double* hi) {
+    v.BodyPoses(x, &poses, nullptr);
+    *lo = std::numeric_limits<double>::infinity();
+    *hi = -*lo;
+    for (const Vec2& c : FootprintCorners(poses[0], v.BodyFootprint(0))) {
+      const double y = st.side * f.Local(c).y();
+      *lo = std::min(*lo, y);
+      *hi = std::max(*hi, y);
+    }
+  };
+  auto round = [&](const Eigen::VectorXd& x) { return st.side * (x[StateIndex::Heading(0)] - h0) >= st.turn; };
+  auto at_side = [&](const Eigen::VectorXd& x, double direction) {
+    double lo = 0, hi = 0;
+    across(x, &lo, &hi);
+    return direction > 0 ? hi >= st.hi : lo <= st.lo;
+  };
+  const double car = Length(d.params);
+  Witness w = Begin(d);
+  if (st.first > 0 && !Extend(v, d, {1.0, {{0.0, st.first}}}, h, &w)) return std::nullopt;
+  double direction = -1.0;
+  *moves = 0;
+  while (!round(w.states.back())) {
+    if (++*moves > 9) return std::nullopt;
+    direction = -direction;
+    const Eigen::Vector2d from = w.states.back().head<2>();
+    auto until = [&, direction](const Eigen::VectorXd& x) { return round(x) || at_side(x, direction); };
+    Piece swing{direction * st.side * st.kappa, 0.0, 0.0, false, true, nullptr};
+    Piece arc{direction * st.side * st.kappa, 3 * car, 0.0, false, false, until};
+    if (!Extend(v, d, {direction, {swing, arc}}, h, &w)) return std::nullopt;
+    if ((w.states.back().head<2>() - from).norm() < 0.05 * d.params.wheelbase) return std::nullopt;
+  }
+  Piece straighten{0.0, 0.0, 0.0, false, true, nullptr};
+  Piece straight{0.0, st.straight, 0.0, false, false, [&, direction](const Eigen::VectorXd& x) {
+                   return at_side(x, direction);
+                 }};
+  if (!Extend(v, d, {direction, {straighten, straight}}, h, &w)) return std::nullopt;
+  return w;
+}
+
+// A street along the start's heading: a kerb each side slid to a tight
+// clearance (the width is what the witness's turn needs), open 0.3-1.5 car
+// lengths beyond the witness at each end, or closed by a tight end wall
+// ahead (a dead end).
+void StreetScene(Rng& rng, const Draw& d, const Swept& sw, int moves, bool dead_end, Scene* scene) {
+  const double car = Length(d.params);
+  const double reach = 10 * car;
+  const double tol = 1e-4 * d.margin;
+  const Frame f = PoseFrame(sw.car_poses.front());
+  const Aabb ext = LocalBox(sw, f);
+  const double thick = 6 * d.margin;
+  const double behind = rng.Uniform(0.3, 1.5) * car, ahead = rng.Uniform(0.3, 1.5) * car;
+  Named left{"left_kerb", {f.Box(ext.x0 - behind - car, ext.x1 + ahead + car, 0, thick)}};
+  Named right{"right_kerb", {f.Box(ext.x0 - behind - car, ext.x1 + ahead + car, -thick, 0)}};
+  if (!Slide(sw, {&left}, f.Dir(0, 1), Tight(rng, d), reach, tol) ||
+      !Slide(sw, {&right}, f.Dir(0, -1), Tight(rng, d), reach, tol)) {
+    return;
+  }
+  scene->obstacles = {left, right};
+  if (dead_end) {
+    Named end{"end_wall", {f.Box(0, thick, ext.y0 - car, ext.y1 + car)}};
+    if (!Slide(sw, {&end}, f.Dir(1, 0), Tight(rng, d), reach, tol)) return;
+    scene->obstacles.push_back(end);
+  }
+  scene->room = RoomAround(sw, f, {behind, dead_end ? Loose(rng, d) : ahead, Loose(rng, d), Loose(rng, d)},
+                           scene->obstacles);
+  scene->note = std::to_string(moves) + "-point turn" +
+                (dead_end ? ", dead end" : "");
+}
+
 // ---------------------------------------------------------------------------
 // Writing.
 
@@ -925,7 +1069,7 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
   Attempt a;
   Draw& d = a.draw;
   d.family = family;
-  if (family == "parking_lot") {
+  if (FullSizeCar(family)) {
     d.unit = "meter";
     d.unit_length = 1.0;
     d.decimals = 5;
@@ -943,6 +1087,8 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
   int lot_kind = 0;
   bool reverse_in = false, l_shaped = false;
   std::string open_kind;
+  Street street;
+  int street_moves = 0;
   if (family == "parallel_park") segs = ParallelSegments(rng, d);
   else if (family == "dock") segs = DockSegments(rng, d.params);
   else if (family == "corridor") segs = CorridorSegments(rng, d.params, l_shaped = variant < 0.5);
@@ -951,16 +1097,20 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
     reverse_in = lot_kind == 0 && rng.Chance(0.5);
     segs = LotSegments(rng, d, lot_kind, reverse_in, rng.Sign());
   } else if (family == "open") segs = OpenSegments(rng, d.params, &open_kind);
+  else if (family == "street") street = DrawStreet(rng, d);
   else segs = ClutteredSegments(rng, d.params);
 
   // Samples 1/25 of the margin apart, or closer until no footprint corner
   // moves more than a tenth of the margin between samples.
+  auto drive = [&](double h) {
+    return family == "street" ? DriveStreet(v, d, street, h, &street_moves) : Drive(v, d, segs, h);
+  };
   double h = 0.04 * d.margin;
-  std::optional<Witness> w = Drive(v, d, segs, h);
+  std::optional<Witness> w = drive(h);
   if (!w) return std::nullopt;
   const double motion = MaxSampleMotion(v, w->states);
   if (motion > 0.1 * d.margin) {
-    w = Drive(v, d, segs, h * 0.09 * d.margin / motion);
+    w = drive(h * 0.09 * d.margin / motion);
     if (!w) return std::nullopt;
   }
   a.witness = std::move(*w);
@@ -970,6 +1120,7 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
   else if (family == "corridor") CorridorScene(rng, d, sw, l_shaped, &a.scene);
   else if (family == "parking_lot") LotScene(rng, d, sw, lot_kind, reverse_in, &a.scene);
   else if (family == "open") OpenScene(rng, d, sw, open_kind, &a.scene);
+  else if (family == "street") StreetScene(rng, d, sw, street_moves, rng.Chance(0.35), &a.scene);
   else ClutteredScene(rng, d, sw, &a.scene);
   if (a.scene.room.empty()) return std::nullopt;
   // An obstacle wholly outside the room is no obstacle at all.
@@ -985,10 +1136,10 @@ std::optional<Attempt> TryFamily(Rng& rng, const std::string& family, double var
 }  // namespace
 
 const std::vector<std::string>& GeneratorFamilies() {
-  // (mixed draws from the first five: "open", added after it, leaves every
-  // mixed instance of a seed as it was)
+  // (mixed draws from the first five: "open" and "street", added after it,
+  // leave every mixed instance of a seed as it was)
   static const std::vector<std::string> families = {"parallel_park", "dock", "corridor", "parking_lot",
-                                                    "cluttered", "mixed", "open"};
+                                                    "cluttered", "mixed", "open", "street"};
   return families;
 }
 
@@ -996,7 +1147,7 @@ GeneratedScenario GenerateScenario(const std::string& family, int index, std::ui
   const auto& families = GeneratorFamilies();
   if (std::find(families.begin(), families.end(), family) == families.end()) {
     throw Error("generate: unknown family '" + family +
-                "'; use parallel_park, dock, corridor, parking_lot, cluttered, mixed or open");
+                "'; use parallel_park, dock, corridor, parking_lot, cluttered, mixed, open or street");
   }
   if (index < 0) throw Error("generate: index = " + std::to_string(index) + " must be >= 0");
   Rng rng(SplitMix(SplitMix(seed) ^ HashName(family) ^ SplitMix(static_cast<std::uint64_t>(index) + 1)));

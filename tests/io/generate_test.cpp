@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -114,12 +115,13 @@ void WitnessesAreRealisticManeuvers(const Instance& in) {
   const std::vector<int> dirs = Directions(in.g.witness);
   int changes = 0;
   for (size_t k = 1; k < dirs.size(); ++k) changes += dirs[k] != dirs[k - 1];
-  // (open: long drives, forward with a reverse leg at times)
-  const bool open = in.g.drawn_family == "open";
+  // (open: long drives, forward with a reverse leg at times; street: a
+  // three- to nine-point turn)
+  const bool open = in.g.drawn_family == "open", street = in.g.drawn_family == "street";
   if (!open) {
-    EXPECT_GE(changes, 1) << in.g.name;
+    EXPECT_GE(changes, street ? 2 : 1) << in.g.name;
   }
-  EXPECT_LE(changes, open ? 1 : 4) << in.g.name;
+  EXPECT_LE(changes, open ? 1 : (street ? 8 : 4)) << in.g.name;
   // A few car lengths, not a wander.
   double length = 0;
   for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
@@ -131,11 +133,17 @@ void WitnessesAreRealisticManeuvers(const Instance& in) {
   for (const TrailerParams& t : vp.trailers) vehicle += t.hitch_to_axle + t.rear_overhang;
   EXPECT_GT(length, (open ? 2.0 : 1.0) * car) << in.g.name;
   EXPECT_LT(length, (open ? 25.0 : 12.0) * vehicle) << in.g.name;
-  // Steering is continuous: no jump between samples beyond the rate bound.
+  // Steering is continuous: no jump between samples beyond the rate bound,
+  // and where the car stands still (a street's turn: the wheels turned at
+  // rest), at most one degree a sample; only there may it turn at rest.
   for (int k = 0; k + 1 < in.g.witness.cols(); ++k) {
     const double ds = (in.g.witness.col(k + 1).head(2) - in.g.witness.col(k).head(2)).norm();
     const double jump = std::abs(in.g.witness(StateIndex::kSteer, k + 1) - in.g.witness(StateIndex::kSteer, k));
-    ASSERT_LE(jump, 1.5 / vp.wheelbase * ds * 1.01 + 1e-12) << in.g.name << " sample " << k;
+    if (street && ds == 0) {
+      ASSERT_LE(jump, 1.0 * kDeg + 1e-12) << in.g.name << " sample " << k;
+    } else {
+      ASSERT_LE(jump, 1.5 / vp.wheelbase * ds * 1.01 + 1e-12) << in.g.name << " sample " << k;
+    }
   }
 }
 
@@ -152,8 +160,9 @@ void VehiclesAndLimitsAreWithinTheStatedRanges(const Instance& i) {
   }
   const int n = static_cast<int>(p.trailers.size());
   const std::string& f = i.g.drawn_family;
-  if (f == "parking_lot") {
+  if (f == "parking_lot" || f == "street") {
     EXPECT_EQ(i.s.units.length_name, "meter");
+    EXPECT_GE(steer, 28 - 1e-9) << i.g.name;
     EXPECT_EQ(n, 0);
     EXPECT_GE(p.wheelbase, 2.5);
     EXPECT_LE(p.wheelbase, 3.0);
@@ -208,6 +217,32 @@ void SceneOfItsFamily(const Instance& in) {
   if (f == "open") {
     EXPECT_TRUE(HasObstacle(in.s, "yard_1")) << in.g.name << "\n" << in.g.yaml;  // the tight one
   }
+  if (f == "street") {
+    EXPECT_TRUE(HasObstacle(in.s, "left_kerb") && HasObstacle(in.s, "right_kerb")) << in.g.name << "\n" << in.g.yaml;
+    // Turned round: 165-180 deg from the start's heading, in a street
+    // narrower than the car's turning circle (1.1-1.7 car lengths of the
+    // witness's band, and the kerbs a few margins beyond it).
+    const double turned = std::abs(in.s.problem.goal[StateIndex::Heading(0)] - in.s.problem.start[StateIndex::Heading(0)]);
+    EXPECT_GE(turned, 165 * kDeg - 1e-9) << in.g.name;
+    EXPECT_LE(turned, 180 * kDeg + 0.5 * kDeg) << in.g.name;  // (the last move's step past it)
+    const VehicleParams& vp = in.s.problem.vehicle.params();
+    const double radius = vp.wheelbase / std::tan(in.s.problem.steer_limit);
+    const double heading = in.s.problem.start[StateIndex::Heading(0)];
+    const Eigen::Vector2d across(-std::sin(heading), std::cos(heading));
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;  // the kerbs' inner edges
+    for (const Obstacle& o : in.s.problem.obstacles) {
+      if (o.name != "left_kerb" && o.name != "right_kerb") continue;
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for (const Eigen::Vector2d& p : o.pieces[0].vertices()) c += p / o.pieces[0].vertices().size();
+      c -= in.s.problem.start.head(2);
+      for (const Eigen::Vector2d& p : o.pieces[0].vertices()) {
+        const double y = across.dot(p - in.s.problem.start.head(2));
+        if (across.dot(c) > 0) hi = std::min(hi, y);
+        else lo = std::max(lo, y);
+      }
+    }
+    EXPECT_LT(hi - lo, 2 * radius + vp.width) << in.g.name << ": wide enough for a U turn";
+  }
   if (f == "dock") {
     EXPECT_TRUE(HasObstacle(in.s, "back_wall") && HasObstacle(in.s, "left_wall") && HasObstacle(in.s, "right_wall"))
         << in.g.name << "\n" << in.g.yaml;
@@ -254,6 +289,10 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
         if (first.find(kind) != std::string::npos) variants.insert(kind);
       }
     }
+    if (family == "street") {
+      variants.insert(first.find("dead end") != std::string::npos ? "dead end" : "open ends");
+      if (first.find("3-point turn") == std::string::npos) variants.insert("more than three points");
+    }
   }
   EXPECT_TRUE(turned) << "scenes should be rotated";
   // Deterministic: the same arguments give the same bytes (scenario and
@@ -279,6 +318,9 @@ TEST_P(GenerateFamily, InstancesAreFeasibleTightRealisticAndWithinTheRanges) {
   if (family == "open") {
     EXPECT_GE(variants.size(), 2u);
   }
+  if (family == "street") {
+    EXPECT_EQ(variants.size(), 3u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GenerateFamily, testing::ValuesIn(GeneratorFamilies()),
@@ -302,7 +344,7 @@ TEST(Generate, UnknownFamilyOrNegativeIndexThrowsNamingIt) {
 // footprints lazily and boxed them in runs; the bytes held).
 TEST(Generate, CommittedInstancesAreGeneratedAgainByteForByte) {
   for (const char* name : {"cluttered_47", "corridor_128", "dock_66", "mixed_0", "open_19", "parallel_park_0",
-                           "parking_lot_0"}) {
+                           "parking_lot_0", "street_2"}) {
     SCOPED_TRACE(name);
     std::ifstream in(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + name + ".yaml", std::ios::binary);
     ASSERT_TRUE(in.good());

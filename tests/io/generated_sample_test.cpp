@@ -3,8 +3,10 @@
 // docs/planner.md). tests/data/generated/ holds, per family, the first
 // instance of `cartrailer generate FAMILY --count 15 --seed 11` that
 // converged in that benchmark (instance 0; for dock instance 1, dock_0 is
-// one of the set's failures): a guard that they keep converging, not a
-// success rate.
+// one of the set's failures; for street, added later, instance 2 of
+// `cartrailer generate street --count 200 --seed 2026`, a five-point turn
+// in a 7.45 m dead end that plans in 0.2 s): a guard that they keep
+// converging, not a success rate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -196,7 +198,7 @@ TEST(GeneratedSampleDock, ALongerRunOfASearchThatFoundItsPathIsTheSameAndIsSkipp
 
 INSTANTIATE_TEST_SUITE_P(Families, GeneratedSample,
                          testing::Values("parallel_park_0", "dock_1", "corridor_0", "parking_lot_0", "cluttered_0",
-                                         "mixed_0"));
+                                         "mixed_0", "street_2"));
 
 }  // namespace
 }  // namespace cartrailer::io::generated_sample_test

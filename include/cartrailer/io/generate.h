@@ -15,7 +15,8 @@ namespace cartrailer::io {
 
 // The family names: parallel_park, dock, corridor, parking_lot, cluttered,
 // mixed (a random one of the five before it per instance), open (long
-// drives in a yard with room to spare, 0-3 trailers).
+// drives in a yard with room to spare, 0-3 trailers), street (a full-size
+// car turning round in a walled street by a three- or five-point turn).
 const std::vector<std::string>& GeneratorFamilies();
 
 struct GeneratedScenario {
