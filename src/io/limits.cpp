@@ -124,7 +124,7 @@ void CheckPlanMemory(const Scenario& s, std::size_t max_bytes) {
               (blame_steps ? "fourier_terms = " + std::to_string(s.planner.num_terms)
                            : "steps = " + std::to_string(s.planner.num_steps)) +
               " needs about " + FormatBytes(need) + " for the planner's sensitivities (" + Limit(max_bytes) +
-              "); the largest accepted value is " + std::to_string(accepted) + " (400 steps and 51 terms are typical)");
+              "); the largest accepted value is " + std::to_string(accepted) + " (240 steps and 31 terms by default, 400 and 51 in the paper)");
 }
 
 double SimulateMemoryEstimate(const Scenario& s, double num_points, double duration) {

@@ -213,13 +213,13 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   // named guesses need the first cos/sin pair)
   if (o.num_terms < 3 || o.num_terms % 2 == 0) {
     f["fourier_terms"].Fail(std::to_string(o.num_terms) +
-                            " must be odd and >= 3 (the constant, then cos/sin pairs); try 51");
+                            " must be odd and >= 3 (the constant, then cos/sin pairs); try 31");
   }
   o.num_steps = f["steps"].Integer(o.num_steps);
   for (const char* key : {"steps", "fourier_terms"}) {
     s->field_lines[std::string("planner.") + key] = f[key].line() > 0 ? f[key].line() : f.line();
   }
-  if (o.num_steps < 1) f["steps"].Fail("must be >= 1; try 400");
+  if (o.num_steps < 1) f["steps"].Fail("must be >= 1; try 240");
   o.max_iterations = f["max_iterations"].Integer(o.max_iterations);
   if (o.max_iterations < 1) f["max_iterations"].Fail("must be >= 1; try 300");
   o.goal_tolerance = f["goal_tolerance"].Number(o.goal_tolerance);

@@ -10,7 +10,7 @@ namespace cartrailer {
 FourierBasis::FourierBasis(int num_terms) : num_terms_(num_terms) {
   Require(num_terms >= 1 && num_terms % 2 == 1,
           "planner.fourier_terms = " + std::to_string(num_terms) +
-              " must be odd and >= 1 (the constant, then cos and sin pairs); try 51");
+              " must be odd and >= 1 (the constant, then cos and sin pairs); try 31");
 }
 
 void FourierBasis::Evaluate(double s, Eigen::Ref<Eigen::VectorXd> phi) const {

@@ -9,7 +9,7 @@ namespace cartrailer {
 PathIntegrator::PathIntegrator(const Vehicle& vehicle, const FourierBasis& basis, int num_steps)
     : vehicle_(vehicle), basis_(basis), num_steps_(num_steps) {
   Require(num_steps >= 1, "planner.steps = " + std::to_string(num_steps) +
-                              " must be >= 1; try 400");
+                              " must be >= 1; try 240");
   const double h = 1.0 / num_steps_;
   phi_node_.reserve(num_steps_ + 1);
   for (int k = 0; k <= num_steps_; ++k) phi_node_.push_back(basis_.Evaluate(k * h));

@@ -32,7 +32,7 @@ void PlannerOptions::Validate() const {
     m << "planner." << field << " = " << v << " " << want;
     throw Error(m.str());
   };
-  if (num_steps < 1) bad("steps", num_steps, "must be >= 1; try 400");
+  if (num_steps < 1) bad("steps", num_steps, "must be >= 1; try 240");
   if (max_iterations < 1) bad("max_iterations", max_iterations, "must be >= 1; try 300");
   if (!(goal_tolerance > 0) || !std::isfinite(goal_tolerance)) bad("goal_tolerance", goal_tolerance, "must be > 0");
   if (!(penalty_sharpness > 0) || !std::isfinite(penalty_sharpness)) bad("penalty_sharpness", penalty_sharpness, "must be > 0; try 10");

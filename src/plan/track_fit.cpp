@@ -203,22 +203,30 @@ TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start,
   double mu = 1e-4;
   Eigen::MatrixXd A;
   bool stalled = false;
-  while (out.iterations < options.max_iterations && out.deviation > options.tolerance && !stalled) {
+  Eigen::VectorXd current = lambda_0;
+  double current_deviation = deviation;
+  while (out.iterations < options.max_iterations && current_deviation > options.tolerance && !stalled) {
     const Eigen::MatrixXd H_at = H;
     const Eigen::VectorXd g_at = g;
     bool accepted = false;
     for (int attempt = 0; attempt < 6 && !accepted; ++attempt) {
       A = H_at;
       A.diagonal() += mu * H_at.diagonal().cwiseMax(1e-12);
-      const Eigen::VectorXd trial = out.coefficients - A.ldlt().solve(g_at);
+      const Eigen::VectorXd trial = current - A.ldlt().solve(g_at);
       double trial_deviation = 0;
       const double trial_cost = trial.allFinite() ? evaluate(trial, &trial_deviation, true) : INFINITY;
       if (trial_cost < cost) {
         accepted = true;
         stalled = trial_cost > (1 - kStall) * cost;
         cost = trial_cost;
-        out.coefficients = trial;
-        out.deviation = trial_deviation;
+        current = trial;
+        current_deviation = trial_deviation;
+        // (the least squares of every state's error can trade a larger
+        // largest axle distance for smaller others: the best by that is kept)
+        if (trial_deviation < out.deviation) {
+          out.coefficients = trial;
+          out.deviation = trial_deviation;
+        }
         mu = std::max(1e-8, mu * 0.1);
       } else {
         mu *= 10;

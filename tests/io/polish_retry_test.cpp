@@ -22,8 +22,17 @@
 namespace cartrailer::io::polish_retry_test {
 namespace {
 
+// These failures were found with the paper's series, 51 terms and 400
+// steps (the default until session 22): their scenarios keep it.
+Scenario Load(const std::string& name) {
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + name + ".yaml");
+  s.planner.num_terms = 51;
+  s.planner.num_steps = 400;
+  return s;
+}
+
 const Scenario& Dock() {
-  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_11.yaml");
+  static const Scenario s = Load("dock_11");
   return s;
 }
 
@@ -85,7 +94,7 @@ TEST(PolishRetry, WithoutTheRetryTheSameRoughPathDoesNotConverge) {
 
 const Scenario& Corridor() {
   static const Scenario s =
-      LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_147.yaml");
+      Load("corridor_147");
   return s;
 }
 
@@ -110,7 +119,7 @@ TEST(PolishRetry, WithoutTheNonSaturatingPenaltyTheSameRoughPathsDoNotConverge) 
 }
 
 TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAndNoSweepAllowance) {
-  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_3.yaml");
+  static const Scenario s = Load("corridor_3");
   ExpectConvergedThrough(s, "with the non-saturating penalty aiming at the exact check alone");
   EXPECT_NE(PlanAuto(s.problem, s.stages, nullptr, s.planner, FirstSearchOnly(true, false)).status,
             PlanStatus::kConverged);
@@ -124,7 +133,7 @@ TEST(PolishRetry, InACorridorAMarginWideItConvergesWithTheNonSaturatingPenaltyAn
 // default) the first polish converges, in fewer iterations than the stalled
 // run alone took.
 TEST(PolishRetry, TheFirstPolishWithTheNonSaturatingPenaltyConvergesWhereThePapersStalls) {
-  static const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_0.yaml");
+  static const Scenario s = Load("dock_0");
   AutoPlanOptions a;
   a.front_end_levels.resize(1);
   a.named_guesses = false;

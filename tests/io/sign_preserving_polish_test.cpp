@@ -35,7 +35,11 @@ PlanResult PlanWith(const Scenario& s, bool sign_preserving) {
 class SignPreservingPolish : public testing::TestWithParam<std::string> {};
 
 TEST_P(SignPreservingPolish, ConvergesWithFewerDirectionChangesThanTheMinimumNormStep) {
-  const Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + GetParam() + ".yaml");
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + GetParam() + ".yaml");
+  // (the comparison was made with the paper's series, 51 terms and 400
+  // steps, the default until session 22)
+  s.planner.num_terms = 51;
+  s.planner.num_steps = 400;
   const PlanResult kept = PlanWith(s, true);
   const PlanResult paper = PlanWith(s, false);
   ASSERT_EQ(kept.status, PlanStatus::kConverged) << kept.message;

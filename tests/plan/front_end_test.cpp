@@ -1269,8 +1269,11 @@ TEST(AutoPlan, IsDeterministic) {
 // first converges there; after the race, the same guess converges only once
 // every raced search has spent its budget.
 TEST(AutoPlan, NamedGuessesTakeTurnsWithTheRace) {
-  const io::Scenario s =
-      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/double_trailer_shift.yaml");
+  io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/double_trailer_shift.yaml");
+  // (found with the paper's series, 51 terms and 400 steps, the default
+  // until session 22: with 31 a named guess converges before the race)
+  s.planner.num_terms = 51;
+  s.planner.num_steps = 400;
   AutoPlanOptions a;
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
   // The raced levels with 6000 expansions (rounds to 2000, 4000 and 6000):
@@ -1345,7 +1348,11 @@ TEST(AutoPlan, AfterASearchTurningAtStandstillExhaustedItsSpaceTheFinestLevelRun
 }
 
 TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {
-  const io::Scenario s = WithoutPlanner("parallel_park");
+  io::Scenario s = WithoutPlanner("parallel_park");
+  // (found with the paper's series, 51 terms and 400 steps, the default
+  // until session 22)
+  s.planner.num_terms = 51;
+  s.planner.num_steps = 400;
   AutoPlanOptions a;
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
   const PlanResult with = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);

@@ -57,10 +57,15 @@ enum class PenaltyShape {
 };
 
 struct PlannerOptions {
-  // M of eq. (3): Fourier terms per input. Odd, >= 1.
-  int num_terms = 51;
-  // N: RK4 steps on s in [0, 1]. >= 1.
-  int num_steps = 400;
+  // M of eq. (3): Fourier terms per input. Odd, >= 1. The paper's 51 (its
+  // scenarios keep it) against 31 with 240 steps on 210 generated scenarios
+  // of seven families: the same 210 converged, 281 -> 272 direction
+  // changes, the median plan 30-50 % faster (a Newton iteration's cost goes
+  // with N and the Jacobian's 2M columns; docs/planner.md, session 22).
+  int num_terms = 31;
+  // N: RK4 steps on s in [0, 1]. >= 1. About eight per term, as the
+  // paper's 400 for 51.
+  int num_steps = 240;
   // Newton iterations per stage. >= 1.
   int max_iterations = 300;
   // Largest goal error accepted: each position component in wheelbases, each

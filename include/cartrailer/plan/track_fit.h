@@ -45,7 +45,9 @@ struct TrackFitResult {
   // Accepted iterations.
   int iterations = 0;
   // Largest distance of an axle from its place on the rough path over the
-  // sampled nodes (wheelbases): of lambda_0, and of `coefficients`.
+  // sampled nodes (wheelbases): of lambda_0, and of `coefficients`, the
+  // iterate (lambda_0 or an accepted one) where it is least: deviation <=
+  // initial_deviation always.
   double initial_deviation = 0;
   double deviation = 0;
   double wall_time_ms = 0;
