@@ -223,54 +223,52 @@ bool Extend(const Vehicle& v, const Draw& d, const Segment& seg, double h, Witne
   Witness& w = *out;
   Eigen::VectorXd x = w.states.back();
   double s = w.arc.back();
-  {
-    for (const Piece& piece : seg.pieces) {
-      if (piece.standstill) {
-        const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
-        while (std::abs(cmd - x[StateIndex::kSteer]) > 1e-12) {
-          x[StateIndex::kSteer] += std::clamp(cmd - x[StateIndex::kSteer], -kStandstillSteerStep, kStandstillSteerStep);
-          if (!WithinLimits(v, d, x)) return false;
-          w.states.push_back(x);
-          w.arc.push_back(s);
-        }
-        continue;
-      }
-      const double heading0 = LeadHeading(v, x, seg.direction);
-      double travelled = 0.0;
-      bool turned = piece.turn <= 0;
-      auto settled = [&] {
-        if (std::abs(x[StateIndex::kSteer]) > 2 * kDeg) return false;
-        for (int i = 1; i <= v.num_trailers(); ++i) {
-          if (std::abs(Vehicle::Jackknife(x, i)) > 2 * kDeg) return false;
-        }
-        return true;
-      };
-      const double cap = piece.settle ? 4 * piece.length : piece.length;
-      while (travelled < cap && (travelled < piece.length || (piece.settle && !settled()))) {
-        if (piece.turn > 0 && std::abs(LeadHeading(v, x, seg.direction) - heading0) >= piece.turn) {
-          turned = true;
-          break;
-        }
-        if (piece.until && piece.until(x)) {
-          turned = true;
-          break;
-        }
-        const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
-        const double rate = std::clamp((cmd - x[StateIndex::kSteer]) / tau, -max_rate, max_rate);
-        const Eigen::Vector2d u(seg.direction, rate);
-        const Eigen::VectorXd k1 = v.Derivative(x, u);
-        const Eigen::VectorXd k2 = v.Derivative(x + 0.5 * h * k1, u);
-        const Eigen::VectorXd k3 = v.Derivative(x + 0.5 * h * k2, u);
-        const Eigen::VectorXd k4 = v.Derivative(x + h * k3, u);
-        x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-        travelled += h;
-        s += h;
+  for (const Piece& piece : seg.pieces) {
+    if (piece.standstill) {
+      const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
+      while (std::abs(cmd - x[StateIndex::kSteer]) > 1e-12) {
+        x[StateIndex::kSteer] += std::clamp(cmd - x[StateIndex::kSteer], -kStandstillSteerStep, kStandstillSteerStep);
         if (!WithinLimits(v, d, x)) return false;
         w.states.push_back(x);
         w.arc.push_back(s);
       }
-      if (!turned || (piece.settle && !settled())) return false;
+      continue;
     }
+    const double heading0 = LeadHeading(v, x, seg.direction);
+    double travelled = 0.0;
+    bool turned = piece.turn <= 0;
+    auto settled = [&] {
+      if (std::abs(x[StateIndex::kSteer]) > 2 * kDeg) return false;
+      for (int i = 1; i <= v.num_trailers(); ++i) {
+        if (std::abs(Vehicle::Jackknife(x, i)) > 2 * kDeg) return false;
+      }
+      return true;
+    };
+    const double cap = piece.settle ? 4 * piece.length : piece.length;
+    while (travelled < cap && (travelled < piece.length || (piece.settle && !settled()))) {
+      if (piece.turn > 0 && std::abs(LeadHeading(v, x, seg.direction) - heading0) >= piece.turn) {
+        turned = true;
+        break;
+      }
+      if (piece.until && piece.until(x)) {
+        turned = true;
+        break;
+      }
+      const double cmd = SteerCommand(v, d, x, seg.direction, piece.kappa);
+      const double rate = std::clamp((cmd - x[StateIndex::kSteer]) / tau, -max_rate, max_rate);
+      const Eigen::Vector2d u(seg.direction, rate);
+      const Eigen::VectorXd k1 = v.Derivative(x, u);
+      const Eigen::VectorXd k2 = v.Derivative(x + 0.5 * h * k1, u);
+      const Eigen::VectorXd k3 = v.Derivative(x + 0.5 * h * k2, u);
+      const Eigen::VectorXd k4 = v.Derivative(x + h * k3, u);
+      x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      travelled += h;
+      s += h;
+      if (!WithinLimits(v, d, x)) return false;
+      w.states.push_back(x);
+      w.arc.push_back(s);
+    }
+    if (!turned || (piece.settle && !settled())) return false;
   }
   return true;
 }
