@@ -61,7 +61,22 @@ std::vector<FrontEndOptions> AutoPlanOptions::DefaultFrontEndLevels() {
   fine.extra_clearance = 0.01;
   fine.goal_position_tolerance = 0.25;
   fine.goal_heading_tolerance = 8.0 * M_PI / 180.0;
-  return {coarse, uniform, seven, uniform_long, coarse_long, seven_greedy, nine_greedy, fine};
+  // Spaces little larger than the vehicle (a van turning round in a
+  // street 1.15-1.25 of its lengths, a dozen moves of a few degrees each):
+  // one cell size everywhere of a tenth of a wheelbase, 144 heading bins,
+  // primitives of a quarter wheelbase, the wheels turned at standstill
+  // from the start. Last; where a search exhausted its space turning the
+  // wheels at standstill, right after the finest of the others
+  // (finest_first_when_exhausted). Of the session 22 hostile round's four
+  // vans whose every search found nothing, it finds a path for two in
+  // 12000-21000 expansions (docs/planner.md).
+  FrontEndOptions tight = uniform;
+  tight.max_expansions = 40000;
+  tight.cell_size = 0.1;
+  tight.heading_bins = 144;
+  tight.primitive_length = 0.25;
+  tight.turn_at_standstill = true;
+  return {coarse, uniform, seven, uniform_long, coarse_long, seven_greedy, nine_greedy, fine, tight};
 }
 
 void AutoPlanOptions::Validate() const {
@@ -590,6 +605,10 @@ class Portfolio {
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_turning_ = true;
     }
+    if (fe.status == FrontEndStatus::kNoPath && !fo.fine_near_obstacles &&
+        fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
+      exhausted_uniform_[from_goal ? 1 : 0] = true;
+    }
     EndRecord& end = ends_[from_goal ? 1 : 0];
     // (a search the clock stopped says nothing of the space it would reach)
     if (fe.status != FrontEndStatus::kTimeLimit) end.searches += 1;
@@ -816,6 +835,9 @@ class Portfolio {
   // obstacles, exhausted its reachable space within
   // AutoPlanOptions::standstill_retry_share of its budget.
   bool exhausted_turning() const { return exhausted_turning_; }
+  // A search with one cell size everywhere exhausted its reachable space
+  // within that share of its budget, from the start and from the goal.
+  bool exhausted_uniform() const { return exhausted_uniform_[0] && exhausted_uniform_[1]; }
 
  private:
   const PlannerOptions& options_;
@@ -862,6 +884,7 @@ class Portfolio {
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
   bool exhausted_turning_ = false;  // exhausted_turning()
+  bool exhausted_uniform_[2] = {false, false};  // exhausted_uniform(), from each end
   // The searches from each end (from the start, from the goal) that ended
   // by themselves (not by the time limit) and how many of them exhausted
   // their reachable space (FrontEndStatus::kNoPath), after at most
@@ -951,14 +974,37 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   // coarse primitive fits): the finest level first
   // (AutoPlanOptions::finest_first_when_exhausted), not after the long
   // coarse searches, which cannot enter such a slot either.
+  // (A level that turns the wheels at standstill from the start is for
+  // the spaces that even the finest of the others exhausts: it comes
+  // second, after that one.)
   if (auto_options.finest_first_when_exhausted && run.exhausted_turning() && !order.empty()) {
-    size_t finest = order.front();
-    for (size_t level : order) {
-      if (levels[level].cell_size <= levels[finest].cell_size) finest = level;
+    std::vector<size_t> first;
+    for (bool turning : {false, true}) {
+      std::optional<size_t> finest;
+      for (size_t level : order) {
+        if (levels[level].turn_at_standstill != turning) continue;
+        if (!finest || levels[level].cell_size <= levels[*finest].cell_size) finest = level;
+      }
+      if (finest && levels[*finest].cell_size < levels[0].cell_size) first.push_back(*finest);
     }
-    if (levels[finest].cell_size < levels[0].cell_size) {
-      order.erase(std::find(order.begin(), order.end(), finest));
-      order.insert(order.begin(), finest);
+    for (auto it = first.rbegin(); it != first.rend(); ++it) {
+      order.erase(std::find(order.begin(), order.end(), *it));
+      order.insert(order.begin(), *it);
+    }
+  }
+  // One cell size everywhere exhausted its space from both ends (a van in
+  // a street little longer than itself): the finest level that turns the
+  // wheels at standstill from the start first.
+  if (auto_options.finest_first_when_exhausted && run.exhausted_uniform() && !order.empty()) {
+    std::optional<size_t> finest;
+    for (size_t level : order) {
+      if (levels[level].turn_at_standstill && (!finest || levels[level].cell_size <= levels[*finest].cell_size)) {
+        finest = level;
+      }
+    }
+    if (finest && levels[*finest].cell_size < levels[0].cell_size) {
+      order.erase(std::find(order.begin(), order.end(), *finest));
+      order.insert(order.begin(), *finest);
     }
   }
   for (size_t level : order) {

@@ -23,6 +23,7 @@
 #include "../common/catmobile.h"
 #include "../common/front_end_expect.h"
 #include "cartrailer/io/pipeline.h"
+#include "cartrailer/io/plan_io.h"
 #include "cartrailer/io/scenario.h"
 #include "cartrailer/model/error.h"
 #include "cartrailer/plan/auto_plan.h"
@@ -1321,10 +1322,14 @@ TEST(AutoPlan, AfterASearchTurningAtStandstillExhaustedItsSpaceTheFinestLevelRun
   const std::vector<FrontEndOptions> d = AutoPlanOptions::DefaultFrontEndLevels();
   // Small budgets: coarse, uniform (raced), the coarse again with more,
   // and the fine level (the finest cells).
-  a.front_end_levels = {d[0], d[1], d[0], d.back()};
+  // (the fine level is the one before the last, the tight level: it does
+  // not turn the wheels at standstill from the start)
+  const FrontEndOptions& fine = d[d.size() - 2];
+  ASSERT_FALSE(fine.turn_at_standstill);
+  a.front_end_levels = {d[0], d[1], d[0], fine};
   for (int l : {0, 1, 3}) a.front_end_levels[l].max_expansions = 2000;
   a.front_end_levels[2].max_expansions = 3000;
-  ASSERT_LT(d.back().cell_size, d[0].cell_size);
+  ASSERT_LT(fine.cell_size, d[0].cell_size);
   auto first_of = [](const PlanResult& r, const std::string& level) {
     for (size_t i = 0; i < r.attempts.size(); ++i) {
       if (r.attempts[i].detail.rfind(level + ",", 0) == 0) return static_cast<int>(i);
@@ -1345,6 +1350,79 @@ TEST(AutoPlan, AfterASearchTurningAtStandstillExhaustedItsSpaceTheFinestLevelRun
   const PlanResult without = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   EXPECT_GT(first_of(without, "level 3"), first_of(without, "level 2"));
   EXPECT_EQ(without.attempts.size(), with.attempts.size());
+}
+
+// tests/data/hostile/van_kturn_4.yaml (bench/hostile/, session 22): a 6.2 m
+// van turns round in a street 1.22 of its lengths wide, a witness of nine
+// moves. One cell size everywhere exhausts the street from either end in
+// under 1500 expansions; the default levels' last, the tight one (a tenth
+// of a wheelbase, 144 heading bins, primitives of a quarter wheelbase, the
+// wheels turned at standstill), finds a rough path, exactly within the
+// limits and the margin at every sample.
+TEST(FrontEnd, TheTightLevelFindsAVansTurnInAStreetThatOneCellSizeEverywhereExhausts) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/van_kturn_4.yaml");
+  const std::vector<FrontEndOptions> d = AutoPlanOptions::DefaultFrontEndLevels();
+  const FrontEndOptions& uniform = d[1];
+  const FrontEndOptions& tight = d.back();
+  ASSERT_FALSE(uniform.fine_near_obstacles);
+  ASSERT_TRUE(tight.turn_at_standstill);
+  const FrontEndResult exhausted = SearchPath(s.problem, uniform);
+  EXPECT_EQ(exhausted.status, FrontEndStatus::kNoPath);
+  EXPECT_LT(exhausted.nodes_expanded, 0.25 * uniform.max_expansions);
+  const FrontEndResult found = SearchPath(s.problem, tight);
+  ASSERT_EQ(found.status, FrontEndStatus::kFound);
+  EXPECT_LE(found.nodes_expanded, tight.max_expansions);
+  // Every sample of the rough path, driven by the model, within the limits
+  // and clear by the margin (the exact check), and it turns the van round.
+  const int n = s.problem.vehicle.state_dim();
+  Eigen::VectorXd x = s.problem.start;
+  std::vector<Eigen::VectorXd> samples{x};
+  int cusps = 0, moving = 0;  // (the direction of the last segment that moved)
+  for (const FrontEndSegment& seg : found.segments) {
+    Eigen::MatrixXd part;
+    x = DriveSegment(s.problem.vehicle, x, seg, 16, &part);
+    for (int k = 0; k < part.cols(); ++k) samples.push_back(part.col(k));
+    if (seg.length > 0) {
+      cusps += moving != 0 && seg.direction != moving;
+      moving = seg.direction;
+    }
+  }
+  Eigen::MatrixXd states(n, static_cast<int>(samples.size()));
+  for (size_t k = 0; k < samples.size(); ++k) states.col(static_cast<int>(k)) = samples[k];
+  const PathCheck c = CheckPath(s.problem, states);
+  EXPECT_FALSE(c.collided);
+  EXPECT_GE(c.min_clearance, s.problem.clearance_margin);
+  EXPECT_LE(c.steer_excess, 0.0);
+  EXPECT_GE(cusps, 4);  // a street narrower than the turning circle
+  EXPECT_LT(std::abs(x[StateIndex::Heading(0)] - s.problem.goal[StateIndex::Heading(0)]), 0.5);
+}
+
+// The same van: the raced searches with one cell size everywhere exhaust
+// the street from both ends, so the tight level runs first after the race
+// and the named guesses (AutoPlanOptions::finest_first_when_exhausted),
+// before the long searches that cannot enter it either (with it last, the
+// 10 s limit ends the plan first), and its rough path converges.
+TEST(AutoPlan, WhereOneCellSizeEverywhereExhaustsTheSpaceFromBothEndsTheTightLevelRunsFirst) {
+  const io::Scenario s = io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/van_kturn_4.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  a.named_guesses = false;
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  const std::string tight = "level " + std::to_string(a.front_end_levels.size() - 1) + ",";
+  EXPECT_EQ(r.attempts.back().detail.rfind(tight, 0), 0u) << r.attempts.back().detail;
+  int exhausted_uniform_ends = 0;
+  for (const PlanAttempt& at : r.attempts) {
+    // before it, only the race of the first two levels
+    EXPECT_TRUE(at.detail.rfind("level 0,", 0) == 0 || at.detail.rfind("level 1,", 0) == 0 ||
+                at.detail.rfind(tight, 0) == 0)
+        << at.detail;
+    exhausted_uniform_ends += at.detail.rfind("level 1,", 0) == 0 && at.search == "no_path";
+  }
+  EXPECT_GE(exhausted_uniform_ends, 2);
+  const PathCheck c = io::CheckPlan(s, r);
+  EXPECT_FALSE(c.collided);
+  EXPECT_GE(c.min_clearance, s.problem.clearance_margin);
 }
 
 TEST(AutoPlan, ASearchThatExhaustsItsSpaceRacesOnTurningTheWheelsAtStandstill) {

@@ -99,7 +99,13 @@ struct AutoPlanOptions {
   // degrees: the fine level found its path (turning at standstill) after
   // 6.2 s of other searches. (One cell size everywhere exhausts a corridor
   // a few cells wide, where the finest level first cost 7 generated
-  // corridors and mixed scenes 1-3 s each.)
+  // corridors and mixed scenes 1-3 s each.) And when a search with one cell
+  // size everywhere exhausted its space within that share of its budget
+  // from the start and from the goal, the finest level that turns the
+  // wheels at standstill from the start (the default levels' last, the
+  // tight one) runs first: a van turning round in a street 1.15-1.25 of its
+  // lengths wide (session 22's hostile round: 5 -> 7 of 9 converge; 3 of
+  // the 1200 generated plans change).
   bool finest_first_when_exhausted = true;
   // The named guesses (after the race, and in it: named_in_race).
   bool named_guesses = true;
