@@ -99,7 +99,9 @@ struct AutoPlanOptions {
   // degrees: the fine level found its path (turning at standstill) after
   // 6.2 s of other searches. (One cell size everywhere exhausts a corridor
   // a few cells wide, where the finest level first cost 7 generated
-  // corridors and mixed scenes 1-3 s each.) And when a search with one cell
+  // corridors and mixed scenes 1-3 s each.) The finest of the levels that
+  // do not turn the wheels at standstill from the start runs first, and the
+  // finest of those that do (the tight level) second. And when a search with one cell
   // size everywhere exhausted its space within that share of its budget
   // from the start and from the goal, the finest level that turns the
   // wheels at standstill from the start (the default levels' last, the
