@@ -977,35 +977,31 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   // (A level that turns the wheels at standstill from the start is for
   // the spaces that even the finest of the others exhausts: it comes
   // second, after that one.)
+  // The finest of the levels in `order` that turn the wheels at standstill
+  // from the start (or that do not), when finer than the first level.
+  auto finest_of = [&](bool turning) -> std::optional<size_t> {
+    std::optional<size_t> finest;
+    for (size_t level : order) {
+      if (levels[level].turn_at_standstill != turning) continue;
+      if (!finest || levels[level].cell_size <= levels[*finest].cell_size) finest = level;
+    }
+    if (finest && !(levels[*finest].cell_size < levels[0].cell_size)) finest.reset();
+    return finest;
+  };
+  auto to_front = [&](size_t level) {
+    order.erase(std::find(order.begin(), order.end(), level));
+    order.insert(order.begin(), level);
+  };
   if (auto_options.finest_first_when_exhausted && run.exhausted_turning() && !order.empty()) {
-    std::vector<size_t> first;
-    for (bool turning : {false, true}) {
-      std::optional<size_t> finest;
-      for (size_t level : order) {
-        if (levels[level].turn_at_standstill != turning) continue;
-        if (!finest || levels[level].cell_size <= levels[*finest].cell_size) finest = level;
-      }
-      if (finest && levels[*finest].cell_size < levels[0].cell_size) first.push_back(*finest);
-    }
-    for (auto it = first.rbegin(); it != first.rend(); ++it) {
-      order.erase(std::find(order.begin(), order.end(), *it));
-      order.insert(order.begin(), *it);
-    }
+    const std::optional<size_t> plain = finest_of(false), turning = finest_of(true);
+    if (turning) to_front(*turning);
+    if (plain) to_front(*plain);
   }
   // One cell size everywhere exhausted its space from both ends (a van in
   // a street little longer than itself): the finest level that turns the
   // wheels at standstill from the start first.
   if (auto_options.finest_first_when_exhausted && run.exhausted_uniform() && !order.empty()) {
-    std::optional<size_t> finest;
-    for (size_t level : order) {
-      if (levels[level].turn_at_standstill && (!finest || levels[level].cell_size <= levels[*finest].cell_size)) {
-        finest = level;
-      }
-    }
-    if (finest && levels[*finest].cell_size < levels[0].cell_size) {
-      order.erase(std::find(order.begin(), order.end(), *finest));
-      order.insert(order.begin(), *finest);
-    }
+    if (const std::optional<size_t> turning = finest_of(true)) to_front(*turning);
   }
   for (size_t level : order) {
     if (named_pending && (level >= named_before || level < raced) && named_guesses()) return run.Finish();
