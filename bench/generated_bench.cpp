@@ -36,7 +36,8 @@ void Generate(benchmark::State& state) {
   }
   state.SetLabel(Family(static_cast<int>(state.range(0))));
 }
-BENCHMARK(Generate)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+// Every family (open and street included).
+BENCHMARK(Generate)->DenseRange(0, static_cast<int>(ct::io::GeneratorFamilies().size()) - 1)->Unit(benchmark::kMillisecond);
 
 // One iteration plans the whole family; the counters are the benchmark
 // command's figures for it.
@@ -67,7 +68,11 @@ void PlanFamily(benchmark::State& state) {
   state.counters["wall_ms_p95"] = s.wall_p95;
   state.counters["iterations_median"] = s.iterations_median;
 }
-BENCHMARK(PlanFamily)->DenseRange(0, 5)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(PlanFamily)
+    ->DenseRange(0, static_cast<int>(ct::io::GeneratorFamilies().size()) - 1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 
