@@ -862,7 +862,7 @@ std::optional<Witness> DriveStreet(const Vehicle& v, const Draw& d, const Street
       *hi = std::max(*hi, y);
     }
   };
-  auto round = [&](const Eigen::VectorXd& x) { return st.side * (x[StateIndex::Heading(0)] - h0) >= st.turn; };
+  auto turned_round = [&](const Eigen::VectorXd& x) { return st.side * (x[StateIndex::Heading(0)] - h0) >= st.turn; };
   auto at_side = [&](const Eigen::VectorXd& x, double direction) {
     double lo = 0, hi = 0;
     across(x, &lo, &hi);
@@ -873,11 +873,11 @@ std::optional<Witness> DriveStreet(const Vehicle& v, const Draw& d, const Street
   if (st.first > 0 && !Extend(v, d, {1.0, {{0.0, st.first}}}, h, &w)) return std::nullopt;
   double direction = -1.0;
   *moves = 0;
-  while (!round(w.states.back())) {
+  while (!turned_round(w.states.back())) {
     if (++*moves > 9) return std::nullopt;
     direction = -direction;
     const Eigen::Vector2d from = w.states.back().head<2>();
-    auto until = [&, direction](const Eigen::VectorXd& x) { return round(x) || at_side(x, direction); };
+    auto until = [&, direction](const Eigen::VectorXd& x) { return turned_round(x) || at_side(x, direction); };
     Piece swing{direction * st.side * st.kappa, 0.0, 0.0, false, true, nullptr};
     Piece arc{direction * st.side * st.kappa, 3 * car, 0.0, false, false, until};
     if (!Extend(v, d, {direction, {swing, arc}}, h, &w)) return std::nullopt;
