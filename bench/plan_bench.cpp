@@ -67,7 +67,7 @@ void Iteration(benchmark::State& state) {
   ct::PlannerOptions o = s.planner;
   o.num_terms = M;
   o.num_steps = N;
-  const Eigen::VectorXd lambda = ct::InitialGuess("sinusoidal", M, 6.0, 0.3);
+  const Eigen::VectorXd lambda = ct::InitialGuess("sinusoidal", M, 6.0, 0.3, o.basis);
   Eigen::VectorXd psi;
   Eigen::MatrixXd G;
   for (auto _ : state) {

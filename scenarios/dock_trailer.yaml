@@ -34,6 +34,7 @@ obstacles:
 # ---------------------------------------------------------------------------
 planner:
   fourier_terms: 51        # paper
+  basis: fourier           # paper: a Fourier series
   steps: 400
   # Tracked in closed loop: a margin larger than the tracking error.
   clearance_margin: 1.0

@@ -32,6 +32,7 @@ room: {box: {x: [-130, 125], y: [-32, 18]}}   # chosen
 # ---------------------------------------------------------------------------
 planner:
   fourier_terms: 51        # chosen (the paper does not say)
+  basis: fourier           # paper: a Fourier series
   steps: 250
   # Tracked in closed loop: a margin larger than the tracking error.
   clearance_margin: 1.0

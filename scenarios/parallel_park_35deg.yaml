@@ -29,6 +29,7 @@ obstacles:
 # ---------------------------------------------------------------------------
 planner:
   fourier_terms: 51      # paper
+  basis: fourier         # paper: a Fourier series
   steps: 400
   # This plan is the one tracked in closed loop (cartrailer simulate): its
   # margin is larger than the tracking error on the realistic CATmobile.

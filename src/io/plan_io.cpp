@@ -467,6 +467,7 @@ nlohmann::json PlanJson(const Scenario& s, const PlanResult& r, const PathCheck&
   j["cusps"] = CountCusps(r);
   j["path_length"] = PathLength(r) / L;
   j["fourier_terms"] = r.coefficients.size() / 2;
+  j["basis"] = ToString(r.basis);
   j["steps"] = r.nodes.cols() - 1;
   json stages = json::array();
   for (const StageResult& st : r.stages) {

@@ -205,7 +205,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
                "root_penalty", "polish_threshold", "min_step", "time_limit", "objective",
                "improve_iterations", "improve_time_limit", "improve_min_run", "improve_merge_run", "fallback",
-               "rough_path_fit"});
+               "rough_path_fit", "basis"});
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
@@ -214,6 +214,17 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
   if (o.num_terms < 3 || o.num_terms % 2 == 0) {
     f["fourier_terms"].Fail(std::to_string(o.num_terms) +
                             " must be odd and >= 3 (the constant, then cos/sin pairs); try 31");
+  }
+  if (f.Has("basis")) {
+    const std::string basis = f["basis"].String();
+    if (basis == "fourier") {
+      o.basis = InputBasis::kFourier;
+    } else if (basis == "cosine") {
+      o.basis = InputBasis::kCosine;
+    } else {
+      f["basis"].Fail("'" + basis + "' is not a basis; use cosine (the default: a half-range cosine series, "
+                      "both ends free) or fourier (the paper's periodic series)");
+    }
   }
   o.num_steps = f["steps"].Integer(o.num_steps);
   for (const char* key : {"steps", "fourier_terms"}) {
@@ -563,7 +574,7 @@ Eigen::VectorXd InitialCoefficients(const Scenario& s) {
   }
   const std::string shape = s.initial_guess.shape == "auto" ? "forward_backward_forward" : s.initial_guess.shape;
   return InitialGuess(shape, s.planner.num_terms, s.initial_guess.speed_amplitude,
-                      s.initial_guess.steer_amplitude);
+                      s.initial_guess.steer_amplitude, s.planner.basis);
 }
 
 bool HasGivenGuess(const Scenario& s) {

@@ -668,7 +668,7 @@ class Portfolio {
     }
     const PlanProblem polish = polish_from_goal ? p.Reversed() : p;
     segments.front().steer_start = polish.start[StateIndex::kSteer];
-    Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms);
+    Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms, options_.basis);
     double fit_ms = 0;
     if (auto_.track_fit.max_iterations > 0) {
       // The rough path's own states, seen backwards when replayed (node k of
@@ -680,7 +680,8 @@ class Portfolio {
       Eigen::MatrixXd reference = SegmentStates(normalized.vehicle, normalized.start, fe.segments, options_.num_steps);
       if (replayed) reference = reference.rowwise().reverse().eval();
       const TrackFitResult fit =
-          TrackStates(normalized_polish.vehicle, normalized_polish.start, reference, lambda, auto_.track_fit);
+          TrackStates(normalized_polish.vehicle, normalized_polish.start, reference, lambda, options_.basis,
+                      auto_.track_fit);
       lambda = fit.coefficients;
       fit_ms = fit.wall_time_ms;
       detail << ", fit tracked in " << fit.iterations << " iterations (axles off the rough path by "
@@ -696,7 +697,7 @@ class Portfolio {
     // Reverse the polished path and polish it in the true direction.
     const double first_ms = r.wall_time_ms + ms;
     const int first_iterations = r.iterations;
-    PlanResult back = Polish(p, main, ReverseCoefficients(r.coefficients), &detail);
+    PlanResult back = Polish(p, main, ReverseCoefficients(r.coefficients, options_.basis), &detail);
     back.wall_time_ms += first_ms;
     back.iterations += first_iterations;
     detail << ", polished reversed in " << first_iterations << " iterations";
@@ -726,7 +727,7 @@ class Portfolio {
 
   bool Named(const NamedStart& n, bool last) {
     named_tried_ = true;
-    const Eigen::VectorXd lambda = InitialGuess(n.shape, options_.num_terms, n.speed, n.steer);
+    const Eigen::VectorXd lambda = InitialGuess(n.shape, options_.num_terms, n.speed, n.steer, options_.basis);
     std::vector<PlanStage> stages(1);
     if (n.free_first && !local_.obstacles.empty()) {
       PlanStage free;
@@ -760,7 +761,7 @@ class Portfolio {
 
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
     if (auto_.given_origin == PathOrigin::kGoal) {
-      PlanResult r = Run(local_.Reversed(), stages, ReverseCoefficients(lambda), false, 0);
+      PlanResult r = Run(local_.Reversed(), stages, ReverseCoefficients(lambda, options_.basis), false, 0);
       return Record(ReversedPlan(r), "given", "the given coefficients and stages, integrated from the goal");
     }
     PlanResult r = Run(local_, stages, lambda, false, 0);
@@ -775,7 +776,7 @@ class Portfolio {
       PlannerOptions o = options_;
       o.max_iterations = 1;
       const std::vector<PlanStage> main(1);
-      best_ = Plan(local_, main, InitialGuess("forward_backward_forward", o.num_terms, 6, 0), o);
+      best_ = Plan(local_, main, InitialGuess("forward_backward_forward", o.num_terms, 6, 0, o.basis), o);
       // (not that iteration's cap: the time ran out before any start ran)
       if (best_.status != PlanStatus::kConverged && Remaining() <= 0) best_.status = PlanStatus::kTimeLimit;
       have_best_ = true;

@@ -1982,8 +1982,8 @@ SegmentPoint SegmentAt(const std::vector<FrontEndSegment>& segs, double s) {
   return {k, std::clamp(dist - acc, 0.0, segs[k].length)};
 }
 
-Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int num_terms) {
-  FourierBasis basis(num_terms);
+Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int num_terms, InputBasis kind) {
+  FourierBasis basis(num_terms, kind);
   Require(!segs.empty(), "FitCoefficients: the path has no segments");
   for (const FrontEndSegment& sg : segs) {
     Require(sg.length >= 0 && std::isfinite(sg.length) && (sg.direction == 1 || sg.direction == -1) &&

@@ -143,11 +143,7 @@ double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double
     if (options.objective != PlanObjective::kCuspsAndLength || options.cusp_weight == 0) continue;
     // Smooth count of direction changes: tanh(u1 / scale) swings by 2 at
     // each, so C = 1/2 int |d tanh(u1 / scale) / ds| ds.
-    dphi.setZero();
-    for (int k = 1; 2 * k < M + 1; ++k) {
-      dphi[2 * k - 1] = -2 * M_PI * k * phi[2 * k];
-      dphi[2 * k] = 2 * M_PI * k * phi[2 * k - 1];
-    }
+    basis.EvaluateDerivative(s, dphi);
     const double u1p = dphi.dot(lambda.head(M));
     const double th = std::tanh(u1 / cusp_scale);
     const double sech2 = 1 - th * th;
@@ -302,7 +298,11 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   }
   const double L0 = problem.vehicle.params().wheelbase;
   const PlanProblem staged = StageProblem(problem, stages.back());
-  const FourierBasis basis(options.num_terms);
+  const FourierBasis basis(options.num_terms, options.basis);
+  // The periodic series ties u(0) to u(1): a pattern whose first and last
+  // directions differ rests at both ends (PlanStage::rest_at_ends). The
+  // cosine series has both ends free, and no such rows.
+  const bool periodic = options.basis == InputBasis::kFourier;
   // The cusp count's switching speed: 5% of the plan's top speed, held
   // fixed so the cost is one smooth function over the whole improvement.
   const double cusp_scale =
@@ -368,7 +368,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     bool rest = false;
     int kept = 0;
     const std::vector<signed char> pattern =
-        MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run, window, &rest, &kept);
+        MergeShortRuns(SpeedInWheelbases(plan, L0), improve.min_run, window, periodic ? &rest : nullptr, &kept);
     if (kept < max_cusps) try_pattern(pattern, rest, false, improve.cleanup_iterations, 3);
   }
   out.cleanup_ms = 1e3 * Seconds(t0);
@@ -397,7 +397,7 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
       if (shortest < 0) break;
       ++out.merges_tried;
       bool rest = false;
-      const std::vector<signed char> pattern = MergeRun(speed, shortest, window, &rest, nullptr);
+      const std::vector<signed char> pattern = MergeRun(speed, shortest, window, periodic ? &rest : nullptr, nullptr);
       if (try_pattern(pattern, rest, /*clip=*/true, improve.merge_iterations, /*stall=*/4)) {
         ++out.merges_accepted;
         refused.clear();
@@ -417,8 +417,9 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
   PlanStage correction = stages.back();
   correction.max_iterations = improve.correction_iterations;
   auto hold_pattern = [&](const PlanResult& current) {
+    correction.rest_at_ends = false;
     correction.direction = MergeShortRuns(SpeedInWheelbases(current, L0), 0.0, window,
-                                          &correction.rest_at_ends, nullptr);
+                                          periodic ? &correction.rest_at_ends : nullptr, nullptr);
   };
   hold_pattern(out.plan);
   const int n = problem.vehicle.state_dim();

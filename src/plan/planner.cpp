@@ -26,7 +26,7 @@ std::string ToString(PlanStatus status) {
 }
 
 void PlannerOptions::Validate() const {
-  FourierBasis check(num_terms);
+  FourierBasis check(num_terms, basis);
   auto bad = [](const std::string& field, double v, const std::string& want) {
     std::ostringstream m;
     m << "planner." << field << " = " << v << " " << want;
@@ -62,7 +62,7 @@ Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& G, const Eigen::VectorXd& targ
   // projection onto the basis of the product, by the uniform-grid
   // quadrature with 4M points (exact for the product's frequencies, below
   // 3M/2, and the basis' discrete orthogonality).
-  const FourierBasis basis(M);
+  const FourierBasis basis(M, options.basis);
   const int Q = 4 * M;
   Eigen::MatrixXd Phi(M, Q);
   for (int q = 0; q < Q; ++q) basis.Evaluate((q + 0.5) / Q, Phi.col(q));
@@ -92,21 +92,40 @@ Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& G, const Eigen::VectorXd& targ
 }
 
 Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
-                             double steer_amplitude) {
-  FourierBasis basis(num_terms);
+                             double steer_amplitude, InputBasis kind) {
+  FourierBasis basis(num_terms, kind);
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);
   if (shape == "zero") return lambda;
   Require(num_terms >= 3, "planner.initial_guess '" + shape + "' needs fourier_terms >= 3");
-  if (shape == "forward_backward_forward") {
-    lambda[1] = speed_amplitude;  // cos 2 pi s: forward, backward, forward
-    lambda[num_terms + 2] = steer_amplitude;
-  } else if (shape == "sinusoidal") {
-    lambda[2] = speed_amplitude;  // sin 2 pi s: forward, then backward
-    lambda[num_terms + 1] = steer_amplitude;
-  } else {
+  const bool fbf = shape == "forward_backward_forward";
+  if (!fbf && shape != "sinusoidal") {
     throw Error("planner.initial_guess: unknown shape '" + shape +
                 "'; use forward_backward_forward, sinusoidal, zero or a coefficients file");
   }
+  if (kind == InputBasis::kFourier) {
+    if (fbf) {
+      lambda[1] = speed_amplitude;  // cos 2 pi s: forward, backward, forward
+      lambda[num_terms + 2] = steer_amplitude;
+    } else {
+      lambda[2] = speed_amplitude;  // sin 2 pi s: forward, then backward
+      lambda[num_terms + 1] = steer_amplitude;
+    }
+    return lambda;
+  }
+  // The same functions projected onto the basis (orthogonal on the
+  // midpoint grid: the projection is a sum over it).
+  const int Q = std::max(4096, 32 * num_terms);
+  Eigen::VectorXd phi(num_terms), norm = Eigen::VectorXd::Zero(num_terms);
+  for (int q = 0; q < Q; ++q) {
+    const double s = (q + 0.5) / Q;
+    basis.Evaluate(s, phi);
+    const double c = std::cos(2 * M_PI * s), sn = std::sin(2 * M_PI * s);
+    lambda.head(num_terms) += (fbf ? c : sn) * speed_amplitude * phi;
+    lambda.tail(num_terms) += (fbf ? sn : c) * steer_amplitude * phi;
+    norm += phi.cwiseAbs2();
+  }
+  lambda.head(num_terms).array() /= norm.array();
+  lambda.tail(num_terms).array() /= norm.array();
   return lambda;
 }
 
@@ -139,7 +158,7 @@ class StageSolver {
               const Eigen::VectorXd& lambda0)
       : problem_((ValidateDirection(stage, options.num_steps), problem)),
         options_(options),
-        basis_(options.num_terms),
+        basis_(options.num_terms, options.basis),
         tight_(problem, options.tighten_angle, options.tighten_length),
         integrator_(problem.vehicle, basis_, options.num_steps),
         direction_(stage.direction) {
@@ -697,15 +716,16 @@ int CountCusps(const PlanResult& r) {
   return cusps;
 }
 
-Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda) {
-  // phi_0 = 1 and phi_{2k-1} = cos(2 pi k s) are even about s = 1/2, so
-  // -u(1 - s) negates their coefficients; phi_{2k} = sin(2 pi k s) is odd and
-  // keeps them (fourier_basis.h).
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda, InputBasis basis) {
+  // Fourier: phi_0 = 1 and phi_{2k-1} = cos(2 pi k s) are even about
+  // s = 1/2, so -u(1 - s) negates their coefficients; phi_{2k} =
+  // sin(2 pi k s) is odd and keeps them. Cosine: cos(pi k (1 - s)) =
+  // (-1)^k cos(pi k s), even about s = 1/2 for even k (fourier_basis.h).
   Eigen::VectorXd out = lambda;
   const int M = static_cast<int>(lambda.size()) / 2;
   for (int input = 0; input < 2; ++input) {
     for (int i = 0; i < M; ++i) {
-      const bool even_about_half = i == 0 || i % 2 == 1;
+      const bool even_about_half = basis == InputBasis::kCosine ? i % 2 == 0 : (i == 0 || i % 2 == 1);
       if (even_about_half) out[input * M + i] = -lambda[input * M + i];
     }
   }
@@ -717,7 +737,7 @@ std::string ToString(PathOrigin origin) { return origin == PathOrigin::kGoal ? "
 PlanResult ReversedPlan(const PlanResult& r) {
   PlanResult out = r;
   out.origin = r.origin == PathOrigin::kStart ? PathOrigin::kGoal : PathOrigin::kStart;
-  out.coefficients = ReverseCoefficients(r.coefficients);
+  out.coefficients = ReverseCoefficients(r.coefficients, r.basis);
   out.nodes = r.nodes.rowwise().reverse();
   out.midpoints = r.midpoints.rowwise().reverse();
   // x(s) = y(1 - s): dx/ds = -dy/ds there, for the speed and the steering rate.
@@ -726,6 +746,7 @@ PlanResult ReversedPlan(const PlanResult& r) {
 }
 
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result) {
+  result->basis = options.basis;  // (the coefficients are read in it)
   if (result->origin == PathOrigin::kGoal) {
     // The reversed problem's path from its start (our goal), seen backwards.
     PlanResult r = ReversedPlan(*result);
@@ -741,7 +762,7 @@ void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanRes
   const double L0 = problem.vehicle.params().wheelbase;
   const PlanProblem normalized = problem.Scaled(1.0 / L0);
   const Eigen::VectorXd& lambda = result->coefficients;
-  FourierBasis basis(options.num_terms);
+  FourierBasis basis(options.num_terms, options.basis);
   PathIntegrator integrator(normalized.vehicle, basis, options.num_steps);
   integrator.Integrate(normalized.start, lambda, &result->nodes);
   result->inputs.resize(kNumInputs, options.num_steps + 1);
@@ -786,7 +807,7 @@ IntegrationErrorEstimate LocalIntegrationError(const PlanProblem& problem, const
   const PlanProblem normalized = p.Scaled(1.0 / L0);
   Eigen::MatrixXd nodes = r.nodes;  // in wheelbases
   nodes.topRows(2) /= L0;
-  FourierBasis basis(options.num_terms);
+  FourierBasis basis(options.num_terms, options.basis);
   PathIntegrator fine(normalized.vehicle, basis, 2 * N);
   const int n = static_cast<int>(nodes.rows());
   Eigen::VectorXd angle_sums = Eigen::VectorXd::Zero(n - 2);
@@ -816,6 +837,7 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
   const PlanProblem normalized = problem.Scaled(1.0 / L0);  // paper IV-B step 4
 
   PlanResult result;
+  result.basis = options.basis;
   Eigen::VectorXd lambda = initial_coefficients;
   const Clock::time_point deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit));

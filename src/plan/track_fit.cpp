@@ -116,28 +116,29 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
 
 TrackFitResult TrackSegments(const Vehicle& vehicle, const Eigen::VectorXd& start,
                              const std::vector<FrontEndSegment>& segments, const Eigen::VectorXd& lambda_0,
-                             int num_steps, const TrackFitOptions& options) {
+                             int num_steps, InputBasis basis, const TrackFitOptions& options) {
   const auto t0 = Clock::now();
   TrackFitResult out = TrackStates(vehicle, start, SegmentStates(vehicle, start, segments, num_steps), lambda_0,
-                                   options);
+                                   basis, options);
   out.wall_time_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }
 
 TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start, const Eigen::MatrixXd& reference,
-                           const Eigen::VectorXd& lambda_0, const TrackFitOptions& options) {
+                           const Eigen::VectorXd& lambda_0, InputBasis kind, const TrackFitOptions& options) {
   const auto t0 = Clock::now();
   options.Validate();
-  Require(lambda_0.size() >= 2 && lambda_0.size() % 2 == 0 && (lambda_0.size() / 2) % 2 == 1 &&
-              lambda_0.allFinite(),
-          "TrackStates: lambda_0 must be finite coefficients of 2 * num_terms entries, num_terms odd");
+  Require(lambda_0.size() >= 2 && lambda_0.size() % 2 == 0 &&
+              (kind == InputBasis::kCosine || (lambda_0.size() / 2) % 2 == 1) && lambda_0.allFinite(),
+          "TrackStates: lambda_0 must be finite coefficients of 2 * num_terms entries, num_terms odd for the "
+          "Fourier basis");
   Require(start.size() == vehicle.state_dim() && start.allFinite(),
           "TrackStates: start must be a finite state of size " + std::to_string(vehicle.state_dim()));
   Require(reference.rows() == vehicle.state_dim() && reference.cols() >= 2 && reference.allFinite(),
           "TrackStates: the reference must hold finite states (state_dim rows) at num_steps + 1 >= 2 nodes");
   const int num_steps = static_cast<int>(reference.cols()) - 1;
   const int c = static_cast<int>(lambda_0.size());
-  const FourierBasis basis(c / 2);
+  const FourierBasis basis(c / 2, kind);
   PathIntegrator integrator(vehicle, basis, num_steps);
   // (node 0 is the start, whatever lambda)
   auto sampled = [&](int k) { return k > 0 && (k % options.stride == 0 || k == num_steps); };

@@ -22,12 +22,14 @@
 namespace cartrailer::io::polish_retry_test {
 namespace {
 
-// These failures were found with the paper's series, 51 terms and 400
-// steps (the default until session 22): their scenarios keep it.
+// These failures were found with the paper's series, the Fourier basis of
+// 51 terms and 400 steps (the default until session 22; the basis until
+// session 23): their scenarios keep it.
 Scenario Load(const std::string& name) {
   Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + name + ".yaml");
   s.planner.num_terms = 51;
   s.planner.num_steps = 400;
+  s.planner.basis = InputBasis::kFourier;
   return s;
 }
 

@@ -19,12 +19,14 @@ namespace cartrailer::io::reversing_plan_test {
 namespace {
 
 // Its rough path fitted by the projection of its inputs alone (planner:
-// rough_path_fit: inputs): the fit by its states (plan/track_fit.h) plans
-// this corridor from the start.
+// rough_path_fit: inputs), in the paper's Fourier basis: the fit by its
+// states (plan/track_fit.h), or the cosine basis (the default since session
+// 23), plans this corridor from the start.
 const Scenario& Corridor() {
   static const Scenario s = [] {
     Scenario c = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml");
     c.fit_states = false;
+    c.planner.basis = InputBasis::kFourier;
     return c;
   }();
   return s;
@@ -102,7 +104,7 @@ TEST(ReversingPlan, ReversedPlanIsAnExactInvolutionAndFillPathFromTheGoalIsTheRe
   PlanProblem reversed = s.problem;
   std::swap(reversed.start, reversed.goal);
   PlanResult other;
-  other.coefficients = ReverseCoefficients(r.coefficients);
+  other.coefficients = ReverseCoefficients(r.coefficients, r.basis);
   FillPath(reversed, s.planner, &other);
   PlanResult filled = r;
   FillPath(s.problem, s.planner, &filled);
@@ -113,6 +115,22 @@ TEST(ReversingPlan, ReversedPlanIsAnExactInvolutionAndFillPathFromTheGoalIsTheRe
   EXPECT_EQ(filled.goal_error_position, other.goal_error_position);
   // And the reversed problem's path starts at its start, our goal.
   EXPECT_TRUE(other.nodes.col(0) == s.problem.goal);
+  // The same in the cosine basis, with the plan's coefficients read in it
+  // (another path, from the goal too): FillPath reverses in the basis it
+  // integrates in.
+  PlannerOptions cosine = s.planner;
+  cosine.basis = InputBasis::kCosine;
+  PlanResult c = r;
+  FillPath(s.problem, cosine, &c);
+  EXPECT_EQ(c.basis, InputBasis::kCosine);
+  EXPECT_FALSE(c.nodes == filled.nodes);
+  PlanResult c_other;
+  c_other.coefficients = ReverseCoefficients(c.coefficients, InputBasis::kCosine);
+  FillPath(reversed, cosine, &c_other);
+  const PlanResult c_back = ReversedPlan(c_other);
+  EXPECT_TRUE(c.nodes == c_back.nodes);
+  EXPECT_TRUE(c.inputs == c_back.inputs);
+  EXPECT_TRUE(ReversedPlan(ReversedPlan(c)).coefficients == c.coefficients);
 }
 
 TEST(ReversingPlan, ReusedFromItsCoefficientsItIsTheSamePathToTheLastBit) {

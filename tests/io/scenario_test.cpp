@@ -29,6 +29,21 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text.replace(at, from.size(), to);
 }
 
+// planner.basis: the cosine series unless the scenario names the paper's
+// Fourier series (as the paper's four do).
+TEST(Scenario, TheBasisIsTheCosineSeriesUnlessTheScenarioNamesFourier) {
+  EXPECT_EQ(ParseScenario(kValid, "t.yaml").planner.basis, InputBasis::kCosine);
+  const std::string fourier = Replace(kValid, "fourier_terms: 51,", "fourier_terms: 51, basis: fourier,");
+  EXPECT_EQ(ParseScenario(fourier, "t.yaml").planner.basis, InputBasis::kFourier);
+  const std::string cosine = Replace(kValid, "fourier_terms: 51,", "fourier_terms: 51, basis: cosine,");
+  EXPECT_EQ(ParseScenario(cosine, "t.yaml").planner.basis, InputBasis::kCosine);
+  for (const char* name : {"dock_trailer", "double_trailer_park", "parallel_park", "parallel_park_35deg"}) {
+    EXPECT_EQ(LoadScenario(std::string(CT_SOURCE_DIR) + "/scenarios/" + name + ".yaml").planner.basis,
+              InputBasis::kFourier)
+        << name;
+  }
+}
+
 // Without a clearance_margin (no planner section, or one without the key),
 // the margin is a hundredth of the wheelbase, in any unit: the same
 // vehicle in inches and in metres keeps the same margin.
@@ -186,6 +201,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"even M", "fourier_terms: 51", "fourier_terms: 50", "planner.fourier_terms"},
         BadCase{"M below 1", "fourier_terms: 51", "fourier_terms: -1", "planner.fourier_terms: -1 must be odd and >= 3"},
         BadCase{"M of 1", "fourier_terms: 51", "fourier_terms: 1", "planner.fourier_terms: 1 must be odd and >= 3"},
+        BadCase{"unknown basis", "fourier_terms: 51", "fourier_terms: 51, basis: chebyshev",
+                "planner.basis: 'chebyshev' is not a basis; use cosine"},
         BadCase{"headings count", "heading: [0, 0]}", "heading: [0]}", "start.heading: expected 2 headings"},
         BadCase{"jackknife count", "jackknife: [70]", "jackknife: [70, 60]", "one limit per trailer"},
         BadCase{"start in obstacle", "start: {x: -69, y: -12.875", "start: {x: -27, y: -52", "start: the car overlaps obstacle 'left'"},

@@ -36,10 +36,12 @@ class SignPreservingPolish : public testing::TestWithParam<std::string> {};
 
 TEST_P(SignPreservingPolish, ConvergesWithFewerDirectionChangesThanTheMinimumNormStep) {
   Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/" + GetParam() + ".yaml");
-  // (the comparison was made with the paper's series, 51 terms and 400
-  // steps, the default until session 22)
+  // (the comparison was made with the paper's series, the Fourier basis of
+  // 51 terms and 400 steps: the default until session 22, the basis until
+  // session 23)
   s.planner.num_terms = 51;
   s.planner.num_steps = 400;
+  s.planner.basis = InputBasis::kFourier;
   const PlanResult kept = PlanWith(s, true);
   const PlanResult paper = PlanWith(s, false);
   ASSERT_EQ(kept.status, PlanStatus::kConverged) << kept.message;

@@ -177,32 +177,35 @@ TEST(FrontEnd, SegmentInputsTurnTheWheelsAtRestInTheirOwnShareOfS) {
   EXPECT_THROW(SegmentAt({}, 0.5), Error);
   std::vector<FrontEndSegment> bad = segs;
   bad[1].steer_end = NAN;
-  EXPECT_THROW(FitCoefficients(bad, 21), Error);
+  EXPECT_THROW(FitCoefficients(bad, 21, InputBasis::kCosine), Error);
   bad[1].steer_end = Deg(-10);
   bad[1].length = -0.1;
-  EXPECT_THROW(FitCoefficients(bad, 21), Error);
+  EXPECT_THROW(FitCoefficients(bad, 21, InputBasis::kCosine), Error);
 }
 
 TEST(FrontEnd, FittedCoefficientsReproduceTheRoughPath) {
   // Stated tolerance: with 51 terms a three-run path is reproduced within
   // 2 % of a wheelbase in position and 1 degree in every angle (the polish
   // closes the rest); the same for a path with turns at standstill.
-  for (int trailers : {0, 1}) {
-    for (bool turns : {false, true}) {
-      const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
-      const std::vector<FrontEndSegment> segs = turns ? PathWithTurnsAtStandstill(1.0) : ThreeRunPath(1.0);
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
-      for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
-      const int M = 51;
-      const Eigen::VectorXd lambda = FitCoefficients(segs, M);
-      FourierBasis basis(M);
-      PathIntegrator integrator(v, basis, 800);
-      Eigen::MatrixXd nodes;
-      integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
-      const Eigen::VectorXd end = nodes.rightCols(1);
-      EXPECT_LT((end - x).head(2).norm(), 0.02) << trailers << " trailers, turns " << turns;
-      EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1))
-          << trailers << " trailers, turns " << turns;
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+    for (int trailers : {0, 1}) {
+      for (bool turns : {false, true}) {
+        const Vehicle v = Catmobile(trailers).Scaled(1.0 / Catmobile(0).params().wheelbase);
+        const std::vector<FrontEndSegment> segs = turns ? PathWithTurnsAtStandstill(1.0) : ThreeRunPath(1.0);
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(v.state_dim());
+        for (const FrontEndSegment& s : segs) x = DriveSegment(v, x, s, 20);
+        const int M = 51;
+        const Eigen::VectorXd lambda = FitCoefficients(segs, M, kind);
+        FourierBasis basis(M, kind);
+        PathIntegrator integrator(v, basis, 800);
+        Eigen::MatrixXd nodes;
+        integrator.Integrate(Eigen::VectorXd::Zero(v.state_dim()), lambda, &nodes);
+        const Eigen::VectorXd end = nodes.rightCols(1);
+        const std::string what = ToString(kind) + ", " + std::to_string(trailers) + " trailers, turns " +
+                                 std::to_string(turns);
+        EXPECT_LT((end - x).head(2).norm(), 0.02) << what;
+        EXPECT_LT((end - x).tail(v.state_dim() - 2).cwiseAbs().maxCoeff(), Deg(1)) << what;
+      }
     }
   }
 }
@@ -210,18 +213,26 @@ TEST(FrontEnd, FittedCoefficientsReproduceTheRoughPath) {
 TEST(FrontEnd, ReversedCoefficientsDriveThePathBackwards) {
   const Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
   const int M = 21;
-  const Eigen::VectorXd lambda = InitialGuess("sinusoidal", M, 3.0, 0.3);
-  FourierBasis basis(M);
-  PathIntegrator integrator(v, basis, 2000);
-  Eigen::MatrixXd forward, backward;
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
-  integrator.Integrate(x0, lambda, &forward);
-  const Eigen::VectorXd reversed = ReverseCoefficients(lambda);
-  EXPECT_EQ(ReverseCoefficients(reversed), lambda);
-  integrator.Integrate(forward.rightCols(1), reversed, &backward);
-  const int N = static_cast<int>(forward.cols()) - 1;
-  for (int k = 0; k <= N; k += 100) {
-    EXPECT_LT((backward.col(k) - forward.col(N - k)).cwiseAbs().maxCoeff(), 1e-9) << "node " << k;
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+    const Eigen::VectorXd lambda = InitialGuess("sinusoidal", M, 3.0, 0.3, kind);
+    FourierBasis basis(M, kind);
+    PathIntegrator integrator(v, basis, 2000);
+    Eigen::MatrixXd forward, backward;
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(v.state_dim());
+    integrator.Integrate(x0, lambda, &forward);
+    const Eigen::VectorXd reversed = ReverseCoefficients(lambda, kind);
+    EXPECT_EQ(ReverseCoefficients(reversed, kind), lambda);
+    integrator.Integrate(forward.rightCols(1), reversed, &backward);
+    const int N = static_cast<int>(forward.cols()) - 1;
+    for (int k = 0; k <= N; k += 100) {
+      EXPECT_LT((backward.col(k) - forward.col(N - k)).cwiseAbs().maxCoeff(), 1e-9)
+          << ToString(kind) << ", node " << k;
+    }
+    // (the other basis' reversal is not the reversed path)
+    const InputBasis other = kind == InputBasis::kFourier ? InputBasis::kCosine : InputBasis::kFourier;
+    Eigen::MatrixXd wrong;
+    integrator.Integrate(forward.rightCols(1), ReverseCoefficients(lambda, other), &wrong);
+    EXPECT_GT((wrong.rightCols(1) - x0).cwiseAbs().maxCoeff(), 1e-3) << ToString(kind);
   }
 }
 

@@ -35,7 +35,9 @@ Eigen::VectorXd NumericGradient(const ImproveOptions& o, const FourierBasis& bas
 
 TEST(ImproveTest, CostGradientMatchesCentralDifferencesForEveryObjective) {
   const int M = 11;
-  const FourierBasis basis(M);
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+  SCOPED_TRACE(ToString(kind));
+  const FourierBasis basis(M, kind);
   const double L0 = 26.5 * 0.0254, scale = 0.5;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -63,6 +65,7 @@ TEST(ImproveTest, CostGradientMatchesCentralDifferencesForEveryObjective) {
       EXPECT_LE((g - num).norm(), 1e-5 * std::max(1.0, num.norm()))
           << ToString(objective) << "\nanalytic " << g.transpose() << "\nnumeric  " << num.transpose();
     }
+  }
   }
 }
 

@@ -22,6 +22,7 @@ constexpr int kM = 51;
 PlannerOptions Options(SpeedStep step, double blend = 0.3) {
   PlannerOptions o;
   o.num_terms = kM;
+  o.basis = InputBasis::kFourier;  // (the basis of Speed() and the references below)
   o.speed_step = step;
   o.sign_preserving_blend = blend;
   return o;

@@ -193,6 +193,65 @@ TEST(FourierBasis, RejectsEvenOrNonPositiveTermCounts) {
   const Eigen::VectorXd phi = b.Evaluate(0.1);
   EXPECT_NEAR(phi[3], std::cos(4 * M_PI * 0.1), 1e-15);
   EXPECT_NEAR(phi[4], std::sin(4 * M_PI * 0.1), 1e-15);
+  // The cosine series takes any M >= 1.
+  EXPECT_THROW(FourierBasis(0, InputBasis::kCosine), Error);
+  EXPECT_EQ(FourierBasis(50, InputBasis::kCosine).num_terms(), 50);
+  EXPECT_EQ(FourierBasis(1, InputBasis::kCosine).Evaluate(0.3)[0], 1.0);
+}
+
+TEST(FourierBasis, CosineSeriesIsCosPiKSByItsRecurrence) {
+  // Against cos(pi k s) computed directly, over s in [0, 1] and 101 terms
+  // (the recurrence's rounding grows with k: about 1e-13 at k = 100).
+  const FourierBasis b(101, InputBasis::kCosine);
+  EXPECT_EQ(b.kind(), InputBasis::kCosine);
+  for (const double s : {0.0, 1e-3, 0.1, 0.37, 0.5, 0.9, 1.0}) {
+    const Eigen::VectorXd phi = b.Evaluate(s);
+    for (int k = 0; k < 101; ++k) EXPECT_NEAR(phi[k], std::cos(M_PI * k * s), 1e-12) << "k " << k << ", s " << s;
+  }
+}
+
+TEST(FourierBasis, DerivativesMatchCentralDifferencesInBothBases) {
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+    const FourierBasis b(31, kind);
+    Eigen::VectorXd d(31);
+    for (const double s : {0.0, 0.013, 0.25, 0.61, 1.0}) {
+      b.EvaluateDerivative(s, d);
+      const double h = 1e-6;
+      const Eigen::VectorXd numeric = (b.Evaluate(s + h) - b.Evaluate(s - h)) / (2 * h);
+      // truncation: h^2 max|phi'''| / 6, at most (30 pi)^3 1e-12 / 6, about 1e-7
+      EXPECT_LT((d - numeric).cwiseAbs().maxCoeff(), 1e-6) << ToString(kind) << ", s " << s;
+    }
+  }
+}
+
+TEST(FourierBasis, BothBasesAreOrthogonalOnTheMidpointGrid) {
+  // The least-squares fits (FitCoefficients, InitialGuess) divide by the
+  // squared norms alone: the Gram matrix on the midpoint grid is diagonal.
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+    const int M = 21, Q = 400;
+    const FourierBasis b(M, kind);
+    Eigen::MatrixXd Phi(Q, M);
+    for (int q = 0; q < Q; ++q) Phi.row(q) = b.Evaluate((q + 0.5) / Q).transpose();
+    Eigen::MatrixXd gram = Phi.transpose() * Phi / Q;
+    const Eigen::VectorXd diag = gram.diagonal();
+    gram.diagonal().setZero();
+    EXPECT_LT(gram.cwiseAbs().maxCoeff(), 1e-12) << ToString(kind);
+    EXPECT_NEAR(diag[0], 1.0, 1e-12);
+    for (int k = 1; k < M; ++k) EXPECT_NEAR(diag[k], 0.5, 1e-12) << ToString(kind) << ", term " << k;
+  }
+}
+
+TEST(FourierBasis, TheCosineSeriesHasBothEndsFree) {
+  // The periodic series' u(1) is u(0) whatever the coefficients; the
+  // cosine series' is not: a speed + at the start and - at the end.
+  const FourierBasis fourier(5), cosine(5, InputBasis::kCosine);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(5);
+  c[1] = 2.0;  // Fourier: 2 cos 2 pi s; cosine: 2 cos pi s
+  EXPECT_NEAR(fourier.Evaluate(0.0).dot(c), fourier.Evaluate(1.0).dot(c), 1e-15);
+  EXPECT_NEAR(cosine.Evaluate(0.0).dot(c), 2.0, 1e-15);
+  EXPECT_NEAR(cosine.Evaluate(1.0).dot(c), -2.0, 1e-15);
+  EXPECT_EQ(ToString(InputBasis::kCosine), "cosine");
+  EXPECT_EQ(ToString(InputBasis::kFourier), "fourier");
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ struct InfeasibleDock {
     o.sweep_allowance = false;
     return o;
   }();
-  Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5);
+  Eigen::VectorXd lambda = InitialGuess("sinusoidal", 11, 14.0, 1.5, PlannerOptions{}.basis);
 };
 
 // A trailer driven eight wheelbases with the steering weaving. Each step's
@@ -91,7 +91,7 @@ TEST(Planner, LocalIntegrationErrorIsEachStepsOwnErrorNotItsGrowthByTheDynamics)
   const auto [o100, r100] = Filled(backed, 100);
   const IntegrationErrorEstimate e100 = LocalIntegrationError(p, o100, r100);
   const PlanProblem normalized = p.Scaled(1.0 / L);
-  const FourierBasis basis(M);
+  const FourierBasis basis(M, o100.basis);
   PathIntegrator reference(normalized.vehicle, basis, 64 * 100);
   double position = 0;
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(3);
@@ -127,7 +127,7 @@ TEST(Planner, LocalIntegrationErrorIsEachStepsOwnErrorNotItsGrowthByTheDynamics)
   PlanProblem reversed = p;
   reversed.goal = r100.nodes.col(100);
   PlanResult backwards;
-  backwards.coefficients = ReverseCoefficients(backed);
+  backwards.coefficients = ReverseCoefficients(backed, o100.basis);
   FillPath(reversed.Reversed(), o100, &backwards);  // from reversed's goal
   const PlanResult seen = ReversedPlan(backwards);  // reversed's plan, origin goal
   ASSERT_EQ(seen.origin, PathOrigin::kGoal);
@@ -254,7 +254,7 @@ TEST(Planner, DirectionPatternRowsJacobianIsExact) {
     PlanResidual(d.normalized, d.options, d.lambda, false, &unrooted, nullptr, &stage);
     EXPECT_EQ(pattern, unrooted.tail(pattern.size()));
     // The rest row: u(0) h.
-    const FourierBasis basis(d.options.num_terms);
+    const FourierBasis basis(d.options.num_terms, d.options.basis);
     Eigen::VectorXd phi(d.options.num_terms);
     basis.Evaluate(0.0, phi);
     EXPECT_NEAR(pattern[pattern.size() - 1], phi.dot(d.lambda.head(d.options.num_terms)) / d.options.num_steps,
@@ -310,7 +310,7 @@ TEST(Planner, ConvergesQuadraticallyOnAnUnconstrainedFreeSpaceProblem) {
   o.num_steps = 200;
   o.goal_tolerance = 1e-12;
   o.max_goal_step = std::numeric_limits<double>::infinity();
-  const PlanResult r = Plan(p, {PlanStage{}}, InitialGuess("sinusoidal", 11, 3.0, 0.2), o);
+  const PlanResult r = Plan(p, {PlanStage{}}, InitialGuess("sinusoidal", 11, 3.0, 0.2, o.basis), o);
   ASSERT_EQ(r.status, PlanStatus::kConverged);
   const std::vector<IterationRecord>& h = r.stages[0].history;
   ASSERT_GE(h.size(), 4u);
@@ -336,7 +336,7 @@ TEST(Planner, NotConvergingReportsItsStatusAndKeepsTheBestIterate) {
   o.num_terms = 11;
   o.num_steps = 100;
   o.max_iterations = 1;
-  const Eigen::VectorXd guess = InitialGuess("sinusoidal", 11, 3.0, 0.2);
+  const Eigen::VectorXd guess = InitialGuess("sinusoidal", 11, 3.0, 0.2, o.basis);
   const PlanResult r = Plan(p, {PlanStage{}}, guess, o);
   EXPECT_EQ(r.status, PlanStatus::kMaxIterations);
   EXPECT_EQ(r.iterations, 1);

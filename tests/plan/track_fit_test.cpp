@@ -179,9 +179,9 @@ TEST(TrackSegments, FollowsTheRoughPathWhereTheProjectionOfItsInputsDrifts) {
   const std::vector<FrontEndSegment> segs = CorridorPath();
   const Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
   const int M = 51, N = 400;
-  const Eigen::VectorXd projected = FitCoefficients(segs, M);
+  const Eigen::VectorXd projected = FitCoefficients(segs, M, InputBasis::kFourier);
   const Eigen::MatrixXd reference = SegmentStates(v, start, segs, N);
-  const TrackFitResult fit = TrackSegments(v, start, segs, projected, N);
+  const TrackFitResult fit = TrackSegments(v, start, segs, projected, N, InputBasis::kFourier);
   const double before = LargestAxleGap(v, start, projected, reference);
   const double after = LargestAxleGap(v, start, fit.coefficients, reference);
   // The projection smooths the quick corrections: its heading errors carry
@@ -200,7 +200,7 @@ TEST(TrackSegments, FollowsTheRoughPathWhereTheProjectionOfItsInputsDrifts) {
   const TrackFitOptions o;
   EXPECT_LT(FitCost(v, start, fit.coefficients, projected, reference, o),
             0.01 * FitCost(v, start, projected, projected, reference, o));
-  const TrackFitResult same = TrackStates(v, start, reference, projected);
+  const TrackFitResult same = TrackStates(v, start, reference, projected, InputBasis::kFourier);
   EXPECT_EQ(same.coefficients, fit.coefficients);
   EXPECT_EQ(same.iterations, fit.iterations);
 }
@@ -216,8 +216,8 @@ TEST(TrackStates, AReferenceOffsetAtTheStartIsFollowedWhereItCanBe) {
   Eigen::VectorXd offset_start = start;
   offset_start[StateIndex::kY] = 0.2;  // the reference runs 0.2 wheelbases to the side
   const Eigen::MatrixXd reference = SegmentStates(v, offset_start, segs, N);
-  const Eigen::VectorXd projected = FitCoefficients(segs, M);
-  const TrackFitResult fit = TrackStates(v, start, reference, projected);
+  const Eigen::VectorXd projected = FitCoefficients(segs, M, InputBasis::kFourier);
+  const TrackFitResult fit = TrackStates(v, start, reference, projected, InputBasis::kFourier);
   const TrackFitOptions o;
   EXPECT_GE(fit.iterations, 1);
   EXPECT_LT(FitCost(v, start, fit.coefficients, projected, reference, o),
@@ -231,14 +231,14 @@ struct SmallCase {
   Vehicle v = Catmobile(1).Scaled(1.0 / Catmobile(0).params().wheelbase);
   std::vector<FrontEndSegment> segs = CorridorPath();
   Eigen::VectorXd start = Eigen::VectorXd::Zero(v.state_dim());
-  Eigen::VectorXd projected = FitCoefficients(segs, 21);
+  Eigen::VectorXd projected = FitCoefficients(segs, 21, InputBasis::kFourier);
 };
 
 TEST(TrackSegments, ZeroIterationsKeepsTheProjection) {
   const auto [v, segs, start, projected] = SmallCase{};
   TrackFitOptions o;
   o.max_iterations = 0;
-  const TrackFitResult fit = TrackSegments(v, start, segs, projected, 200, o);
+  const TrackFitResult fit = TrackSegments(v, start, segs, projected, 200, InputBasis::kFourier, o);
   EXPECT_EQ(fit.coefficients, projected);
   EXPECT_EQ(fit.iterations, 0);
   EXPECT_EQ(fit.deviation, fit.initial_deviation);
@@ -249,18 +249,18 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   const auto [v, segs, start, projected] = SmallCase{};
   TrackFitOptions o;
   o.stride = 0;
-  EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, o), Error);
+  EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, InputBasis::kFourier, o), Error);
   o = {};
   o.tolerance = 0;
-  EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, o), Error);
-  EXPECT_THROW(TrackSegments(v, start, segs, projected.head(40), 200), Error);  // 20 terms: even
-  EXPECT_THROW(TrackSegments(v, start, segs, projected.head(41), 200), Error);  // odd size
-  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim() + 1, 201), projected), Error);
-  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim(), 1), projected), Error);
+  EXPECT_THROW(TrackSegments(v, start, segs, projected, 200, InputBasis::kFourier, o), Error);
+  EXPECT_THROW(TrackSegments(v, start, segs, projected.head(40), 200, InputBasis::kFourier), Error);  // 20 terms: even
+  EXPECT_THROW(TrackSegments(v, start, segs, projected.head(41), 200, InputBasis::kFourier), Error);  // odd size
+  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim() + 1, 201), projected, InputBasis::kFourier), Error);
+  EXPECT_THROW(TrackStates(v, start, Eigen::MatrixXd::Zero(v.state_dim(), 1), projected, InputBasis::kFourier), Error);
   Eigen::VectorXd nan = projected;
   nan[3] = NAN;
-  EXPECT_THROW(TrackSegments(v, start, segs, nan, 200), Error);
-  EXPECT_THROW(TrackSegments(v, start.head(2), segs, projected, 200), Error);
+  EXPECT_THROW(TrackSegments(v, start, segs, nan, 200, InputBasis::kFourier), Error);
+  EXPECT_THROW(TrackSegments(v, start.head(2), segs, projected, 200, InputBasis::kFourier), Error);
   EXPECT_THROW(SegmentStates(v, start, {}, 200), Error);
   EXPECT_THROW(SegmentStates(v, start, segs, 0), Error);
   std::vector<FrontEndSegment> bad = segs;
@@ -275,7 +275,7 @@ TEST(TrackSegments, RefusesBadInputNamingTheField) {
   // Each bad option is named in the message.
   auto message = [&](const TrackFitOptions& bad) {
     try {
-      TrackSegments(v, start, segs, projected, 200, bad);
+      TrackSegments(v, start, segs, projected, 200, InputBasis::kFourier, bad);
     } catch (const Error& e) {
       return std::string(e.what());
     }

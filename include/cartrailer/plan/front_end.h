@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/plan/problem.h"
 
 namespace cartrailer {
@@ -423,9 +424,10 @@ Pose DubinsPose(const Pose& from, const DubinsPath& path, double s);
 // l(sigma) = D (sigma - sin(2 pi sigma) / (2 pi)) so that the speed is zero
 // at every cusp and at both ends, and the steering rate is the segment's
 // steering change per distance times that speed. The least-squares fit on a
-// uniform grid of s (discrete orthogonality makes it a projection). The
-// steering stays continuous: it is the integral of the fitted rate.
-Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segments, int num_terms);
+// uniform grid of s (discrete orthogonality makes it a projection), in
+// `basis`. The steering stays continuous: it is the integral of the fitted
+// rate.
+Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segments, int num_terms, InputBasis basis);
 
 // The inputs of FitCoefficients before the fit, at s: (dx/ds, dsteer/ds).
 Eigen::Vector2d SegmentInputs(const std::vector<FrontEndSegment>& segments, double s);

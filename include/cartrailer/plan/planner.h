@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cartrailer/plan/fourier_basis.h"
 #include "cartrailer/plan/problem.h"
 
 namespace cartrailer {
@@ -63,6 +64,15 @@ struct PlannerOptions {
   // changes, the median plan 30-50 % faster (a Newton iteration's cost goes
   // with N and the Jacobian's 2M columns; docs/planner.md, session 22).
   int num_terms = 31;
+  // The inputs' basis (plan/fourier_basis.h). Default kCosine, the
+  // half-range cosine series: the paper's periodic series ties u(0) to
+  // u(1), and a maneuver whose first and last directions differ then
+  // changes direction next to an end too (a run of a few hundredths of a
+  // wheelbase the car stops for), or rests at both. On 420 generated
+  // scenarios of seven families: the same 420 converged, 1015 -> 962
+  // direction changes (docks 106 -> 80, parallel parks 108 -> 91),
+  // docs/planner.md "The input basis". The paper's scenarios set kFourier.
+  InputBasis basis = InputBasis::kCosine;
   // N: RK4 steps on s in [0, 1]. >= 1. About eight per term, as the
   // paper's 400 for 51.
   int num_steps = 240;
@@ -273,6 +283,8 @@ struct PlanResult {
   // The end the nodes are integrated from (kGoal: the goal errors below are
   // measured at the start, the end the integration arrives at).
   PathOrigin origin = PathOrigin::kStart;
+  // The basis the coefficients are in (PlannerOptions::basis of the plan).
+  InputBasis basis = InputBasis::kCosine;
   // Final figures of the best iterate, in the problem's units.
   double goal_error_position = 0;  // |endpoint - goal| of (x, y)
   double goal_error_angle = 0;     // largest |angle error| (rad)
@@ -295,7 +307,8 @@ PlanResult Plan(const PlanProblem& problem, const std::vector<PlanStage>& stages
 int CountCusps(const PlanResult& result);
 
 // Recomputes result->nodes, midpoints, inputs and the goal errors from
-// result->coefficients (num_terms and num_steps of `options`), integrating
+// result->coefficients (num_terms, basis and num_steps of `options`; sets
+// result->basis to it), integrating
 // from the end that result->origin names.
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
 
@@ -317,8 +330,9 @@ struct IntegrationErrorEstimate {
 IntegrationErrorEstimate LocalIntegrationError(const PlanProblem& problem, const PlannerOptions& options,
                                                const PlanResult& result);
 
-// Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs.
-Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda);
+// Coefficients of the reversed path: u'(s) = -u(1 - s) for both inputs, in
+// `basis` (exact: each basis function is even or odd about s = 1/2).
+Eigen::VectorXd ReverseCoefficients(const Eigen::VectorXd& lambda, InputBasis basis);
 
 // The same plan seen from the other end: `r` is a plan of the problem with
 // start and goal swapped; the result is the plan of the problem itself with
@@ -342,7 +356,10 @@ void PlanResidual(const PlanProblem& normalized, const PlannerOptions& options,
 // "forward_backward_forward" (u_speed = a cos 2 pi s), "sinusoidal"
 // (u_speed = a sin 2 pi s, u_steer_rate = b cos 2 pi s) or "zero".
 // `speed_amplitude` a in wheelbases per unit s, `steer_amplitude` b in rad.
+// In `basis`: the Fourier series holds these exactly; the cosine series
+// holds them projected onto its M terms (the orthogonal projection: sin 2 pi s
+// is not a finite sum of cos(pi k s)).
 Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double speed_amplitude,
-                             double steer_amplitude);
+                             double steer_amplitude, InputBasis basis);
 
 }  // namespace cartrailer

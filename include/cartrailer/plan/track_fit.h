@@ -73,15 +73,15 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
 // Never returns coefficients of a higher cost than lambda_0's. `vehicle`,
 // `start` and `reference` are normalized by the wheelbase as the planner's
 // are. Throws Error when lambda_0 is not finite or not 2 * num_terms
-// entries with num_terms odd, when start or the reference do not fit the
-// vehicle, or for bad options.
+// entries (num_terms odd for InputBasis::kFourier), when start or the reference do not fit the
+// vehicle, or for bad options. lambda_0 and the result are in `basis`.
 TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start, const Eigen::MatrixXd& reference,
-                           const Eigen::VectorXd& lambda_0, const TrackFitOptions& options = {});
+                           const Eigen::VectorXd& lambda_0, InputBasis basis, const TrackFitOptions& options = {});
 
 // TrackStates with the reference SegmentStates(vehicle, start, segments,
 // num_steps); throws Error as both do.
 TrackFitResult TrackSegments(const Vehicle& vehicle, const Eigen::VectorXd& start,
                              const std::vector<FrontEndSegment>& segments, const Eigen::VectorXd& lambda_0,
-                             int num_steps, const TrackFitOptions& options = {});
+                             int num_steps, InputBasis basis, const TrackFitOptions& options = {});
 
 }  // namespace cartrailer
