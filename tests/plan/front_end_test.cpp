@@ -1288,10 +1288,13 @@ TEST(AutoPlan, NamedGuessesTakeTurnsWithTheRace) {
   s.planner.num_steps = 400;
   AutoPlanOptions a;
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
+  // (and with the race's first slice of 2000 and the guesses from its
+  // second round, the defaults until session 23)
+  a.race_slice = 2000;
+  a.named_in_race = 2;
   // The raced levels with 6000 expansions (rounds to 2000, 4000 and 6000):
   // the same order of starts for half the test's time.
   for (int l = 0; l < a.raced_levels; ++l) a.front_end_levels[l].max_expansions = 6000;
-  ASSERT_EQ(a.named_in_race, 2);
   const PlanResult in_race = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(in_race.status, PlanStatus::kConverged) << in_race.message;
   const PlanAttempt& won = in_race.attempts.back();
@@ -1493,7 +1496,7 @@ std::pair<PlanResult, PlanResult> RacedAndSequence(const io::Scenario& s, const 
 // dock --count 200 --seed 2026`): the coarse search finds nothing from either
 // end within 15000 expansions; the one with one cell size everywhere finds
 // a path from the dock at 727. With the first two levels racing (the
-// default), that path is found while the coarse one has spent 2000, and the
+// default), that path is found while the coarse one has spent 1000, and the
 // plan is the same to the last bit as the sequence's, which finds it after
 // both coarse searches (named guesses off; budgets of 3000 so that the
 // sequence costs less test time).
@@ -1505,20 +1508,21 @@ TEST(AutoPlan, RacedSearchesFindTheSequencesPathSooner) {
   raced.front_end_levels.resize(2);
   for (FrontEndOptions& l : raced.front_end_levels) l.max_expansions = 3000;
   ASSERT_EQ(raced.raced_levels, 2);
-  ASSERT_EQ(raced.race_slice, 2000);
+  ASSERT_EQ(raced.race_slice, 500);
   const auto [r, q] = RacedAndSequence(s, raced);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
   EXPECT_EQ(r.coefficients, q.coefficients);
-  // The race: the coarse search from the dock had its first 2000, then the
-  // other level's found its path; one attempt, which says so.
+  // The race: the four searches had 500 each in the first round; in the
+  // second (to 1000) the coarse search from the dock had 500 more, then
+  // the other level's found its path; one attempt, which says so.
   ASSERT_EQ(r.attempts.size(), 1u);
   EXPECT_EQ(r.attempts[0].kind, "front_end_reversed");
   EXPECT_EQ(r.attempts[0].detail.rfind("level 1, found, 727 nodes", 0), 0u) << r.attempts[0].detail;
   EXPECT_NE(r.attempts[0].detail.find("(raced: the other searches had expanded 2000 nodes"), std::string::npos)
       << r.attempts[0].detail;
-  EXPECT_EQ(r.front_end.nodes_expanded, 2000 + 727);
-  EXPECT_EQ(r.front_end.runs, 2);
+  EXPECT_EQ(r.front_end.nodes_expanded, 1000 + 727 + 500 + 500);
+  EXPECT_EQ(r.front_end.runs, 4);
   // The sequence: both coarse searches spent their budgets first.
   ASSERT_EQ(q.attempts.size(), 3u);
   EXPECT_EQ(q.attempts[0].detail.rfind("level 0, expansion_limit, 3000 nodes", 0), 0u) << q.attempts[0].detail;

@@ -62,8 +62,13 @@ struct AutoPlanOptions {
   // expansions. The levels after them, and the named guesses, follow in
   // turn; a later level that repeats a raced one with a larger budget goes
   // on from it. 0: every level in turn, the named guesses after the first.
+  // A first slice of 500 (2000 until session 23): where the second level
+  // finds its path in a few hundred expansions, the first no longer spends
+  // 2000 (30-40 ms) before it; on the first 60 of seven generated families
+  // the median plans were 5-12 % faster, with 982 -> 972 direction changes
+  // (docs/planner.md, session 23).
   int raced_levels = 2;
-  int race_slice = 2000;
+  int race_slice = 500;
   // A rough path whose polish did not converge, and which ended more than
   // this fraction of its goal region away from the goal (position, or a
   // heading), has its search run once more (once per level and end) in the
@@ -117,10 +122,13 @@ struct AutoPlanOptions {
   // (a train of two trailers shifted sideways by less than a lattice cell
   // in a corridor: 1.1 s of racing for no path), a guess then converges
   // after a few rounds; where the race finds its path in its first rounds,
-  // nothing changes. From the second: after the first, a guess that did not
-  // converge delayed the paper's parallel park (its path found in the third
-  // round) by 174 ms. 0: none in the race, they come after it. >= 0.
-  int named_in_race = 2;
+  // nothing changes. From the fourth, about 7500 expansions per search
+  // with race_slice 500 (the second with 2000, 6000: after the first, a
+  // guess that did not converge delayed the paper's parallel park, its
+  // path found in the third round, by 174 ms). After the second round of
+  // 500, two guesses that stalled delayed streets by 150-190 ms each.
+  // 0: none in the race, they come after it. >= 0.
+  int named_in_race = 4;
   // false: only the given start (the paper's method, for reproducing it);
   // with no given start, the automatic starts still run.
   bool fallback = true;
