@@ -67,7 +67,8 @@ nlohmann::json ImproveJson(const ImproveResult& r, const ImproveOptions& options
             {"cusps_before", r.cusps_before},
             {"cusps_after", r.cusps_after},
             {"merges_tried", r.merges_tried},
-            {"merges_accepted", r.merges_accepted}}}};
+            {"merges_accepted", r.merges_accepted},
+            {"merges_screened", r.merges_screened}}}};
 }
 
 ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options) {

@@ -106,6 +106,8 @@ void ImproveOptions::Validate() const {
   Require(merge_tries >= 0, "improve.merge_tries = " + std::to_string(merge_tries) + " must be >= 0");
   Require(merge_iterations >= 1,
           "improve.merge_iterations = " + std::to_string(merge_iterations) + " must be >= 1");
+  Require(merge_start_residual > 0, "improve.merge_start_residual = " + Num(merge_start_residual) +
+                                        " must be > 0 (infinity: every merge is corrected)");
 }
 
 double PlanCost(const ImproveOptions& options, const FourierBasis& basis, double wheelbase, double cusp_scale,
@@ -344,6 +346,15 @@ ImproveResult ImprovePlan(const PlanProblem& problem, const std::vector<PlanStag
     o.stall_window = stall;  // a clean-up that does not close gives up early
     Eigen::VectorXd from = lambda;
     if (clip) from = ClipSpeedToPattern(basis, lambda, pattern);
+    if (clip && std::isfinite(improve.merge_start_residual)) {
+      // (one evaluation: the residual the correction would start from)
+      Eigen::VectorXd psi0;
+      PlanResidual(staged, o, from, /*root_penalty=*/false, &psi0, nullptr, &clean);
+      if (!(psi0.norm() <= improve.merge_start_residual)) {
+        ++out.merges_screened;
+        return false;
+      }
+    }
     const PlanResult cleaned = Plan(problem, {clean}, from, o);
     for (const StageResult& st : cleaned.stages) out.corrections += st.corrections;
     const int cusps = CountCusps(cleaned);

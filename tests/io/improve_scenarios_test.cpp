@@ -177,6 +177,37 @@ TEST(ImproveScenarioMerges, TheDoubleTrailersLastShortRunIsMergedAlone) {
   EXPECT_EQ(ImproveScenarioPlan(s, plan).merges_tried, 0);
 }
 
+// ImproveOptions::merge_start_residual: tests/data/generated/dock_0.yaml
+// (instance 0 of `cartrailer generate dock --count 200 --seed 2026`) has one
+// run to merge whose clipped start is over a wheelbase off the goal. It is
+// refused without its correction; corrected (no bound), it is refused too,
+// and the improved plan is the same to the last bit.
+TEST(ImproveScenarioMerges, AMergeWhoseStartIsAWheelbaseOffIsRefusedWithoutItsCorrection) {
+  Scenario s = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/dock_0.yaml");
+  s.improve.objective = PlanObjective::kNone;
+  PlanScenarioOptions o;
+  o.time_limit = 900;  // the searches are bounded by expansions
+  const PlanResult plan = PlanScenario(s, o).result;
+  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.message;
+  s.improve.objective = PlanObjective::kLength;
+  s.improve.time_limit = 1e3;
+  ASSERT_EQ(s.improve.merge_start_residual, 1.0);
+  const ImproveResult screened = ImproveScenarioPlan(s, plan);
+  ASSERT_GE(screened.merges_tried, 1);
+  EXPECT_GE(screened.merges_screened, 1);
+  EXPECT_LE(screened.merges_screened, screened.merges_tried);
+  s.improve.merge_start_residual = std::numeric_limits<double>::infinity();
+  const ImproveResult corrected = ImproveScenarioPlan(s, plan);
+  EXPECT_EQ(corrected.merges_screened, 0);
+  EXPECT_EQ(corrected.merges_tried, screened.merges_tried);
+  EXPECT_EQ(corrected.merges_accepted, screened.merges_accepted);
+  EXPECT_TRUE(corrected.plan.coefficients == screened.plan.coefficients);
+  ASSERT_EQ(screened.plan.status, PlanStatus::kConverged);
+  const PathCheck check = CheckPlan(s, screened.plan);
+  EXPECT_FALSE(check.collided);
+  EXPECT_GE(check.min_clearance, s.problem.clearance_margin);
+}
+
 // ImproveOptions::second_order_correction: where a correction's full
 // Newton step meets its linear rows (the direction pattern's) but misses
 // the nonlinear goal rows, the step corrected once more with the same

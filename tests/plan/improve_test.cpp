@@ -171,6 +171,12 @@ TEST(ImproveTest, MergeShortRunsRefusesBadInput) {
   EXPECT_THROW(o.Validate(), Error);
   o.merge_iterations = 12;
   EXPECT_NO_THROW(o.Validate());
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    o.merge_start_residual = bad;
+    EXPECT_THROW(o.Validate(), Error) << bad;
+  }
+  o.merge_start_residual = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(o.Validate());
 }
 
 TEST(ImproveTest, RunTravelsAndMergeRunMergeTheRunAskedFor) {

@@ -86,6 +86,16 @@ struct ImproveOptions {
   int merge_tries = 6;
   // Newton iterations of each merge's correction. >= 1.
   int merge_iterations = 12;
+  // A merge whose start (the plan with its speed clipped to the new
+  // pattern) has a residual (goal and constraint rows, normalized, as the
+  // planner's first iteration sees it) above this is refused without its
+  // correction, and counted as a refusal: a run whose removal moves the
+  // goal by a wheelbase or more is hardly ever merged. On 600 generated
+  // plans (seed 2026, the first 100 of six families): 1 of 101 such tries
+  // was accepted, and they took 1.1 of the merges' 5.0 s (between 0.5 and
+  // 1, 7 of 91 in 1.0 s; under 0.3, 135 of 316). > 0; infinity: every
+  // merge is corrected.
+  double merge_start_residual = 1.0;
   // The clean-up's, the merges' and the trials' corrections take the
   // line search's second-order correction
   // (PlannerOptions::second_order_correction).
@@ -131,6 +141,9 @@ struct ImproveResult {
   // and accepted (each accepted one is also counted in `cleaned`).
   int merges_tried = 0;
   int merges_accepted = 0;
+  // Of the tried: refused for their start's residual
+  // (ImproveOptions::merge_start_residual), without a correction.
+  int merges_screened = 0;
   // Newton iterations of the clean-up's, the merges' and the trials'
   // corrections whose step was the second-order correction's
   // (ImproveOptions::second_order_correction).
