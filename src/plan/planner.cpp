@@ -60,8 +60,9 @@ Eigen::VectorXd NewtonStep(const Eigen::MatrixXd& G, const Eigen::VectorXd& targ
   }
   // T maps the coefficients of a(s) to those of (u / max|u|) a: the
   // projection onto the basis of the product, by the uniform-grid
-  // quadrature with 4M points (exact for the product's frequencies, below
-  // 3M/2, and the basis' discrete orthogonality).
+  // quadrature with 4M points (exact for the product's frequencies: below
+  // 3M/2 periods in the Fourier basis, below 2M half periods in the cosine
+  // one; and the basis' discrete orthogonality).
   const FourierBasis basis(M, options.basis);
   const int Q = 4 * M;
   Eigen::MatrixXd Phi(M, Q);

@@ -19,10 +19,10 @@ namespace {
 // them, so the step keeps the speed's zeros better the more there are.
 constexpr int kM = 51;
 
-PlannerOptions Options(SpeedStep step, double blend = 0.3) {
+PlannerOptions Options(SpeedStep step, double blend = 0.3, InputBasis basis = InputBasis::kFourier) {
   PlannerOptions o;
   o.num_terms = kM;
-  o.basis = InputBasis::kFourier;  // (the basis of Speed() and the references below)
+  o.basis = basis;  // (kFourier: the basis of Speed() and the references below)
   o.speed_step = step;
   o.sign_preserving_blend = blend;
   return o;
@@ -64,15 +64,21 @@ TEST(NewtonStep, SignPreservingSolvesTheLinearizedEquationsWithLeastNormInItsOwn
   const Eigen::VectorXd t = RandomMatrix(9, 1, 4);
   const Eigen::VectorXd lambda = Coefficients();
   const double b = 0.3;
-  const Eigen::VectorXd delta = NewtonStep(G, t, lambda, Options(SpeedStep::kSignPreserving, b));
+  // In both bases (the cosine series' product has indices below 2M, also
+  // resolved by the step's 4M points).
+  for (const InputBasis kind : {InputBasis::kFourier, InputBasis::kCosine}) {
+  SCOPED_TRACE(ToString(kind));
+  const Eigen::VectorXd delta = NewtonStep(G, t, lambda, Options(SpeedStep::kSignPreserving, b, kind));
   EXPECT_LT((G * delta - t).norm(), 1e-10 * t.norm());
   // S = [T, b I, 0; 0, 0, I], T the least-squares projection of
   // (u / max|u|) a(s) onto the basis on a fine grid of 1000 points (exact:
   // the product's frequencies are below 1000), max|u| on the step's grid of
   // 4M points, delta = S (G S)^+ t.
-  const FourierBasis basis(kM);
+  const FourierBasis basis(kM, kind);
   double u_max = 0;
-  for (int q = 0; q < 4 * kM; ++q) u_max = std::max(u_max, std::abs(Speed(lambda.head(kM), (q + 0.5) / (4 * kM))));
+  for (int q = 0; q < 4 * kM; ++q) {
+    u_max = std::max(u_max, std::abs(basis.Evaluate((q + 0.5) / (4 * kM)).dot(lambda.head(kM))));
+  }
   const int Q = 1000;
   Eigen::MatrixXd Phi(Q, kM);
   for (int q = 0; q < Q; ++q) Phi.row(q) = basis.Evaluate((q + 0.5) / Q).transpose();
@@ -85,6 +91,7 @@ TEST(NewtonStep, SignPreservingSolvesTheLinearizedEquationsWithLeastNormInItsOwn
   const Eigen::VectorXd z = (G * S).jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(t);
   const Eigen::VectorXd reference = S * z;
   EXPECT_LT((delta - reference).norm(), 1e-9 * reference.norm());
+  }
 }
 
 TEST(NewtonStep, SignPreservingLeavesTheSpeedAtItsZerosWhereTheMinimumNormStepMovesIt) {

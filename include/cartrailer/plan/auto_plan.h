@@ -125,8 +125,9 @@ struct AutoPlanOptions {
   // nothing changes. From the fourth, about 7500 expansions per search
   // with race_slice 500 (the second with 2000, 6000: after the first, a
   // guess that did not converge delayed the paper's parallel park, its
-  // path found in the third round, by 174 ms). After the second round of
-  // 500, two guesses that stalled delayed streets by 150-190 ms each.
+  // path found in the third round, by 174 ms). From the second round of
+  // 500, the guesses that stalled there delayed the slowest streets by
+  // 130-190 ms.
   // 0: none in the race, they come after it. >= 0.
   int named_in_race = 4;
   // false: only the given start (the paper's method, for reproducing it);

@@ -68,10 +68,11 @@ struct PlannerOptions {
   // half-range cosine series: the paper's periodic series ties u(0) to
   // u(1), and a maneuver whose first and last directions differ then
   // changes direction next to an end too (a run of a few hundredths of a
-  // wheelbase the car stops for), or rests at both. On 420 generated
-  // scenarios of seven families: the same 420 converged, 1015 -> 962
-  // direction changes (docks 106 -> 80, parallel parks 108 -> 91),
-  // docs/planner.md "The input basis". The paper's scenarios set kFourier.
+  // wheelbase the car stops for), or rests at both. On the 1400 generated
+  // scenarios of seed 2026 (seven families): the same 1399 converged,
+  // 3400 -> 3238 direction changes (docks 360 -> 294, parallel parks
+  // 394 -> 364), docs/planner.md "The input basis". The paper's scenarios
+  // set kFourier.
   InputBasis basis = InputBasis::kCosine;
   // N: RK4 steps on s in [0, 1]. >= 1. About eight per term, as the
   // paper's 400 for 51.
@@ -308,8 +309,7 @@ int CountCusps(const PlanResult& result);
 
 // Recomputes result->nodes, midpoints, inputs and the goal errors from
 // result->coefficients (num_terms, basis and num_steps of `options`; sets
-// result->basis to it), integrating
-// from the end that result->origin names.
+// result->basis to it), integrating from the end that result->origin names.
 void FillPath(const PlanProblem& problem, const PlannerOptions& options, PlanResult* result);
 
 // The integration's own error along a filled path (FillPath's nodes):

@@ -73,8 +73,9 @@ Eigen::MatrixXd SegmentStates(const Vehicle& vehicle, const Eigen::VectorXd& sta
 // Never returns coefficients of a higher cost than lambda_0's. `vehicle`,
 // `start` and `reference` are normalized by the wheelbase as the planner's
 // are. Throws Error when lambda_0 is not finite or not 2 * num_terms
-// entries (num_terms odd for InputBasis::kFourier), when start or the reference do not fit the
-// vehicle, or for bad options. lambda_0 and the result are in `basis`.
+// entries (num_terms odd for InputBasis::kFourier), when start or the
+// reference do not fit the vehicle, or for bad options. lambda_0 and the
+// result are in `basis`.
 TrackFitResult TrackStates(const Vehicle& vehicle, const Eigen::VectorXd& start, const Eigen::MatrixXd& reference,
                            const Eigen::VectorXd& lambda_0, InputBasis basis, const TrackFitOptions& options = {});
 
