@@ -1,11 +1,30 @@
 #include "cartrailer/plan/fourier_basis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "cartrailer/model/error.h"
 
 namespace cartrailer {
+namespace {
+
+// cos/sin of 2 pi k s, k = 1..(M-1)/2, by the angle-addition recurrence (one
+// sincos call): pair(k, cos, sin) for each.
+template <typename Pair>
+void FourierPairs(double s, int num_terms, Pair pair) {
+  const double c1 = std::cos(2 * M_PI * s), s1 = std::sin(2 * M_PI * s);
+  double ck = 1.0, sk = 0.0;
+  for (int k = 1; 2 * k <= num_terms - 1; ++k) {
+    const double c = ck * c1 - sk * s1;
+    const double sn = sk * c1 + ck * s1;
+    ck = c;
+    sk = sn;
+    pair(k, ck, sk);
+  }
+}
+
+}  // namespace
 
 std::string ToString(InputBasis basis) { return basis == InputBasis::kCosine ? "cosine" : "fourier"; }
 
@@ -30,17 +49,10 @@ void FourierBasis::Evaluate(double s, Eigen::Ref<Eigen::VectorXd> phi) const {
     for (int k = 2; k < num_terms_; ++k) phi[k] = 2 * c1 * phi[k - 1] - phi[k - 2];
     return;
   }
-  // cos/sin of 2 pi k s by the angle-addition recurrence (one sincos call).
-  const double c1 = std::cos(2 * M_PI * s), s1 = std::sin(2 * M_PI * s);
-  double ck = 1.0, sk = 0.0;
-  for (int k = 1; 2 * k <= num_terms_ - 1; ++k) {
-    const double c = ck * c1 - sk * s1;
-    const double sn = sk * c1 + ck * s1;
-    ck = c;
-    sk = sn;
+  FourierPairs(s, num_terms_, [&](int k, double ck, double sk) {
     phi[2 * k - 1] = ck;
     phi[2 * k] = sk;
-  }
+  });
 }
 
 Eigen::VectorXd FourierBasis::Evaluate(double s) const {
@@ -66,11 +78,28 @@ void FourierBasis::EvaluateDerivative(double s, Eigen::Ref<Eigen::VectorXd> dphi
     }
     return;
   }
-  const Eigen::VectorXd phi = Evaluate(s);
-  for (int k = 1; 2 * k <= num_terms_ - 1; ++k) {
-    dphi[2 * k - 1] = -2 * M_PI * k * phi[2 * k];
-    dphi[2 * k] = 2 * M_PI * k * phi[2 * k - 1];
+  FourierPairs(s, num_terms_, [&](int k, double ck, double sk) {
+    dphi[2 * k - 1] = -2 * M_PI * k * sk;
+    dphi[2 * k] = 2 * M_PI * k * ck;
+  });
+}
+
+Eigen::VectorXd FourierBasis::Project(const std::function<Eigen::Vector2d(double)>& u) const {
+  const int M = num_terms_;
+  const int K = std::max(4096, 32 * M);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * M);
+  Eigen::VectorXd phi(M), norm = Eigen::VectorXd::Zero(M);
+  for (int j = 0; j < K; ++j) {
+    const double s = (j + 0.5) / K;
+    Evaluate(s, phi);
+    const Eigen::Vector2d v = u(s);
+    lambda.head(M) += v[0] * phi;
+    lambda.tail(M) += v[1] * phi;
+    norm += phi.cwiseAbs2();
   }
+  lambda.head(M).array() /= norm.array();
+  lambda.tail(M).array() /= norm.array();
+  return lambda;
 }
 
 Eigen::Vector2d FourierBasis::Input(const Eigen::VectorXd& lambda, double s) const {

@@ -1991,20 +1991,7 @@ Eigen::VectorXd FitCoefficients(const std::vector<FrontEndSegment>& segs, int nu
             "FitCoefficients: every segment needs a finite length >= 0 (0: the wheels turned at standstill), "
             "finite steering angles and a direction of +1 or -1");
   }
-  const int K = std::max(4096, 32 * num_terms);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2 * num_terms);
-  Eigen::VectorXd phi(num_terms), norm = Eigen::VectorXd::Zero(num_terms);
-  for (int j = 0; j < K; ++j) {
-    const double s = (j + 0.5) / K;
-    basis.Evaluate(s, phi);
-    const Eigen::Vector2d u = SegmentInputs(segs, s);
-    lambda.head(num_terms) += u[0] * phi;
-    lambda.tail(num_terms) += u[1] * phi;
-    norm += phi.cwiseAbs2();
-  }
-  lambda.head(num_terms).array() /= norm.array();
-  lambda.tail(num_terms).array() /= norm.array();
-  return lambda;
+  return basis.Project([&](double s) { return SegmentInputs(segs, s); });
 }
 
 }  // namespace cartrailer

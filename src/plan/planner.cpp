@@ -113,21 +113,11 @@ Eigen::VectorXd InitialGuess(const std::string& shape, int num_terms, double spe
     }
     return lambda;
   }
-  // The same functions projected onto the basis (orthogonal on the
-  // midpoint grid: the projection is a sum over it).
-  const int Q = std::max(4096, 32 * num_terms);
-  Eigen::VectorXd phi(num_terms), norm = Eigen::VectorXd::Zero(num_terms);
-  for (int q = 0; q < Q; ++q) {
-    const double s = (q + 0.5) / Q;
-    basis.Evaluate(s, phi);
+  // The same functions projected onto the basis.
+  return basis.Project([&](double s) {
     const double c = std::cos(2 * M_PI * s), sn = std::sin(2 * M_PI * s);
-    lambda.head(num_terms) += (fbf ? c : sn) * speed_amplitude * phi;
-    lambda.tail(num_terms) += (fbf ? sn : c) * steer_amplitude * phi;
-    norm += phi.cwiseAbs2();
-  }
-  lambda.head(num_terms).array() /= norm.array();
-  lambda.tail(num_terms).array() /= norm.array();
-  return lambda;
+    return Eigen::Vector2d((fbf ? c : sn) * speed_amplitude, (fbf ? sn : c) * steer_amplitude);
+  });
 }
 
 namespace {

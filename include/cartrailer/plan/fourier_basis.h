@@ -15,6 +15,7 @@
 // Both are orthogonal on [0, 1] and on the N-point midpoint grid (N > M).
 // Coefficients are stacked input by input: lambda = [lambda_speed (M), lambda_steer_rate (M)].
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 
 namespace cartrailer {
@@ -39,6 +40,10 @@ class FourierBasis {
   void EvaluateDerivative(double s, Eigen::Ref<Eigen::VectorXd> dphi) const;
   // u(s) for the stacked coefficients of two inputs.
   Eigen::Vector2d Input(const Eigen::VectorXd& lambda, double s) const;
+  // The orthogonal projection of two inputs `u(s)` onto the basis: the
+  // stacked coefficients, by the midpoint rule on max(4096, 32 M) points
+  // (the basis is orthogonal there: the projection is a sum over them).
+  Eigen::VectorXd Project(const std::function<Eigen::Vector2d(double)>& u) const;
 
  private:
   int num_terms_;
