@@ -103,6 +103,28 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
   }
 }
 
+void Vehicle::DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer,
+                          Eigen::VectorXd* f1) const {
+  f1->setZero(state_dim());
+  (*f1)[StateIndex::kX] = cos_heading[0];
+  (*f1)[StateIndex::kY] = sin_heading[0];
+  double w = tan_steer / params_.wheelbase;
+  double v = 1.0;
+  (*f1)[StateIndex::Heading(0)] = w;
+  for (int i = 1; i <= num_trailers(); ++i) {
+    const TrailerParams& p = params_.trailers[i - 1];
+    const double M = p.hitch_offset;
+    const double L = p.hitch_to_axle;
+    // b = heading(i-1) - heading(i)
+    const double sb = sin_heading[i - 1] * cos_heading[i] - cos_heading[i - 1] * sin_heading[i];
+    const double cb = cos_heading[i - 1] * cos_heading[i] + sin_heading[i - 1] * sin_heading[i];
+    const double w_next = (v * sb - M * w * cb) / L;
+    v = v * cb + M * w * sb;
+    w = w_next;
+    (*f1)[StateIndex::Heading(i)] = w;
+  }
+}
+
 Eigen::MatrixXd Vehicle::InputMatrix(const Eigen::VectorXd& x) const {
   Eigen::VectorXd f1;
   DriveColumn(x, &f1, nullptr);

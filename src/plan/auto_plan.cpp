@@ -610,9 +610,13 @@ class Portfolio {
       exhausted_uniform_[from_goal ? 1 : 0] = true;
     }
     EndRecord& end = ends_[from_goal ? 1 : 0];
-    // (a search the clock stopped says nothing of the space it would reach)
-    if (fe.status != FrontEndStatus::kTimeLimit) end.searches += 1;
-    if (fe.status == FrontEndStatus::kNoPath) {
+    // (a search the clock stopped says nothing of the space it would reach;
+    // one turning the wheels at standstill reaches many more states than
+    // its budget may expand, near walls in the finer cells, and whether it
+    // ran out of them first is a matter of its speed: such a search that
+    // found no path does not count either way)
+    if (!fo.turn_at_standstill && fe.status != FrontEndStatus::kTimeLimit) end.searches += 1;
+    if (fe.status == FrontEndStatus::kNoPath && !fo.turn_at_standstill) {
       end.exhausted += 1;
       end.most_nodes = std::max(end.most_nodes, fe.nodes_expanded);
     }
@@ -887,7 +891,8 @@ class Portfolio {
   bool exhausted_turning_ = false;  // exhausted_turning()
   bool exhausted_uniform_[2] = {false, false};  // exhausted_uniform(), from each end
   // The searches from each end (from the start, from the goal) that ended
-  // by themselves (not by the time limit) and how many of them exhausted
+  // by themselves (not by the time limit), without turning the wheels at
+  // standstill, and how many of them exhausted
   // their reachable space (FrontEndStatus::kNoPath), after at most
   // most_nodes expansions.
   struct EndRecord {

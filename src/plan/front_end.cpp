@@ -1,6 +1,7 @@
 #include "cartrailer/plan/front_end.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -691,10 +692,35 @@ class PoseHeuristic {
     const double kappa = std::tan(steer_limit) / wheelbase;
     const double bin = 2 * M_PI / kBins;
     const double length = std::max(1.5 * cell_, 1.5 * bin / kappa);
-    auto free_pose = [&](double x, double y, double th) {
-      const Eigen::Vector2d c(x + centre_offset * std::cos(th), y + centre_offset * std::sin(th));
-      return grid.Clearance(c) >= half_width;
+    // The moves from a lattice pose depend on its heading bin alone: each
+    // one's displacement, end heading and the end's centre offset, made
+    // once per bin (the same expressions as evaluated per pose).
+    struct Move {
+      double dx, dy, nth, cx, cy;
     };
+    std::array<std::array<Move, 6>, kBins> moves;
+    for (int hb = 0; hb < kBins; ++hb) {
+      const double th = hb * bin;
+      int m = 0;
+      for (int dir : {1, -1}) {
+        for (int k = -1; k <= 1; ++k, ++m) {
+          Move& mv = moves[hb][m];
+          if (k == 0) {
+            mv.dx = dir * length * std::cos(th);
+            mv.dy = dir * length * std::sin(th);
+            mv.nth = th;
+          } else {
+            const double dth = dir * k * kappa * length;
+            const double R = 1.0 / (k * kappa);
+            mv.dx = R * (std::sin(th + dth) - std::sin(th));
+            mv.dy = -R * (std::cos(th + dth) - std::cos(th));
+            mv.nth = th + dth;
+          }
+          mv.cx = centre_offset * std::cos(mv.nth);
+          mv.cy = centre_offset * std::sin(mv.nth);
+        }
+      }
+    }
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     const int g = Index(goal.position.x(), goal.position.y(), goal.heading);
@@ -707,28 +733,15 @@ class PoseHeuristic {
       if (d > cost_[id]) continue;
       const int hb = id % kBins, cell = id / kBins;
       const double x = lo_.x() + cell_ * (cell % nx_), y = lo_.y() + cell_ * (cell / nx_);
-      const double th = hb * bin;
-      for (int dir : {1, -1}) {
-        for (int k = -1; k <= 1; ++k) {
-          double nx, ny, nth;
-          if (k == 0) {
-            nx = x + dir * length * std::cos(th);
-            ny = y + dir * length * std::sin(th);
-            nth = th;
-          } else {
-            const double dth = dir * k * kappa * length;
-            const double R = 1.0 / (k * kappa);
-            nx = x + R * (std::sin(th + dth) - std::sin(th));
-            ny = y - R * (std::cos(th + dth) - std::cos(th));
-            nth = th + dth;
-          }
-          if (!free_pose(nx, ny, nth)) continue;
-          const int n = Index(nx, ny, nth);
-          if (n < 0) continue;
-          if (d + length < cost_[n]) {
-            cost_[n] = d + length;
-            open.push({cost_[n], n});
-          }
+      for (const Move& mv : moves[hb]) {
+        const double nx = x + mv.dx, ny = y + mv.dy;
+        // The car's centre keeps half its width from everything.
+        if (grid.Clearance(Eigen::Vector2d(nx + mv.cx, ny + mv.cy)) < half_width) continue;
+        const int n = Index(nx, ny, mv.nth);
+        if (n < 0) continue;
+        if (d + length < cost_[n]) {
+          cost_[n] = d + length;
+          open.push({cost_[n], n});
         }
       }
     }
@@ -1554,50 +1567,93 @@ class Search {
     return true;
   }
 
+  // Each body's heading cosine and sine at one state: the drive column and
+  // the collision test of that state share them.
+  struct Trig {
+    std::array<double, 32> c, s;
+  };
+  void HeadingTrig(const Eigen::VectorXd& x, Trig* t) const {
+    for (int b = 0; b < nb_; ++b) {
+      const double th = x[StateIndex::Heading(b)];
+      t->c[b] = std::cos(th);
+      t->s[b] = std::sin(th);
+    }
+  }
+
+  // `t` for state `x` from `from` for `x_from` a sub-step away: each
+  // heading's cosine and sine turned by the heading's change
+  // (SinCosOfSmallAngle), equal to HeadingTrig(x) to rounding.
+  void TurnTrig(const Trig& from, const Eigen::VectorXd& x_from, const Eigen::VectorXd& x, Trig* t) const {
+    for (int b = 0; b < nb_; ++b) {
+      double sd, cd;
+      SinCosOfSmallAngle(x[StateIndex::Heading(b)] - x_from[StateIndex::Heading(b)], &sd, &cd);
+      t->c[b] = from.c[b] * cd - from.s[b] * sd;
+      t->s[b] = from.s[b] * cd + from.c[b] * sd;
+    }
+  }
+
+  // RK4 along `seg` in sub-steps of at most twice the sample spacing, every
+  // half step tested (Valid). The heading cosines and sines are evaluated
+  // at x0 and turned from each sub-step's start to its three other stages
+  // and its end (TurnTrig: over the at most 60 sub-steps of a goal shot
+  // they stay within 1e-14 of the headings'); the two midpoints share the
+  // steering's tangent (the steering is the same at both).
   bool Drive(const Eigen::VectorXd& x0, const FrontEndSegment& seg, Eigen::VectorXd* end) {
     const int steps = Steps(seg.length);
     const double h = seg.length / steps;
     const double rate = (seg.steer_end - seg.steer_start) / seg.length;
-    auto deriv = [&](const Eigen::VectorXd& s, Eigen::VectorXd* k) {
-      veh_.DriveColumn(s, &f1_, nullptr);
+    auto deriv = [&](const Trig& t, double tan_steer, Eigen::VectorXd* k) {
+      veh_.DriveColumn(t.c.data(), t.s.data(), tan_steer, &f1_);
       *k = seg.direction * f1_;
       (*k)[StateIndex::kSteer] = rate;
     };
     x_ = x0;
+    HeadingTrig(x_, &trig_);
     for (int i = 0; i < steps; ++i) {
-      deriv(x_, &k1_);
+      deriv(trig_, std::tan(x_[StateIndex::kSteer]), &k1_);
       xs_ = x_ + 0.5 * h * k1_;
-      if (!Valid(xs_)) return false;
-      deriv(xs_, &k2_);
-      xs_ = x_ + 0.5 * h * k2_;
-      deriv(xs_, &k3_);
+      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      if (!Valid(xs_, trig_mid_)) return false;
+      const double tan_mid = std::tan(xs_[StateIndex::kSteer]);
+      deriv(trig_mid_, tan_mid, &k2_);
+      xs_ = x_ + 0.5 * h * k2_;  // (its steering is the first midpoint's)
+      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      deriv(trig_mid_, tan_mid, &k3_);
       xs_ = x_ + h * k3_;
-      deriv(xs_, &k4_);
-      x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
-      if (i + 1 == steps) x_[StateIndex::kSteer] = seg.steer_end;
-      if (!Valid(x_)) return false;
+      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      deriv(trig_mid_, std::tan(xs_[StateIndex::kSteer]), &k4_);
+      xs_ = x_ + (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+      if (i + 1 == steps) xs_[StateIndex::kSteer] = seg.steer_end;
+      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      x_.swap(xs_);
+      std::swap(trig_, trig_mid_);
+      if (!Valid(x_, trig_)) return false;
     }
     *end = x_;
     return true;
   }
 
   bool Valid(const Eigen::VectorXd& x) {
-    for (int t = 1; t < nb_; ++t) {
-      if (std::abs(Vehicle::Jackknife(x, t)) > jk_limit_[t - 1]) return false;
+    HeadingTrig(x, &trig_valid_);
+    return Valid(x, trig_valid_);
+  }
+
+  // `t`: x's heading cosines and sines (HeadingTrig).
+  bool Valid(const Eigen::VectorXd& x, const Trig& t) {
+    for (int b = 1; b < nb_; ++b) {
+      if (std::abs(Vehicle::Jackknife(x, b)) > jk_limit_[b - 1]) return false;
     }
     // The bodies' poses as Vehicle::BodyPoses places them (the same
-    // expressions), each heading's cosine and sine computed once: this test
-    // runs at every sample of every primitive.
+    // expressions): this test runs at every sample of every primitive.
     Pose pose;
     pose.position = x.head<2>();
-    Eigen::Vector2d axis(std::cos(x[StateIndex::Heading(0)]), std::sin(x[StateIndex::Heading(0)]));
+    Eigen::Vector2d axis(t.c[0], t.s[0]);
     for (int b = 0; b < nb_; ++b) {
       if (b > 0) {
-        const TrailerParams& t = veh_.params().trailers[b - 1];
+        const TrailerParams& tr = veh_.params().trailers[b - 1];
         const Eigen::Vector2d front_axis = axis;
-        const double th = x[StateIndex::Heading(b)];
-        axis = Eigen::Vector2d(std::cos(th), std::sin(th));
-        pose.position = pose.position - t.hitch_offset * front_axis - t.hitch_to_axle * axis;
+        axis = Eigen::Vector2d(t.c[b], t.s[b]);
+        pose.position = pose.position - tr.hitch_offset * front_axis - tr.hitch_to_axle * axis;
       }
       pose.heading = x[StateIndex::Heading(b)];
       const Eigen::Vector2d c = pose.position + offset_[b] * axis;
@@ -1778,6 +1834,7 @@ class Search {
   const PoseHeuristic& pose_h_;
   std::vector<Node> nodes_;
   Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
+  Trig trig_, trig_mid_, trig_valid_;
   // The A* state, kept between slices.
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;

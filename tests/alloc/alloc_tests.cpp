@@ -156,6 +156,12 @@ TEST(VehicleAllocation, DriveColumnWithAndWithoutJacobianAllocatesNothing) {
   Eigen::MatrixXd J(v.state_dim(), v.state_dim());
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, nullptr); }), 0);
   EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(x, &f1, &J); }), 0);
+  std::vector<double> c(v.num_bodies()), s(v.num_bodies());
+  for (int b = 0; b < v.num_bodies(); ++b) {
+    c[b] = std::cos(x[StateIndex::Heading(b)]);
+    s[b] = std::sin(x[StateIndex::Heading(b)]);
+  }
+  EXPECT_EQ(AllocationsOf([&] { v.DriveColumn(c.data(), s.data(), 0.1, &f1); }), 0);
 }
 
 // The reverse shots' tracker runs at every step of every shot.

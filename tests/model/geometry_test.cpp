@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "cartrailer/model/error.h"
@@ -218,6 +220,29 @@ TEST(Geometry, RejectsDegenerateNonConvexAndNonFinitePolygonsNamingTheField) {
   const ConvexPolygon cw({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, "cw");
   EXPECT_TRUE(cw.Contains({0.5, 0.5}));
   EXPECT_FALSE(cw.Contains({1.5, 0.5}));
+}
+
+// The sub-step turn's sine and cosine against the math library: within
+// two units in the last place below kSmallAngle (dense, and at its ends),
+// the library's own values beyond it.
+TEST(Geometry, SinCosOfSmallAngleAgreesWithTheMathLibraryToRounding) {
+  const double ulp = std::numeric_limits<double>::epsilon();
+  for (int i = -30000; i <= 30000; ++i) {
+    const double d = i * (kSmallAngle / 30000.0);
+    double s, c;
+    SinCosOfSmallAngle(d, &s, &c);
+    EXPECT_LE(std::abs(s - std::sin(d)), 2.0 * ulp * std::abs(std::sin(d))) << d;
+    EXPECT_LE(std::abs(c - std::cos(d)), 2.0 * ulp) << d;
+  }
+  for (double d : {std::nextafter(kSmallAngle, 1.0), -0.3, 1.0, -2.5, 100.0}) {
+    double s, c;
+    SinCosOfSmallAngle(d, &s, &c);
+    EXPECT_EQ(s, std::sin(d)) << d;
+    EXPECT_EQ(c, std::cos(d)) << d;
+  }
+  double s, c;
+  SinCosOfSmallAngle(std::numeric_limits<double>::quiet_NaN(), &s, &c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 }  // namespace

@@ -164,5 +164,32 @@ TEST(Vehicle, StateNamesFollowTheBodies) {
   EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "steer", "heading0", "heading1", "heading2"}));
 }
 
+// The column from the headings' cosines and sines (the front end's search)
+// against the column from the state, with 0-3 trailers at zero, near the
+// limits and at random states (hitch angles up to 4 rad apart, so that
+// the difference identities meet every quadrant).
+TEST(Vehicle, DriveColumnFromTheHeadingsCosinesAndSinesEqualsTheColumnFromTheState) {
+  std::mt19937 rng(11);
+  for (int trailers = 0; trailers <= 3; ++trailers) {
+    const Vehicle v = Catmobile(trailers);
+    std::vector<Eigen::VectorXd> states = {ZeroState(v), NearLimits(v)};
+    for (int r = 0; r < 20; ++r) states.push_back(Random(v, &rng));
+    for (const Eigen::VectorXd& x : states) {
+      std::vector<double> c, s;
+      for (int b = 0; b < v.num_bodies(); ++b) {
+        c.push_back(std::cos(x[StateIndex::Heading(b)]));
+        s.push_back(std::sin(x[StateIndex::Heading(b)]));
+      }
+      Eigen::VectorXd expected, got;
+      v.DriveColumn(x, &expected, nullptr);
+      v.DriveColumn(c.data(), s.data(), std::tan(x[StateIndex::kSteer]), &got);
+      ASSERT_EQ(got.size(), v.state_dim());
+      EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + expected.cwiseAbs().maxCoeff()))
+          << trailers << " trailers at " << x.transpose();
+      EXPECT_EQ(got[StateIndex::kSteer], 0.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cartrailer::vehicle_test

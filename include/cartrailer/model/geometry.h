@@ -9,6 +9,7 @@
 // at a configuration proves a clearance of at least `margin` there.
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -91,5 +92,33 @@ bool SignedDistanceAtLeast(const ConvexPolygon& a, const ConvexPolygon& b, doubl
 // Exact signed clearance of a polygon inside a convex room: the distance to
 // the boundary, negative when it sticks out.
 double ClearanceInside(const ConvexPolygon& body, const ConvexPolygon& room);
+
+// sin(d) and cos(d) for the small turn of a sub-step, without a call of the
+// math library where |d| <= kSmallAngle: their Taylor series to the d^15
+// and d^14 terms (the first omitted term is below 2e-23 of the result
+// there), so they agree with std::sin and std::cos to rounding. Larger |d|
+// takes std::sin and std::cos. The front end's search turns each heading's
+// cosine and sine by the sub-steps of its integration this way
+// (Search::Drive) instead of evaluating them anew at every stage.
+inline constexpr double kSmallAngle = 0.25;
+inline void SinCosOfSmallAngle(double d, double* sin_d, double* cos_d) {
+  if (!(std::abs(d) <= kSmallAngle)) {
+    *sin_d = std::sin(d);
+    *cos_d = std::cos(d);
+    return;
+  }
+  // Horner's scheme in d^2: sin d = d (1 - d^2/(2 3) (1 - d^2/(4 5) (...))),
+  // cos d = 1 - d^2/(1 2) (1 - d^2/(3 4) (...)).
+  static constexpr double kSin[7] = {1.0 / 6, 1.0 / 20, 1.0 / 42, 1.0 / 72, 1.0 / 110, 1.0 / 156, 1.0 / 210};
+  static constexpr double kCos[7] = {1.0 / 2, 1.0 / 12, 1.0 / 30, 1.0 / 56, 1.0 / 90, 1.0 / 132, 1.0 / 182};
+  const double q = d * d;
+  double s = 1.0, c = 1.0;
+  for (int k = 6; k >= 0; --k) {
+    s = 1.0 - q * kSin[k] * s;
+    c = 1.0 - q * kCos[k] * c;
+  }
+  *sin_d = d * s;
+  *cos_d = c;
+}
 
 }  // namespace cartrailer

@@ -94,6 +94,17 @@ class Vehicle {
   void DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
                    Eigen::MatrixXd* J_f1_x) const;
 
+  // The same drive column from each body's heading cosine and sine
+  // (cos_heading[b], sin_heading[b], b = 0..num_trailers()) and the
+  // steering angle's tangent, as a caller that has them at hand computes
+  // it (the front end's search tests the same state for collisions with
+  // the same cosines and sines). The hitch angles' sines and cosines come
+  // from the angle-difference identities, so the column equals
+  // DriveColumn's to rounding; no transcendental function is evaluated and
+  // nothing is allocated when `f1` has state_dim() entries.
+  void DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer,
+                   Eigen::VectorXd* f1) const;
+
   // The input matrix f(x), state_dim x 2.
   Eigen::MatrixXd InputMatrix(const Eigen::VectorXd& x) const;
 
