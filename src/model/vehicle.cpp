@@ -1,5 +1,6 @@
 #include "cartrailer/model/vehicle.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -51,15 +52,16 @@ std::vector<std::string> Vehicle::StateNames() const {
 // b = heading(i-1) - heading(i),
 //   w_i = (v_{i-1} sin b - M_{i-1} w_{i-1} cos b) / L_i,
 //   v_i = v_{i-1} cos b + M_{i-1} w_{i-1} sin b.
-// Gradients are carried along the recursion (forward mode).
-void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
-                          Eigen::MatrixXd* J_f1_x) const {
+// Gradients are carried along the recursion (forward mode). From the car's
+// heading cosine and sine, each hitch angle's (sin_b[i-1], cos_b[i-1]) and
+// the steering's tangent.
+void Vehicle::DriveColumnOf(double cos_heading0, double sin_heading0, const double* sin_b, const double* cos_b,
+                            double tan_steer, Eigen::VectorXd* f1, Eigen::MatrixXd* J_f1_x) const {
   const int n = state_dim();
   f1->setZero(n);
-  const double th0 = x[StateIndex::Heading(0)];
-  const double t = std::tan(x[StateIndex::kSteer]);
-  (*f1)[StateIndex::kX] = std::cos(th0);
-  (*f1)[StateIndex::kY] = std::sin(th0);
+  const double t = tan_steer;
+  (*f1)[StateIndex::kX] = cos_heading0;
+  (*f1)[StateIndex::kY] = sin_heading0;
   double w = t / params_.wheelbase;
   double v = 1.0;
   (*f1)[StateIndex::Heading(0)] = w;
@@ -70,8 +72,8 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
   Gradient dw, dv;
   if (grad) {
     J_f1_x->setZero(n, n);
-    (*J_f1_x)(StateIndex::kX, StateIndex::Heading(0)) = -std::sin(th0);
-    (*J_f1_x)(StateIndex::kY, StateIndex::Heading(0)) = std::cos(th0);
+    (*J_f1_x)(StateIndex::kX, StateIndex::Heading(0)) = -sin_heading0;
+    (*J_f1_x)(StateIndex::kY, StateIndex::Heading(0)) = cos_heading0;
     dw = Gradient::Zero(n);
     dv = Gradient::Zero(n);
     dw[StateIndex::kSteer] = (1.0 + t * t) / params_.wheelbase;
@@ -81,8 +83,7 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
     const TrailerParams& p = params_.trailers[i - 1];
     const double M = p.hitch_offset;
     const double L = p.hitch_to_axle;
-    const double b = x[StateIndex::Heading(i - 1)] - x[StateIndex::Heading(i)];
-    const double sb = std::sin(b), cb = std::cos(b);
+    const double sb = sin_b[i - 1], cb = cos_b[i - 1];
     const double w_next = (v * sb - M * w * cb) / L;
     const double v_next = v * cb + M * w * sb;
     if (grad) {
@@ -103,26 +104,31 @@ void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
   }
 }
 
-void Vehicle::DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer,
-                          Eigen::VectorXd* f1) const {
-  f1->setZero(state_dim());
-  (*f1)[StateIndex::kX] = cos_heading[0];
-  (*f1)[StateIndex::kY] = sin_heading[0];
-  double w = tan_steer / params_.wheelbase;
-  double v = 1.0;
-  (*f1)[StateIndex::Heading(0)] = w;
-  for (int i = 1; i <= num_trailers(); ++i) {
-    const TrailerParams& p = params_.trailers[i - 1];
-    const double M = p.hitch_offset;
-    const double L = p.hitch_to_axle;
-    // b = heading(i-1) - heading(i)
-    const double sb = sin_heading[i - 1] * cos_heading[i] - cos_heading[i - 1] * sin_heading[i];
-    const double cb = cos_heading[i - 1] * cos_heading[i] + sin_heading[i - 1] * sin_heading[i];
-    const double w_next = (v * sb - M * w * cb) / L;
-    v = v * cb + M * w * sb;
-    w = w_next;
-    (*f1)[StateIndex::Heading(i)] = w;
+void Vehicle::DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
+                          Eigen::MatrixXd* J_f1_x) const {
+  const int nt = num_trailers();
+  Require(nt <= 29, "vehicle: at most 29 trailers are supported");
+  std::array<double, 29> sb, cb;
+  for (int i = 1; i <= nt; ++i) {
+    const double b = x[StateIndex::Heading(i - 1)] - x[StateIndex::Heading(i)];
+    sb[i - 1] = std::sin(b);
+    cb[i - 1] = std::cos(b);
   }
+  const double th0 = x[StateIndex::Heading(0)];
+  DriveColumnOf(std::cos(th0), std::sin(th0), sb.data(), cb.data(), std::tan(x[StateIndex::kSteer]), f1, J_f1_x);
+}
+
+void Vehicle::DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer,
+                          Eigen::VectorXd* f1, Eigen::MatrixXd* J_f1_x) const {
+  const int nt = num_trailers();
+  Require(nt <= 29, "vehicle: at most 29 trailers are supported");
+  std::array<double, 29> sb, cb;
+  for (int i = 1; i <= nt; ++i) {
+    // b = heading(i-1) - heading(i)
+    sb[i - 1] = sin_heading[i - 1] * cos_heading[i] - cos_heading[i - 1] * sin_heading[i];
+    cb[i - 1] = cos_heading[i - 1] * cos_heading[i] + sin_heading[i - 1] * sin_heading[i];
+  }
+  DriveColumnOf(cos_heading[0], sin_heading[0], sb.data(), cb.data(), tan_steer, f1, J_f1_x);
 }
 
 Eigen::MatrixXd Vehicle::InputMatrix(const Eigen::VectorXd& x) const {

@@ -1567,64 +1567,39 @@ class Search {
     return true;
   }
 
-  // Each body's heading cosine and sine at one state: the drive column and
-  // the collision test of that state share them.
-  struct Trig {
-    std::array<double, 32> c, s;
-  };
-  void HeadingTrig(const Eigen::VectorXd& x, Trig* t) const {
-    for (int b = 0; b < nb_; ++b) {
-      const double th = x[StateIndex::Heading(b)];
-      t->c[b] = std::cos(th);
-      t->s[b] = std::sin(th);
-    }
-  }
-
-  // `t` for state `x` from `from` for `x_from` a sub-step away: each
-  // heading's cosine and sine turned by the heading's change
-  // (SinCosOfSmallAngle), equal to HeadingTrig(x) to rounding.
-  void TurnTrig(const Trig& from, const Eigen::VectorXd& x_from, const Eigen::VectorXd& x, Trig* t) const {
-    for (int b = 0; b < nb_; ++b) {
-      double sd, cd;
-      SinCosOfSmallAngle(x[StateIndex::Heading(b)] - x_from[StateIndex::Heading(b)], &sd, &cd);
-      t->c[b] = from.c[b] * cd - from.s[b] * sd;
-      t->s[b] = from.s[b] * cd + from.c[b] * sd;
-    }
-  }
-
   // RK4 along `seg` in sub-steps of at most twice the sample spacing, every
   // half step tested (Valid). The heading cosines and sines are evaluated
   // at x0 and turned from each sub-step's start to its three other stages
-  // and its end (TurnTrig: over the at most 60 sub-steps of a goal shot
+  // and its end (HeadingCosSin::Turn: over the at most 60 sub-steps of a goal shot
   // they stay within 1e-14 of the headings'); the two midpoints share the
   // steering's tangent (the steering is the same at both).
   bool Drive(const Eigen::VectorXd& x0, const FrontEndSegment& seg, Eigen::VectorXd* end) {
     const int steps = Steps(seg.length);
     const double h = seg.length / steps;
     const double rate = (seg.steer_end - seg.steer_start) / seg.length;
-    auto deriv = [&](const Trig& t, double tan_steer, Eigen::VectorXd* k) {
-      veh_.DriveColumn(t.c.data(), t.s.data(), tan_steer, &f1_);
+    auto deriv = [&](const HeadingCosSin& t, double tan_steer, Eigen::VectorXd* k) {
+      veh_.DriveColumn(t.cos.data(), t.sin.data(), tan_steer, &f1_);
       *k = seg.direction * f1_;
       (*k)[StateIndex::kSteer] = rate;
     };
     x_ = x0;
-    HeadingTrig(x_, &trig_);
+    trig_.Set(x_, nb_);
     for (int i = 0; i < steps; ++i) {
       deriv(trig_, std::tan(x_[StateIndex::kSteer]), &k1_);
       xs_ = x_ + 0.5 * h * k1_;
-      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      trig_mid_.Turn(trig_, x_, xs_, nb_);
       if (!Valid(xs_, trig_mid_)) return false;
       const double tan_mid = std::tan(xs_[StateIndex::kSteer]);
       deriv(trig_mid_, tan_mid, &k2_);
       xs_ = x_ + 0.5 * h * k2_;  // (its steering is the first midpoint's)
-      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      trig_mid_.Turn(trig_, x_, xs_, nb_);
       deriv(trig_mid_, tan_mid, &k3_);
       xs_ = x_ + h * k3_;
-      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      trig_mid_.Turn(trig_, x_, xs_, nb_);
       deriv(trig_mid_, std::tan(xs_[StateIndex::kSteer]), &k4_);
       xs_ = x_ + (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
       if (i + 1 == steps) xs_[StateIndex::kSteer] = seg.steer_end;
-      TurnTrig(trig_, x_, xs_, &trig_mid_);
+      trig_mid_.Turn(trig_, x_, xs_, nb_);
       x_.swap(xs_);
       std::swap(trig_, trig_mid_);
       if (!Valid(x_, trig_)) return false;
@@ -1634,12 +1609,12 @@ class Search {
   }
 
   bool Valid(const Eigen::VectorXd& x) {
-    HeadingTrig(x, &trig_valid_);
+    trig_valid_.Set(x, nb_);
     return Valid(x, trig_valid_);
   }
 
-  // `t`: x's heading cosines and sines (HeadingTrig).
-  bool Valid(const Eigen::VectorXd& x, const Trig& t) {
+  // `t`: x's heading cosines and sines.
+  bool Valid(const Eigen::VectorXd& x, const HeadingCosSin& t) {
     for (int b = 1; b < nb_; ++b) {
       if (std::abs(Vehicle::Jackknife(x, b)) > jk_limit_[b - 1]) return false;
     }
@@ -1647,12 +1622,12 @@ class Search {
     // expressions): this test runs at every sample of every primitive.
     Pose pose;
     pose.position = x.head<2>();
-    Eigen::Vector2d axis(t.c[0], t.s[0]);
+    Eigen::Vector2d axis(t.cos[0], t.sin[0]);
     for (int b = 0; b < nb_; ++b) {
       if (b > 0) {
         const TrailerParams& tr = veh_.params().trailers[b - 1];
         const Eigen::Vector2d front_axis = axis;
-        axis = Eigen::Vector2d(t.c[b], t.s[b]);
+        axis = Eigen::Vector2d(t.cos[b], t.sin[b]);
         pose.position = pose.position - tr.hitch_offset * front_axis - tr.hitch_to_axle * axis;
       }
       pose.heading = x[StateIndex::Heading(b)];
@@ -1834,7 +1809,7 @@ class Search {
   const PoseHeuristic& pose_h_;
   std::vector<Node> nodes_;
   Eigen::VectorXd x_, xs_, f1_, k1_, k2_, k3_, k4_;
-  Trig trig_, trig_mid_, trig_valid_;
+  HeadingCosSin trig_, trig_mid_, trig_valid_;
   // The A* state, kept between slices.
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;

@@ -245,5 +245,31 @@ TEST(Geometry, SinCosOfSmallAngleAgreesWithTheMathLibraryToRounding) {
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
+// A turned set of heading cosines and sines against the set evaluated at the
+// new state: each a few units in the last place off, at headings of every
+// quadrant and turns up to kSmallAngle and beyond it.
+TEST(Geometry, HeadingCosSinTurnedEqualsTheSetAtTheNewStateToRounding) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> heading(-7.0, 7.0), turn(-0.3, 0.3);
+  const int nb = 4;
+  for (int r = 0; r < 2000; ++r) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3 + nb), y = x;
+    for (int b = 0; b < nb; ++b) {
+      x[StateIndex::Heading(b)] = heading(rng);
+      y[StateIndex::Heading(b)] = x[StateIndex::Heading(b)] + turn(rng);
+    }
+    HeadingCosSin from, turned, set;
+    from.Set(x, nb);
+    turned.Turn(from, x, y, nb);
+    set.Set(y, nb);
+    for (int b = 0; b < nb; ++b) {
+      EXPECT_NEAR(turned.cos[b], std::cos(y[StateIndex::Heading(b)]), 1e-15);
+      EXPECT_NEAR(turned.sin[b], std::sin(y[StateIndex::Heading(b)]), 1e-15);
+      EXPECT_EQ(set.cos[b], std::cos(y[StateIndex::Heading(b)]));
+      EXPECT_EQ(set.sin[b], std::sin(y[StateIndex::Heading(b)]));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cartrailer::geometry_test

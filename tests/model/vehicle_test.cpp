@@ -164,8 +164,8 @@ TEST(Vehicle, StateNamesFollowTheBodies) {
   EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "steer", "heading0", "heading1", "heading2"}));
 }
 
-// The column from the headings' cosines and sines (the front end's search)
-// against the column from the state, with 0-3 trailers at zero, near the
+// The column (and its Jacobian) from the headings' cosines and sines (the
+// front end's search) against the column from the state, with 0-3 trailers at zero, near the
 // limits and at random states (hitch angles up to 4 rad apart, so that
 // the difference identities meet every quadrant).
 TEST(Vehicle, DriveColumnFromTheHeadingsCosinesAndSinesEqualsTheColumnFromTheState) {
@@ -180,13 +180,20 @@ TEST(Vehicle, DriveColumnFromTheHeadingsCosinesAndSinesEqualsTheColumnFromTheSta
         c.push_back(std::cos(x[StateIndex::Heading(b)]));
         s.push_back(std::sin(x[StateIndex::Heading(b)]));
       }
-      Eigen::VectorXd expected, got;
-      v.DriveColumn(x, &expected, nullptr);
+      Eigen::VectorXd expected, got, got_too;
+      Eigen::MatrixXd J_expected, J_got;
+      v.DriveColumn(x, &expected, &J_expected);
       v.DriveColumn(c.data(), s.data(), std::tan(x[StateIndex::kSteer]), &got);
       ASSERT_EQ(got.size(), v.state_dim());
       EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + expected.cwiseAbs().maxCoeff()))
           << trailers << " trailers at " << x.transpose();
       EXPECT_EQ(got[StateIndex::kSteer], 0.0);
+      v.DriveColumn(c.data(), s.data(), std::tan(x[StateIndex::kSteer]), &got_too, &J_got);
+      EXPECT_EQ(got_too, got);
+      ASSERT_EQ(J_got.rows(), v.state_dim());
+      ASSERT_EQ(J_got.cols(), v.state_dim());
+      EXPECT_LT((J_got - J_expected).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + J_expected.cwiseAbs().maxCoeff()))
+          << trailers << " trailers at " << x.transpose();
     }
   }
 }

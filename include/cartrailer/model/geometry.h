@@ -97,9 +97,9 @@ double ClearanceInside(const ConvexPolygon& body, const ConvexPolygon& room);
 // math library where |d| <= kSmallAngle: their Taylor series to the d^15
 // and d^14 terms (the first omitted term is below 2e-23 of the result
 // there), so they agree with std::sin and std::cos to rounding. Larger |d|
-// takes std::sin and std::cos. The front end's search turns each heading's
-// cosine and sine by the sub-steps of its integration this way
-// (Search::Drive) instead of evaluating them anew at every stage.
+// takes std::sin and std::cos. The integration of the front end's search
+// turns each heading's cosine and sine by its sub-steps this way
+// (HeadingCosSin::Turn) instead of evaluating them anew at every stage.
 inline constexpr double kSmallAngle = 0.25;
 inline void SinCosOfSmallAngle(double d, double* sin_d, double* cos_d) {
   if (!(std::abs(d) <= kSmallAngle)) {
@@ -120,5 +120,32 @@ inline void SinCosOfSmallAngle(double d, double* sin_d, double* cos_d) {
   *sin_d = d * s;
   *cos_d = c;
 }
+
+// Each body's heading cosine and sine at one state, as Vehicle::DriveColumn
+// takes them (up to 32 bodies; the vehicle supports 29 trailers).
+struct HeadingCosSin {
+  std::array<double, 32> cos, sin;
+
+  // From std::cos and std::sin of x's headings.
+  void Set(const Eigen::VectorXd& x, int num_bodies) {
+    for (int b = 0; b < num_bodies; ++b) {
+      const double th = x[StateIndex::Heading(b)];
+      cos[b] = std::cos(th);
+      sin[b] = std::sin(th);
+    }
+  }
+  // `from` (of state x_from) turned by each heading's change to state x
+  // (SinCosOfSmallAngle): equal to Set(x) to a few units in the last place
+  // for the changes of one integration step.
+  void Turn(const HeadingCosSin& from, const Eigen::VectorXd& x_from, const Eigen::VectorXd& x, int num_bodies) {
+    for (int b = 0; b < num_bodies; ++b) {
+      double sd, cd;
+      SinCosOfSmallAngle(x[StateIndex::Heading(b)] - x_from[StateIndex::Heading(b)], &sd, &cd);
+      const double c = from.cos[b], s = from.sin[b];
+      cos[b] = c * cd - s * sd;
+      sin[b] = s * cd + c * sd;
+    }
+  }
+};
 
 }  // namespace cartrailer

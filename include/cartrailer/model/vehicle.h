@@ -94,16 +94,20 @@ class Vehicle {
   void DriveColumn(const Eigen::VectorXd& x, Eigen::VectorXd* f1,
                    Eigen::MatrixXd* J_f1_x) const;
 
-  // The same drive column from each body's heading cosine and sine
-  // (cos_heading[b], sin_heading[b], b = 0..num_trailers()) and the
-  // steering angle's tangent, as a caller that has them at hand computes
-  // it (the front end's search tests the same state for collisions with
-  // the same cosines and sines). The hitch angles' sines and cosines come
-  // from the angle-difference identities, so the column equals
-  // DriveColumn's to rounding; no transcendental function is evaluated and
-  // nothing is allocated when `f1` has state_dim() entries.
-  void DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer,
-                   Eigen::VectorXd* f1) const;
+  // The same drive column (and its state Jacobian when `J_f1_x` is not
+  // null) from each body's heading cosine and sine (cos_heading[b],
+  // sin_heading[b], b = 0..num_trailers()) and the steering angle's
+  // tangent, as a caller that has them at hand computes it: the front
+  // end's search turns them from one stage of its integration to the next
+  // (HeadingCosSin in geometry.h) and tests the same states for collisions
+  // with them. The hitch angles' sines and cosines come from the
+  // angle-difference identities, so the column equals the one above to
+  // rounding (the one above takes std::sin and std::cos of the hitch
+  // angles: the planner's iterates do not change with this). No
+  // transcendental function is evaluated, and nothing is allocated when
+  // `f1` (and `J_f1_x`) are sized already.
+  void DriveColumn(const double* cos_heading, const double* sin_heading, double tan_steer, Eigen::VectorXd* f1,
+                   Eigen::MatrixXd* J_f1_x = nullptr) const;
 
   // The input matrix f(x), state_dim x 2.
   Eigen::MatrixXd InputMatrix(const Eigen::VectorXd& x) const;
@@ -131,6 +135,11 @@ class Vehicle {
   Vehicle Scaled(double factor) const;
 
  private:
+  // The drive column's recursion (both DriveColumn) from the car's heading
+  // cosine and sine and each hitch angle's sine and cosine.
+  void DriveColumnOf(double cos_heading0, double sin_heading0, const double* sin_b, const double* cos_b,
+                     double tan_steer, Eigen::VectorXd* f1, Eigen::MatrixXd* J_f1_x) const;
+
   VehicleParams params_;
 };
 
