@@ -77,6 +77,7 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
   a.time_limit = options.time_limit > 0 ? options.time_limit : s.time_limit;
   a.fallback = s.fallback;
   if (!s.fit_states) a.track_fit.max_iterations = 0;
+  a.search_in_goal_frame = s.search_in_goal_frame;
   PlanResult planned;
   // The scenario's stages go with its own guess; the automatic planner's
   // starts use their own (one stage, or an obstacle-free one first).

@@ -205,7 +205,7 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                "penalty_segments", "tighten_angle", "tighten_length", "max_goal_step",
                "root_penalty", "polish_threshold", "min_step", "time_limit", "objective",
                "improve_iterations", "improve_time_limit", "improve_min_run", "improve_merge_run", "fallback",
-               "rough_path_fit", "basis"});
+               "rough_path_fit", "basis", "search_frame"});
   ReadImprove(f, &s->improve);
   PlannerOptions& o = s->planner;
   o.num_terms = f["fourier_terms"].Integer(o.num_terms);
@@ -271,6 +271,14 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
                                "path's states) or inputs (the projection of its inputs alone)");
     }
     s->fit_states = fit == "states";
+  }
+  if (f.Has("search_frame")) {
+    const std::string frame = f["search_frame"].String();
+    if (frame != "goal" && frame != "scene") {
+      f["search_frame"].Fail("'" + frame + "' is not a search frame; use goal (the default: the front end searches "
+                             "in a frame turned to the car's goal heading) or scene (the scenario's own axes)");
+    }
+    s->search_in_goal_frame = frame == "goal";
   }
   const Field g = f["initial_guess"];
   if (g.defined() && g.IsScalar()) {

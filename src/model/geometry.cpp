@@ -156,6 +156,14 @@ ConvexPolygon ConvexPolygon::Translated(const Eigen::Vector2d& offset) const {
   return out;
 }
 
+ConvexPolygon ConvexPolygon::Rotated(double angle) const {
+  ConvexPolygon out = *this;
+  const Eigen::Rotation2Dd turn(angle);
+  for (auto& v : out.vertices_) v = turn * v;
+  out.CacheEdges();
+  return out;
+}
+
 ConvexPolygon ConvexPolygon::Scaled(double factor) const {
   ConvexPolygon out = *this;
   for (auto& v : out.vertices_) v *= factor;

@@ -397,9 +397,12 @@ class Portfolio {
 
   // The problem a search runs on: centred, from the goal or the start, in
   // wheelbases.
+  // (AutoPlanOptions::search_in_goal_frame: turned by minus the car's goal
+  // heading, from either end)
   PlanProblem SearchProblem(bool from_goal) const {
     const PlanProblem rooted = from_goal ? local_.Reversed() : local_;
-    return rooted.Scaled(1.0 / local_.vehicle.params().wheelbase);
+    const double turn = auto_.search_in_goal_frame ? -local_.goal[StateIndex::Heading(0)] : 0.0;
+    return (turn != 0.0 ? rooted.Rotated(turn) : rooted).Scaled(1.0 / local_.vehicle.params().wheelbase);
   }
 
   // The context of the searches from one end (their shared maps), made on
@@ -631,8 +634,10 @@ class Portfolio {
       return false;
     }
     front_end_.found += 1;
-    const PlanProblem& normalized = Context(from_goal).problem();
-    // (normalized: lengths in wheelbases)
+    // (normalized: lengths in wheelbases; the search's problem, but not
+    // turned into its frame: the rough path's primitives are driven again
+    // from the start of the end searched from in the problem's own frame)
+    const PlanProblem normalized = (from_goal ? p.Reversed() : p).Scaled(1.0 / p.vehicle.params().wheelbase);
     const bool into_widened = fe.goal_region_position > level.goal_position_tolerance * (1 + 1e-9) ||
                               fe.goal_region_angle > level.goal_heading_tolerance * (1 + 1e-9);
     found_.push_back({fo, from_goal, level_index, fe.nodes_expanded, into_widened});
@@ -761,6 +766,44 @@ class Portfolio {
     const std::vector<PlanStage> main(1);
     PlanResult r = Run(local_, main, Eigen::VectorXd::Zero(2 * options_.num_terms), false, 1);
     return Record(std::move(r), "at_goal", "start and goal are the same state: the path that stays where it is");
+  }
+
+  // A goal a short move from the start (the car's axle within the first
+  // front-end level's plain goal region of it and at most half as far to
+  // the side as ahead or behind, every heading within the region's heading
+  // tolerance, the steering anywhere): one segment from the start
+  // to the goal, forward when the goal is ahead of the car's axle and in
+  // reverse when it is behind, its steering moving linearly from the
+  // start's angle to the goal's, fitted and polished like a rough path. A
+  // search tests the successors of a node for the goal region, each at
+  // least a quarter primitive long, never the start: from a start 4 cm
+  // from its goal it drove a tug and two carts round a 51 m loop (session
+  // 24's hostile round). Tried before the searches; a polish that does not
+  // converge costs a few milliseconds and the searches follow.
+  bool Direct() {
+    if (auto_.front_end_levels.empty()) return false;
+    const FrontEndOptions& level = auto_.front_end_levels.front();
+    const double L0 = local_.vehicle.params().wheelbase;
+    const Eigen::Vector2d gap = local_.goal.head<2>() - local_.start.head<2>();
+    if (!(gap.norm() <= level.goal_position_tolerance * L0)) return false;
+    for (int b = 0; b < local_.vehicle.num_bodies(); ++b) {
+      const double turn = local_.goal[StateIndex::Heading(b)] - local_.start[StateIndex::Heading(b)];
+      if (!(std::abs(turn) <= level.goal_heading_tolerance)) return false;
+    }
+    const double th0 = local_.start[StateIndex::Heading(0)];
+    const double along = gap.dot(Eigen::Vector2d(std::cos(th0), std::sin(th0)));
+    // (a goal mostly to the side is a maneuver: the searches' work)
+    const double side = std::abs(gap.dot(Eigen::Vector2d(-std::sin(th0), std::cos(th0))));
+    if (side > 0.5 * std::abs(along)) return false;
+    const FrontEndSegment segment{along < 0 ? -1 : 1, std::max(gap.norm() / L0, 1e-3),
+                                  local_.start[StateIndex::kSteer], local_.goal[StateIndex::kSteer]};
+    const Eigen::VectorXd lambda = FitCoefficients({segment}, options_.num_terms, options_.basis);
+    std::ostringstream detail;
+    detail << "one segment " << (segment.direction > 0 ? "forward" : "in reverse") << " to a goal "
+           << gap.norm() / L0 << " wheelbases away";
+    const std::vector<PlanStage> main(1);
+    PlanResult r = Polish(local_, main, lambda, &detail);
+    return Record(std::move(r), "direct", detail.str());
   }
 
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
@@ -919,6 +962,7 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   if (given && run.Given(stages, *given)) return run.Finish();
   if (given && !auto_options.fallback) return run.Finish();
   if (run.AtGoal()) return run.Finish();
+  if (auto_options.direct_start && run.Direct()) return run.Finish();
   // The tighter end first: the search and the polish start where there is
   // least room, and end in the open where the goal gap is easy to close.
   const PlanProblem& local = run.local();

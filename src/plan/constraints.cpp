@@ -18,6 +18,20 @@ PlanProblem PlanProblem::Scaled(double factor) const {
   return out;
 }
 
+PlanProblem PlanProblem::Rotated(double angle) const {
+  PlanProblem out = *this;
+  const Eigen::Rotation2Dd turn(angle);
+  for (Eigen::VectorXd* x : {&out.start, &out.goal}) {
+    x->head<2>() = turn * Eigen::Vector2d(x->head<2>());
+    for (int b = 0; b < vehicle.num_bodies(); ++b) (*x)[StateIndex::Heading(b)] += angle;
+  }
+  if (room) out.room = room->Rotated(angle);
+  for (Obstacle& o : out.obstacles) {
+    for (ConvexPolygon& p : o.pieces) p = p.Rotated(angle);
+  }
+  return out;
+}
+
 namespace {
 std::string BodyName(int body) { return body == 0 ? "car" : "trailer" + std::to_string(body); }
 }  // namespace

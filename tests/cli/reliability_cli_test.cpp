@@ -557,13 +557,14 @@ TEST(ReliabilityCli, SimulateReusingAPlanIntegratedFromTheGoalGivesByteIdentical
   // plan.json's integrated_from is read back with the coefficients
   // (tests/io/reversing_plan_test.cpp: this plan backs three trailers).
   // Its rough path fitted by the projection of its inputs alone, in the
-  // paper's Fourier basis: the fit by its states, or the cosine basis, plans
-  // this corridor from the start.
+  // paper's Fourier basis, searched in the scene's frame: the fit by its
+  // states, the cosine basis or the goal's frame plans this corridor from
+  // the start.
   const fs::path dir = TempDir("reuse_goal");
   std::string text = Slurp(fs::path(CT_SOURCE_DIR) / "tests/data/generated/corridor_128.yaml");
   const std::string margin = "  clearance_margin: 1.11\n";
   ASSERT_NE(text.find(margin), std::string::npos);
-  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n  basis: fourier\n");
+  text.replace(text.find(margin), margin.size(), margin + "  rough_path_fit: inputs\n  basis: fourier\n  search_frame: scene\n");
   const fs::path scenario = dir / "corridor_128_inputs_fit.yaml";
   std::ofstream(scenario) << text;
   const nlohmann::json a = ExpectReusedPlanGivesTheSameRun(scenario.string(), "--profile nominal", dir);

@@ -47,9 +47,11 @@ const Scenario& Dock() {
 // retry that switches to it has nothing left to do), and without the Dubins
 // shots of session 15 (FrontEndOptions::dubins_shots: with them
 // corridor_3's first search ends in another rough path, whose polish
-// converges with the first retry).
+// converges with the first retry), searched in the scene's frame (the
+// default until session 24; AutoPlanOptions::search_in_goal_frame).
 AutoPlanOptions FirstSearchOnly(bool exact_check_aim, bool deep_penalty_retry = true) {
   AutoPlanOptions a;
+  a.search_in_goal_frame = false;
   a.quadratic_polish = false;
   a.track_fit.max_iterations = 0;
   a.front_end_levels.resize(1);

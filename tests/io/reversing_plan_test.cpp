@@ -19,14 +19,16 @@ namespace cartrailer::io::reversing_plan_test {
 namespace {
 
 // Its rough path fitted by the projection of its inputs alone (planner:
-// rough_path_fit: inputs), in the paper's Fourier basis: the fit by its
-// states (plan/track_fit.h), or the cosine basis (the default since session
-// 23), plans this corridor from the start.
+// rough_path_fit: inputs), in the paper's Fourier basis, searched in the
+// scene's frame: the fit by its states (plan/track_fit.h), the cosine basis
+// (the default since session 23) or the search in the goal's frame (since
+// session 24) plans this corridor from the start.
 const Scenario& Corridor() {
   static const Scenario s = [] {
     Scenario c = LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/generated/corridor_128.yaml");
     c.fit_states = false;
     c.planner.basis = InputBasis::kFourier;
+    c.search_in_goal_frame = false;
     return c;
   }();
   return s;

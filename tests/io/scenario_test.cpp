@@ -44,6 +44,16 @@ TEST(Scenario, TheBasisIsTheCosineSeriesUnlessTheScenarioNamesFourier) {
   }
 }
 
+// planner.search_frame: the goal's frame unless the scenario names the
+// scene's.
+TEST(Scenario, TheSearchFrameIsTheGoalsUnlessTheScenarioNamesTheScenes) {
+  EXPECT_TRUE(ParseScenario(kValid, "t.yaml").search_in_goal_frame);
+  const std::string scene = Replace(kValid, "fourier_terms: 51,", "fourier_terms: 51, search_frame: scene,");
+  EXPECT_FALSE(ParseScenario(scene, "t.yaml").search_in_goal_frame);
+  const std::string goal = Replace(kValid, "fourier_terms: 51,", "fourier_terms: 51, search_frame: goal,");
+  EXPECT_TRUE(ParseScenario(goal, "t.yaml").search_in_goal_frame);
+}
+
 // Without a clearance_margin (no planner section, or one without the key),
 // the margin is a hundredth of the wheelbase, in any unit: the same
 // vehicle in inches and in metres keeps the same margin.
@@ -203,6 +213,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"M of 1", "fourier_terms: 51", "fourier_terms: 1", "planner.fourier_terms: 1 must be odd and >= 3"},
         BadCase{"unknown basis", "fourier_terms: 51", "fourier_terms: 51, basis: chebyshev",
                 "planner.basis: 'chebyshev' is not a basis; use cosine"},
+        BadCase{"unknown search frame", "fourier_terms: 51", "fourier_terms: 51, search_frame: start",
+                "planner.search_frame: 'start' is not a search frame; use goal"},
         BadCase{"headings count", "heading: [0, 0]}", "heading: [0]}", "start.heading: expected 2 headings"},
         BadCase{"jackknife count", "jackknife: [70]", "jackknife: [70, 60]", "one limit per trailer"},
         BadCase{"start in obstacle", "start: {x: -69, y: -12.875", "start: {x: -27, y: -52", "start: the car overlaps obstacle 'left'"},

@@ -1431,6 +1431,7 @@ TEST(AutoPlan, WhereOneCellSizeEverywhereExhaustsTheSpaceFromBothEndsTheTightLev
   AutoPlanOptions a;
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
   a.named_guesses = false;
+  a.search_in_goal_frame = false;  // (the scene's frame, where this was found)
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   const std::string tight = "level " + std::to_string(a.front_end_levels.size() - 1) + ",";
@@ -1515,6 +1516,7 @@ TEST(AutoPlan, RacedSearchesFindTheSequencesPathSooner) {
   AutoPlanOptions raced;
   raced.time_limit = 900;  // bounded by expansions
   raced.named_guesses = false;
+  raced.search_in_goal_frame = false;  // (the scene's frame, where these counts were found)
   raced.front_end_levels.resize(2);
   for (FrontEndOptions& l : raced.front_end_levels) l.max_expansions = 3000;
   ASSERT_EQ(raced.raced_levels, 2);
@@ -1559,6 +1561,7 @@ TEST(AutoPlan, ALongLevelGoesOnFromTheRacedSearch) {
   AutoPlanOptions raced;
   raced.time_limit = 900;  // bounded by expansions
   raced.named_guesses = false;
+  raced.search_in_goal_frame = false;  // (the scene's frame, where these counts were found)
   raced.front_end_levels = {levels[0], levels[1], levels[0]};
   raced.front_end_levels[0].max_expansions = raced.front_end_levels[1].max_expansions = 1000;
   raced.front_end_levels[2].max_expansions = 20000;
@@ -1641,6 +1644,87 @@ TEST(AutoPlan, PlansFarFromTheOriginLikeNearIt) {
   EXPECT_LT((moved - near_result.nodes).cwiseAbs().maxCoeff(), 1e-5);
   // And a box that far away is accepted as convex.
   EXPECT_NO_THROW(ConvexPolygon::Box(4.5e9, 4.5e9 + 0.6, 1e9, 1e9 + 0.6, "box"));
+}
+
+// A scene and its copies turned about a far point are searched alike: the
+// searches run in a frame turned to the car's goal heading
+// (AutoPlanOptions::search_in_goal_frame), so the closed set's cells, the
+// distance field's grid and the pose lattice turn with the scene. (In the
+// scene's own frame, a tug and three carts backed into a bay turned by
+// 149.7 degrees found no path in 60 s, and converged at 145 and 155: session
+// 24's hostile round.) The problem is the reverse Dubins shot's dock with
+// its goal heading a quarter turn off the lattice's.
+TEST(AutoPlan, ASceneAndItsTurnedCopiesAreSearchedAlike) {
+  const double train = (9.0 + 33.0 + 6.0 + 33.0) / 26.5;
+  const double y = -train - 4.0;
+  PlanProblem p = OpenLot(2, Eigen::Vector2d(-10.0 + train, y));
+  p.room = ConvexPolygon::Box(-14, 14, -10, 10, "room");
+  for (int b = 0; b <= 2; ++b) p.start[StateIndex::Heading(b)] = M_PI / 2;
+  const double half = 22.5 / 26.5 / 2 + 0.3;
+  p.obstacles.push_back({"dock_a", {ConvexPolygon::Box(-13, -8.5, y - half - 2, y - half, "dock_a")}});
+  p.obstacles.push_back({"dock_b", {ConvexPolygon::Box(-13, -8.5, y + half, y + half + 2, "dock_b")}});
+  PlannerOptions po;
+  AutoPlanOptions a;
+  a.time_limit = 300;
+  const PlanResult r = PlanAuto(p, {PlanStage{}}, nullptr, po, a);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  for (const double turn : {0.4, 2.6119, -1.9}) {
+    SCOPED_TRACE(turn);
+    const Eigen::Vector2d far(1e5, -3e5);
+    const PlanProblem turned = Translated(p.Rotated(turn), far);
+    EXPECT_NEAR(turned.goal[StateIndex::Heading(1)], p.goal[StateIndex::Heading(1)] + turn, 1e-15);
+    const PlanResult q = PlanAuto(turned, {PlanStage{}}, nullptr, po, a);
+    ASSERT_EQ(q.status, PlanStatus::kConverged) << q.message;
+    EXPECT_EQ(q.front_end.nodes_expanded, r.front_end.nodes_expanded);
+    EXPECT_EQ(q.attempts.size(), r.attempts.size());
+    EXPECT_EQ(q.attempts.back().kind, r.attempts.back().kind);
+    // The same path, turned and moved (to the rounding of the turn and of
+    // the shift by 3e5).
+    Eigen::MatrixXd back = q.nodes;
+    back.row(StateIndex::kX).array() -= far.x();
+    back.row(StateIndex::kY).array() -= far.y();
+    const Eigen::Rotation2Dd undo(-turn);
+    for (int k = 0; k < back.cols(); ++k) {
+      back.col(k).head<2>() = undo * Eigen::Vector2d(back.col(k).head<2>());
+      for (int b = 0; b <= 2; ++b) back(StateIndex::Heading(b), k) -= turn;
+    }
+    EXPECT_LT((back - r.nodes).cwiseAbs().maxCoeff(), 1e-6);
+  }
+  // Turned and turned back, the problem is the same to rounding.
+  const PlanProblem round_trip = p.Rotated(2.6119).Rotated(-2.6119);
+  EXPECT_LT((round_trip.goal - p.goal).cwiseAbs().maxCoeff(), 1e-14);
+  for (size_t k = 0; k < p.obstacles.size(); ++k) {
+    for (int v = 0; v < 4; ++v) {
+      EXPECT_LT((round_trip.obstacles[k].pieces[0].vertices()[v] - p.obstacles[k].pieces[0].vertices()[v]).norm(),
+                1e-13);
+    }
+  }
+}
+
+// A goal a few centimetres from the start (straight ahead, straight behind
+// with two trailers): one segment to it, polished ("direct"), not a search
+// (which tests only the successors of a node for the goal region, and
+// drove a tug and two carts round a 51 m loop for a 4 cm move).
+TEST(AutoPlan, AGoalAFewCentimetresAwayIsReachedByOneSegment) {
+  for (const auto& [trailers, dx] : {std::pair{0, 0.035 / 0.65}, std::pair{2, -0.04 / 0.65}}) {
+    SCOPED_TRACE(trailers);
+    PlanProblem p = OpenLot(trailers, Eigen::Vector2d(dx, 0.0));
+    PlannerOptions po;
+    const PlanResult r = PlanAuto(p, {PlanStage{}}, nullptr, po, AutoPlanOptions{});
+    ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+    ASSERT_EQ(r.attempts.size(), 1u);
+    EXPECT_EQ(r.attempts[0].kind, "direct") << r.attempts[0].detail;
+    EXPECT_EQ(r.front_end.runs, 0);
+    // Straight there: no direction change, about the gap's length.
+    double length = 0;
+    for (int k = 1; k < r.nodes.cols(); ++k) length += (r.nodes.col(k).head<2>() - r.nodes.col(k - 1).head<2>()).norm();
+    EXPECT_LT(length, 1.5 * std::abs(dx));
+    // Without the direct start the searches run.
+    AutoPlanOptions without;
+    without.direct_start = false;
+    const PlanResult q = PlanAuto(p, {PlanStage{}}, nullptr, po, without);
+    EXPECT_GT(q.front_end.runs, 0);
+  }
 }
 
 // A goal three quarters of a turn counter-clockwise (270 degrees from 0)

@@ -60,6 +60,10 @@ struct Scenario {
   // of the front end by its states (plan/track_fit.h); inputs (false) by the
   // projection of its inputs alone.
   bool fit_states = true;
+  // planner.search_frame: goal (true, the default) runs the front end's
+  // searches in a frame turned to the car's goal heading
+  // (AutoPlanOptions::search_in_goal_frame); scene (false) in the scene's.
+  bool search_in_goal_frame = true;
   TrajectoryOptions trajectory;
   TrackingSpec tracking;
   // 1-based lines of fields that are checked after loading (the resource

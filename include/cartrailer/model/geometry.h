@@ -38,6 +38,8 @@ class ConvexPolygon {
   ConvexPolygon Scaled(double factor) const;
   // Every vertex plus `offset`.
   ConvexPolygon Translated(const Eigen::Vector2d& offset) const;
+  // Every vertex turned by `angle` (rad, counter-clockwise) about the origin.
+  ConvexPolygon Rotated(double angle) const;
 
  private:
   friend void FootprintPolygon(const Pose& pose, const Footprint& fp, ConvexPolygon* out);

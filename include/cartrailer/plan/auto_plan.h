@@ -157,6 +157,18 @@ struct AutoPlanOptions {
   // while it closes the goal gap. The retries above, the given and the
   // named starts keep the paper's step. false: every polish takes it.
   bool sign_preserving_polish = true;
+  // The front end's searches run in a frame turned so that the car's goal
+  // heading is 0 (and centred on the start): the closed set's cells and
+  // heading bins, the distance field's grid and the pose lattice then turn
+  // with the scene, so that a scene and its rotated copy are searched
+  // alike, with the cells aligned with the goal's slot. The rough path
+  // (its primitives) is the same in any frame. false: the scene's frame.
+  bool search_in_goal_frame = true;
+  // A goal within the first front-end level's plain goal region of the
+  // start, at most half as far to the side as ahead or behind, is tried
+  // first with one segment from the start to it, polished (attempt kind
+  // "direct"). false: the searches from the start.
+  bool direct_start = true;
   // The first polish of each rough path takes the non-saturating penalty
   // (PenaltyShape::kQuadratic) too: where the fit of a rough path cuts into
   // an obstacle deeper than the paper's penalty sees, the paper's penalty

@@ -230,7 +230,7 @@ struct StageResult {
 
 // One start tried by the automatic planner (plan/auto_plan.h).
 struct PlanAttempt {
-  std::string kind;    // e.g. "given", "at_goal", "front_end", "front_end_reversed", "forward_backward_forward"
+  std::string kind;    // e.g. "given", "at_goal", "direct", "front_end", "front_end_reversed", "forward_backward_forward"
   PlanStatus status = PlanStatus::kMaxIterations;
   int iterations = 0;
   double wall_time_ms = 0;

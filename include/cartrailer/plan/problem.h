@@ -36,6 +36,9 @@ struct PlanProblem {
 
   // Multiplies every length by `factor`.
   PlanProblem Scaled(double factor) const;
+  // The same problem turned by `angle` (rad, counter-clockwise) about the
+  // origin: positions, headings, room and obstacles.
+  PlanProblem Rotated(double angle) const;
   // The same maneuver the other way: start and goal swapped.
   PlanProblem Reversed() const {
     PlanProblem out = *this;
