@@ -1,0 +1,16 @@
+# hostile24 c6: goal 1.1 cm sideways of the start (same heading), open 40 m box; rot 137.3 deg, offset (1000004, 1000037); witness 1 direction change(s)
+name: degen_11
+units: {length: meter, angle: degree}
+vehicle:
+  wheelbase: 2.6390972033334004
+  length: 4.426107055462511
+  width: 1.8006702641023404
+  rear_overhang: 0.9267242380462617
+  trailers: []
+start: {x: 1000003.9911672598, y: 1000036.7815014169, steer: 0.0, heading: [137.33823171433997]}
+goal:  {x: 1000003.9834498395, y: 1000036.7731269235, steer: 0.0, heading: [137.3382317143404]}
+limits:
+  steer: 35.25820820168684
+room: {polygon: [[1000032.2518888521, 1000037.9354576899], [1000002.8372109868, 1000065.0422230093], [999975.7304456674, 1000035.627545144], [1000005.1451235327, 1000008.5207798246]]}
+planner:
+  clearance_margin: 0.03415506673344028

@@ -1,0 +1,16 @@
+# hostile24 c5: 5-move turn of 169 deg in a hexagon room (scale 6.39 m, area 106.2 m2) just large enough for the witness (min scale x 1.023); rot 62.0 deg, offset (33, 23); witness 4 direction change(s)
+name: room_10
+units: {length: meter, angle: degree}
+vehicle:
+  wheelbase: 2.822162274768892
+  length: 4.5661250071896875
+  width: 1.8653444520884461
+  rear_overhang: 0.8734068456667345
+  trailers: []
+start: {x: 33.192900576540175, y: 23.428490893244657, steer: 0.0, heading: [230.29724620479848]}
+goal:  {x: 33.468674650223036, y: 23.243577710014677, steer: 0.0, heading: [62.017137113590955]}
+limits:
+  steer: 32.59613760192017
+room: {polygon: [[39.213642636982634, 24.05308254862488], [37.00190995706574, 30.052513771619605], [30.70038376973632, 31.1368126959287], [26.61059026232379, 26.221680397243073], [28.822322942240678, 20.222249174248347], [35.123849129570104, 19.137950249939248]]}
+planner:
+  clearance_margin: 0.09679306403498684

@@ -1,0 +1,18 @@
+# hostile24 c5: car + 4.4 m trailer forward U-turn in a hexagon room (scale 12.98 m, area 437.5 m2) just large enough for the witness (min scale x 1.016); rot -92.7 deg, offset (6, 38); witness 0 direction change(s)
+name: room_5
+units: {length: meter, angle: degree}
+vehicle:
+  wheelbase: 3.06654518277674
+  length: 4.974973970215062
+  width: 1.9
+  rear_overhang: 1.0084287874383218
+  trailers:
+    - {hitch_offset: 1.1584287874383217, hitch_to_axle: 3.09702464723678, length: 4.424320924623972, width: 1.9}
+start: {x: 21.946336840263598, y: 39.56192637190336, steer: 0.0, heading: [87.2786749526932, 75.73867945595836]}
+goal:  {x: 5.793793932987903, y: 37.625054998839786, steer: 0.0, heading: [-92.65599975736318, -92.65599975736318]}
+limits:
+  steer: 33.74678703127136
+  jackknife: [67.11302525438114]
+room: {polygon: [[6.001116568413029, 26.88031077976509], [18.81738929149978, 24.846940026082848], [26.986476381044287, 34.92947240926441], [22.339290747502044, 47.045375546128234], [9.5230180244153, 49.07874629981048], [1.3539309348707835, 38.996213916628896]]}
+planner:
+  clearance_margin: 0.04640660591094892
