@@ -156,8 +156,8 @@ ScenarioPlan PlanScenario(const Scenario& s, const PlanScenarioOptions& options)
     w.precision(6);
     const double degrees = std::abs(turns) * 360;
     w << "goal.heading[0] is " << degrees << " degrees " << (turns > 0 ? "counter-clockwise" : "clockwise")
-      << " from start.heading[0]: headings are continuous, so the car turns that far, the long way round; "
-      << "for the short way (" << 360 - degrees << " degrees " << (turns > 0 ? "clockwise" : "counter-clockwise")
+      << " from start.heading[0]: headings are continuous, so the car turns that far, the long way round "
+      << "(as a winding road or a roundabout may need); if that is not meant, for the short way (" << 360 - degrees << " degrees " << (turns > 0 ? "clockwise" : "counter-clockwise")
       << ") give goal.heading[0] = " << (s.problem.goal[h0] - 2 * M_PI * (turns > 0 ? 1 : -1)) / s.units.angle << " "
       << s.units.angle_name << (s.problem.vehicle.num_trailers() > 0 ? " (and its trailers' alike)" : "");
     out.warnings.push_back(w.str());
