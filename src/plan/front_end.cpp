@@ -1570,8 +1570,10 @@ class Search {
   // RK4 along `seg` in sub-steps of at most twice the sample spacing, every
   // half step tested (Valid). The heading cosines and sines are evaluated
   // at x0 and turned from each sub-step's start to its three other stages
-  // and its end (HeadingCosSin::Turn: over the at most 60 sub-steps of a goal shot
-  // they stay within 1e-14 of the headings'); the two midpoints share the
+  // and its end (HeadingCosSin::Turn: over a primitive's at most four
+  // sub-steps they stay within a few units in the last place of the
+  // headings'; the stabilized primitives and the goal shots drive each
+  // sub-step as a segment of its own); the two midpoints share the
   // steering's tangent (the steering is the same at both).
   bool Drive(const Eigen::VectorXd& x0, const FrontEndSegment& seg, Eigen::VectorXd* end) {
     const int steps = Steps(seg.length);
