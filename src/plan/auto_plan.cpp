@@ -86,6 +86,9 @@ void AutoPlanOptions::Validate() const {
   Require(raced_levels >= 0, "auto planner: raced_levels must be >= 0 (0: every level in turn)");
   Require(named_in_race >= 0, "auto planner: named_in_race must be >= 0 (0: the named guesses after the race)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
+  Require(shift_start_max >= 0, "auto planner: shift_start_max must be >= 0 wheelbases");
+  Require(creep_fraction > 0 && creep_fraction <= 0.25,
+          "auto planner: creep_fraction must be in (0, 0.25] of a primitive (0.25: no search with shorter moves)");
   Require(standstill_retry_share >= 0 && standstill_retry_share <= 1,
           "auto planner: standstill_retry_share must be in [0, 1]");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
@@ -312,6 +315,7 @@ class Portfolio {
   bool Retries(bool widened, bool from_goal, const FrontEndOptions& level, int level_index,
                bool standstill = true) {
     if (standstill && Standstill(from_goal, level, level_index)) return true;
+    if (Creep(from_goal, level, level_index)) return true;
     if (PlainRegion(widened, from_goal, level, level_index)) return true;
     return TightRegion(from_goal, level, level_index);
   }
@@ -332,8 +336,30 @@ class Portfolio {
     if (FrontEndOnce(from_goal, turning, level_index, Remaining(), &widened, " (turning the wheels at standstill)")) {
       return true;
     }
+    if (Creep(from_goal, turning, level_index)) return true;
     if (PlainRegion(widened, from_goal, turning, level_index)) return true;
     return TightRegion(from_goal, turning, level_index);
+  }
+
+  // The search once more with moves shorter than a quarter primitive where
+  // nothing longer moves (AutoPlanOptions::creep_fraction), when the last
+  // search of this level and end turned the wheels at standstill and
+  // exhausted its reachable space: a slot a few centimetres longer than
+  // the car.
+  bool Creep(bool from_goal, const FrontEndOptions& turning, int level_index) {
+    const auto it =
+        std::find(exhausted_rolling_.begin(), exhausted_rolling_.end(), std::make_pair(from_goal, level_index));
+    if (it == exhausted_rolling_.end()) return false;
+    exhausted_rolling_.erase(it);
+    if (!turning.turn_at_standstill || !(auto_.creep_fraction < 0.25) || Remaining() <= 0) return false;
+    FrontEndOptions creeping = turning;
+    creeping.standstill_shortest_fraction = auto_.creep_fraction;
+    std::ostringstream note;
+    note << " (turning the wheels at standstill, moves down to " << auto_.creep_fraction << " of a primitive)";
+    bool widened = false;
+    if (FrontEndOnce(from_goal, creeping, level_index, Remaining(), &widened, note.str())) return true;
+    if (PlainRegion(widened, from_goal, creeping, level_index)) return true;
+    return TightRegion(from_goal, creeping, level_index);
   }
 
   bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
@@ -604,6 +630,10 @@ class Portfolio {
     // (with the finer cells near obstacles: one cell size everywhere
     // exhausts a corridor a few cells wide, which the finest level does not
     // enter any better; measured on the generated corridors)
+    if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill && !region_retry_ &&
+        fo.standstill_shortest_fraction >= 0.25 && fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
+      exhausted_rolling_.emplace_back(from_goal, level_index);
+    }
     if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill && fo.fine_near_obstacles &&
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_turning_ = true;
@@ -806,6 +836,97 @@ class Portfolio {
     return Record(std::move(r), "direct", detail.str());
   }
 
+  // A goal beside the start (the car's axle at most shift_start_max
+  // wheelbases to the side, at least twice as far to the side as ahead or
+  // behind, every heading within the first level's goal heading tolerance
+  // of the start's): the lane change a driver makes, an S-curve forward
+  // that moves the train sideways and a straight reverse back to the goal,
+  // or the reverse first and the S-curve last. The S-curve's steering goes
+  // 0 -> d -> -d -> 0 linearly over a, 2a and a wheelbases; its sideways
+  // shift is 2 tan(d) a^2 to first order, so a = sqrt(side / (2 tan d)),
+  // d at half the steering limit (a quarter wheelbase at least). Each
+  // order is fitted and polished like a rough path (with stall detection),
+  // the first that converges kept. The lattice cannot resolve a shift of a
+  // fraction of its cell with two trailers in a corridor two train widths
+  // wide (docs/planner.md, session 18), and the named guesses stall there.
+  // True when a plan converged; false at once when the goal is not beside
+  // the start.
+  bool Shift() {
+    if (auto_.front_end_levels.empty()) return false;
+    const FrontEndOptions& level = auto_.front_end_levels.front();
+    const double L0 = local_.vehicle.params().wheelbase;
+    for (int b = 0; b < local_.vehicle.num_bodies(); ++b) {
+      const double turn = local_.goal[StateIndex::Heading(b)] - local_.start[StateIndex::Heading(b)];
+      if (!(std::abs(turn) <= level.goal_heading_tolerance)) return false;
+    }
+    const Eigen::Vector2d gap = (local_.goal.head<2>() - local_.start.head<2>()) / L0;
+    const double th0 = local_.start[StateIndex::Heading(0)];
+    const double along = gap.dot(Eigen::Vector2d(std::cos(th0), std::sin(th0)));
+    const double left = gap.dot(Eigen::Vector2d(-std::sin(th0), std::cos(th0)));
+    const double side = std::abs(left);
+    if (!(side <= auto_.shift_start_max) || !(side > 2.0 * std::abs(along)) || side <= 0) return false;
+    // The room for a straight drive ahead (f) and behind (b) of the start,
+    // wheelbases of the car's axle, the train translated along the car's
+    // heading while every body keeps the clearance margin (steps of 0.05, up
+    // to 12).
+    const Eigen::Vector2d e(std::cos(th0), std::sin(th0));
+    auto room = [&](double sign) {
+      double free = 0;
+      for (double t = 0.05; t <= 12.0 + 1e-9; t += 0.05) {
+        Eigen::VectorXd x = local_.start;
+        x.head<2>() += sign * t * L0 * e;
+        if (!(EndClearance(local_, x) >= local_.clearance_margin)) break;
+        free = t;
+      }
+      return free;
+    };
+    const double ahead = room(1.0), behind = room(-1.0);
+    // (no steering limit: that of a car, 35 degrees)
+    const double limit = std::isfinite(local_.steer_limit) ? local_.steer_limit : 35.0 * M_PI / 180.0;
+    // The S-curve at half the steering limit, or steeper (up to 0.8 of it)
+    // where that is longer than 0.9 of the straight room.
+    const double room_total = ahead + behind;
+    double tan_d = 0.5 * std::tan(limit);
+    double a = std::sqrt(side / (2.0 * tan_d));
+    if (4.0 * a > 0.9 * room_total && room_total > 0) {
+      const double fit = 0.9 * room_total / 4.0;
+      tan_d = std::min(0.8 * std::tan(limit), side / (2.0 * fit * fit));
+      a = std::sqrt(side / (2.0 * tan_d));
+    }
+    if (a < 0.25) {
+      a = 0.25;
+      tan_d = side / (2.0 * a * a);
+    }
+    const double d = (left > 0 ? 1.0 : -1.0) * std::atan(tan_d);
+    const double s0 = local_.start[StateIndex::kSteer], s1 = local_.goal[StateIndex::kSteer];
+    // Straight back first where the S-curve does not fit ahead, then the
+    // S-curve, then straight back to the goal: -r1 + 4a - r2 = along (the
+    // S-curve's advance is 4a less its cosine loss, under 1 % here).
+    const double r1 = std::clamp(4.0 * a - ahead + 0.05, 0.0, behind);
+    const double r2 = 4.0 * a - along - r1;
+    std::vector<FrontEndSegment> segments;
+    double steer = s0;
+    if (r1 > 1e-3) {
+      segments.push_back({-1, r1, steer, 0.0});
+      steer = 0.0;
+    }
+    const bool reverse_last = r2 > 1e-3;
+    segments.push_back({1, a, steer, d});
+    segments.push_back({1, 2.0 * a, d, -d});
+    segments.push_back({1, a, -d, reverse_last ? 0.0 : s1});
+    if (reverse_last) segments.push_back({-1, r2, 0.0, s1});
+    const Eigen::VectorXd lambda = FitCoefficients(segments, options_.num_terms, options_.basis);
+    std::ostringstream detail;
+    detail << "a lane change to a goal " << side << " wheelbases to the side: " << (r1 > 1e-3 ? "back, " : "")
+           << "an S-curve forward " << 4.0 * a << " wheelbases long steering up to " << std::abs(d) * 180 / M_PI
+           << " degrees" << (reverse_last ? ", back" : "") << " (straight room " << ahead << " ahead, " << behind
+           << " behind)";
+    const std::vector<PlanStage> main(1);
+    PlanResult r = Polish(local_, main, lambda, &detail);
+    if (Record(std::move(r), "shift", detail.str())) return true;
+    return false;
+  }
+
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {
     if (auto_.given_origin == PathOrigin::kGoal) {
       PlanResult r = Run(local_.Reversed(), stages, ReverseCoefficients(lambda, options_.basis), false, 0);
@@ -932,6 +1053,10 @@ class Portfolio {
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
   bool exhausted_turning_ = false;  // exhausted_turning()
+  // The searches (end, level) that turned the wheels at standstill and
+  // exhausted their space with moves of a quarter primitive at least
+  // (Creep).
+  std::vector<std::pair<bool, int>> exhausted_rolling_;
   bool exhausted_uniform_[2] = {false, false};  // exhausted_uniform(), from each end
   // The searches from each end (from the start, from the goal) that ended
   // by themselves (not by the time limit), without turning the wheels at
@@ -992,8 +1117,17 @@ PlanResult PlanAuto(const PlanProblem& problem, const std::vector<PlanStage>& st
   const size_t named_before = std::max<size_t>(1, raced);
   bool named_pending = auto_options.named_guesses;
   size_t next_named = 0;
-  // true: the next named guess converged.
-  auto one_named = [&]() { return run.Named(named[next_named++], false); };
+  // true: the next named guess converged. The lane change (Portfolio::Shift)
+  // takes the first named guess's turn too, before it.
+  bool shift_pending = auto_options.shift_start && auto_options.named_guesses;
+  auto one_named = [&]() {
+    if (shift_pending) {
+      shift_pending = false;
+      if (run.Shift()) return true;
+      if (done()) return false;
+    }
+    return run.Named(named[next_named++], false);
+  };
   auto between_rounds = [&](int round) {
     return auto_options.named_in_race > 0 && round >= auto_options.named_in_race && named_pending &&
            next_named < std::size(named) && one_named();

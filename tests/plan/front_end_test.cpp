@@ -497,6 +497,8 @@ TEST(FrontEnd, AGoalShotEndsTheSearchWithAClosedLoopDriveOfTheModel) {
   EXPECT_EQ(r.shots_succeeded + r.shots_failed, 0);
   ExpectRejected(o, [](FrontEndOptions& b) { b.shot_interval = 0; });
   ExpectRejected(o, [](FrontEndOptions& b) { b.shots_after = -1; });
+  ExpectRejected(o, [](FrontEndOptions& b) { b.standstill_shortest_fraction = 0.0; });
+  ExpectRejected(o, [](FrontEndOptions& b) { b.standstill_shortest_fraction = 0.5; });
   ExpectRejected(o, [](FrontEndOptions& b) { b.shot_radius = std::numeric_limits<double>::infinity(); });
 }
 
@@ -976,6 +978,68 @@ TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
     EXPECT_EQ(with.segments[k + 1].direction, g.direction) << k;
     EXPECT_GT(std::abs(g.steer_end - g.steer_start), o.max_level_change * 2 * p.steer_limit / (o.steer_levels - 1));
   }
+}
+
+// A full-size car in a parallel slot 0.12 car lengths longer than it, among
+// 29 parked cars (tests/data/hostile/tight_parallel_slot.yaml, session 25's
+// hostile round), searched from the slot: with moves of a quarter
+// primitive at least (the default), even the search that turns the wheels
+// at standstill exhausts its space after one expansion (a quarter
+// primitive is more roll than the slot leaves). With moves halved on down
+// to 1/32 where nothing longer moves, it works the car out. A search that
+// does not turn at standstill is the same either way.
+TEST(FrontEnd, ShorterMovesTurningAtStandstillWorkACarOutOfATightParallelSlot) {
+  const PlanProblem p = SearchedProblem("tests/data/hostile/tight_parallel_slot.yaml", /*from_goal=*/true);
+  FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
+  o.turn_at_standstill = true;
+  ASSERT_EQ(o.standstill_shortest_fraction, 0.25);
+  const FrontEndResult without = SearchPath(p, o);
+  EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
+  EXPECT_LT(without.nodes_expanded, 10);
+  FrontEndOptions creeping = o;
+  creeping.standstill_shortest_fraction = 1.0 / 32;
+  const FrontEndResult with = SearchPath(p, creeping);
+  ASSERT_EQ(with.status, FrontEndStatus::kFound);
+  ExpectEverySampleClear(p, with);
+  bool short_move = false;
+  for (const FrontEndSegment& g : with.segments) {
+    short_move = short_move || (g.length > 0 && g.length < 0.25 * o.primitive_length - 1e-12);
+  }
+  EXPECT_TRUE(short_move);
+  FrontEndOptions rolling = AutoPlanOptions::DefaultFrontEndLevels()[0];
+  ASSERT_FALSE(rolling.turn_at_standstill);
+  FrontEndOptions rolling_short = rolling;
+  rolling_short.standstill_shortest_fraction = 1.0 / 32;
+  const FrontEndResult a = SearchPath(p, rolling), b = SearchPath(p, rolling_short);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
+}
+
+// The automatic planner, on the same slot: after the searches turning the
+// wheels at standstill exhausted their space, the search with the shorter
+// moves finds the rough path, and the plan converges; with creep_fraction
+// 0.25 there is no such search.
+TEST(AutoPlan, ASearchTurningAtStandstillThatExhaustedItsSpaceGoesOnWithShorterMoves) {
+  const io::Scenario s =
+      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/tight_parallel_slot.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions and iterations
+  a.named_guesses = false;
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  const std::string creep = "moves down to 0.03125 of a primitive";
+  EXPECT_NE(r.attempts.back().detail.find(creep), std::string::npos) << r.attempts.back().detail;
+  const PathCheck c = io::CheckPlan(s, r);
+  EXPECT_FALSE(c.collided);
+  EXPECT_LE(c.steer_excess, 0.0);
+  AutoPlanOptions without = a;
+  without.creep_fraction = 0.25;
+  without.front_end_levels.resize(2);  // (the raced levels: enough to show it)
+  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, without);
+  for (const PlanAttempt& at : q.attempts) EXPECT_EQ(at.detail.find(creep), std::string::npos) << at.detail;
+  AutoPlanOptions bad = a;
+  bad.creep_fraction = 0.5;
+  EXPECT_THROW(PlanAuto(s.problem, s.stages, nullptr, s.planner, bad), Error);
 }
 
 // With a trailer (tests/data/hostile/pickup_trailer_bay.yaml), searched from
@@ -1725,6 +1789,47 @@ TEST(AutoPlan, AGoalAFewCentimetresAwayIsReachedByOneSegment) {
     const PlanResult q = PlanAuto(p, {PlanStage{}}, nullptr, po, without);
     EXPECT_GT(q.front_end.runs, 0);
   }
+}
+
+// A car and two trailers shifted 8 in sideways and 3 in back in a corridor
+// 50 in wide (tests/data/hostile/double_trailer_lane_change.yaml, a
+// variant of the paper's double trailer): no search finds a path (here
+// none may expand more than one node; with their budgets they all fail,
+// docs/planner.md, session 18) and the named guesses stall, but the lane
+// change (an S-curve forward and a straight reverse), which takes the
+// first named guess's turn, converges. Without it, or with the goal ahead
+// rather than beside the start, there is no such attempt.
+TEST(AutoPlan, AGoalBesideTheStartIsReachedByALaneChange) {
+  const io::Scenario s =
+      io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/double_trailer_lane_change.yaml");
+  AutoPlanOptions a;
+  a.time_limit = 300;  // bounded by expansions and iterations
+  for (FrontEndOptions& level : a.front_end_levels) level.max_expansions = 1;
+  auto shifts = [](const PlanResult& r) {
+    int n = 0;
+    for (const PlanAttempt& at : r.attempts) n += at.kind == "shift";
+    return n;
+  };
+  const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
+  ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_EQ(r.attempts.back().kind, "shift") << r.attempts.back().detail;
+  EXPECT_EQ(shifts(r), 1);
+  EXPECT_EQ(r.attempts.back().detail.rfind("a lane change to a goal 0.31", 0), 0u) << r.attempts.back().detail;
+  // The scenario's own check of the plan (clearance at every node and half
+  // way, every limit, the goal) is the independent answer.
+  const PathCheck c = io::CheckPlan(s, r);
+  EXPECT_FALSE(c.collided);
+  EXPECT_LE(c.steer_excess, 0.0);
+  EXPECT_LE(c.jackknife_excess, 0.0);
+  AutoPlanOptions without = a;
+  without.shift_start = false;
+  without.named_guesses = false;
+  EXPECT_EQ(shifts(PlanAuto(s.problem, s.stages, nullptr, s.planner, without)), 0);
+  // A goal ahead as far as to the side is no lane change (in the open, the
+  // car alone: the first named guess converges there).
+  PlanProblem ahead = OpenLot(0, Eigen::Vector2d(0.33, 0.33));
+  EXPECT_EQ(shifts(PlanAuto(ahead, {PlanStage{}}, nullptr, PlannerOptions{}, a)), 0);
 }
 
 // A goal three quarters of a turn counter-clockwise (270 degrees from 0)

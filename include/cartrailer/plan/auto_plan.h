@@ -24,7 +24,9 @@
 //    free space, and whose polish failed, runs once more with the plain
 //    region.
 // 3. A portfolio of named guesses (forward-backward-forward and sinusoidal,
-//    two amplitudes, with and without an obstacle-free first stage).
+//    two amplitudes, with and without an obstacle-free first stage), and
+//    before them, where the goal is beside the start, a lane change (an
+//    S-curve forward and a straight reverse; shift_start below).
 // Every start but the last runs with stall detection, so a start that leads
 // nowhere costs a few iterations; the whole search is bounded by
 // time_limit. Deterministic: the same problem gives the same path.
@@ -169,6 +171,21 @@ struct AutoPlanOptions {
   // first with one segment from the start to it, polished (attempt kind
   // "direct"). false: the searches from the start.
   bool direct_start = true;
+  // A goal beside the start (every heading within the first front-end
+  // level's goal heading tolerance of the start's, the car's axle at most
+  // shift_start_max wheelbases to the side and at least twice as far to the
+  // side as ahead or behind) is tried, with the named guesses and before
+  // them, as a lane change: an S-curve forward and a straight reverse, in
+  // either order, polished (attempt kind "shift"). false: not tried.
+  bool shift_start = true;
+  // >= 0.
+  double shift_start_max = 1.0;
+  // A search turning the wheels at standstill that exhausted its reachable
+  // space (after at most standstill_retry_share of its budget) runs once
+  // more with moves shortened down to this fraction of a primitive where
+  // nothing longer moves (FrontEndOptions::standstill_shortest_fraction),
+  // with its own retries. In (0, 0.25]; 0.25: no such search.
+  double creep_fraction = 1.0 / 32.0;
   // The first polish of each rough path takes the non-saturating penalty
   // (PenaltyShape::kQuadratic) too: where the fit of a rough path cuts into
   // an obstacle deeper than the paper's penalty sees, the paper's penalty

@@ -77,6 +77,19 @@ struct FrontEndOptions {
   // more direction changes (AutoPlanOptions::standstill_retry runs a
   // search that exhausted its space again with them).
   bool turn_at_standstill = false;
+  // A primitive that collides is tried again halved, down to a quarter of
+  // primitive_length. A search that turns the wheels at standstill, where
+  // no move of a quarter or more in a direction can be driven from a node,
+  // tries that direction's moves again halved on down to this fraction
+  // (0.25: no further). A parallel slot 0.12 car lengths longer than the
+  // car leaves a few centimetres of roll each way, less than a quarter
+  // primitive of the finest level, and every search from it exhausted its
+  // space after one expansion (session 25's hostile round: 29 of 72 tight
+  // parallel parks failed); the automatic planner runs such a search again
+  // with 1/32 (AutoPlanOptions::creep_fraction). Not by default: on the
+  // paper's parallel park searched from its slot, the short moves took the
+  // search from 5966 expansions to beyond its 15000. In (0, 0.25].
+  double standstill_shortest_fraction = 0.25;
   // Collision and limit samples along a primitive, at most this far apart. > 0.
   double sample_spacing = 0.08;
   // Path cost: length (reverse multiplied by reverse_factor), plus cusp_cost

@@ -1,0 +1,18 @@
+# car + 2.8 m trailer nose-in at the end of a 2.37 m wide dead-end alley; goal behind: back out 8.5 m and reverse-turn into the street; steer 35.0, jackknife 60.0; witness 0 cusp(s), length 20.71 m, min clearance 0.1583 m (margin 0.050), rot 0.0 deg, offset (4, 40), unit millimeter
+name: deadend_9
+units: {length: millimeter, angle: degree}
+vehicle:
+  wheelbase: 2732.9888699693884
+  length: 4632.988869969388
+  width: 1800.0
+  rear_overhang: 950.0
+  trailers:
+    - {hitch_offset: 1265.2745366912402, hitch_to_axle: 2223.3357990969394, length: 2798.525105368574, width: 1914.4148217841073}
+start: {x: 12665.432392830107, y: 54917.2805106844, steer: 0.0, heading: [89.9999999999982, 89.35411949400773]}
+goal:  {x: 4363.39927461723, y: 39569.39137833156, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 34.95289807279602, jackknife: [59.99492405822447]}
+room: {polygon: [[-4700.400367442585, 37887.4644886342], [19395.246097777643, 37887.4644886342], [19395.246097777643, 58996.16871498763], [-4700.400367442585, 58996.16871498763]]}
+obstacles:
+  - {name: alley_l, polygon: [[4363.739430183623, 51808.561606156276], [11406.53201929157, 51808.561606156276], [11406.53201929157, 60600.269380653815], [4363.739430183623, 60600.269380653815]]}
+  - {name: alley_r, polygon: [[13780.913500621575, 51808.561606156276], [20823.70608972952, 51808.561606156276], [20823.70608972952, 60600.269380653815], [13780.913500621575, 60600.269380653815]]}
+planner: {clearance_margin: 50.0}

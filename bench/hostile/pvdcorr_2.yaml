@@ -1,0 +1,19 @@
+# pv double trailer reversing straight (entry offset 2.3 in) into a dead-end corridor 30.5 in wide (widest body 22.5), 184 in long; steer 16.9, jackknife 46.9; witness 0 cusp(s), length 8.75 m, min clearance 0.0856 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdcorr_2
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 9.0, hitch_to_axle: 25.64471494521359, length: 30.485793104328028, width: 22.5}
+    - {hitch_offset: 3.853016801182053, hitch_to_axle: 29.339713711993184, length: 38.290859829891104, width: 22.5}
+start: {x: 344.28675330018575, y: 2.282620559638184, steer: 0.0, heading: [2.4848083448933725e-16, 0.05769795549439182, 0.3352588966776921]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0, 0.0]}
+limits: {steer: 16.909263890063414, jackknife: [46.94413454137635, 46.94413454137635]}
+room: {polygon: [[-80.15801547349719, -26.701710762279877], [389.64359057379363, -26.701710762279877], [389.64359057379363, 40.221194090990934], [-80.15801547349719, 40.221194090990934]]}
+obstacles:
+  - {name: wall_r, polygon: [[-80.15801547349719, -26.701710762279877], [107.40895135893805, -26.701710762279877], [107.40895135893805, -15.254074611410292], [-80.15801547349719, -15.254074611410292]]}
+  - {name: wall_l, polygon: [[-80.15801547349719, 15.254074611410292], [107.40895135893805, 15.254074611410292], [107.40895135893805, 40.221194090990934], [-80.15801547349719, 40.221194090990934]]}
+planner: {clearance_margin: 1.0}

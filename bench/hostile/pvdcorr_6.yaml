@@ -1,0 +1,19 @@
+# pv double trailer reversing straight (entry offset 1.5 in) into a dead-end corridor 30.8 in wide (widest body 22.5), 205 in long; steer 15.5, jackknife 49.9; witness 0 cusp(s), length 8.28 m, min clearance 0.1060 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdcorr_6
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 9.0, hitch_to_axle: 28.56971998165346, length: 34.726257055182046, width: 22.5}
+    - {hitch_offset: 5.836670783276817, hitch_to_axle: 37.17134886091113, length: 44.70884466206479, width: 22.5}
+start: {x: 326.0440200355148, y: -1.5138453761209767, steer: 0.0, heading: [-1.2424041724466862e-16, -0.15559364171317472, -0.5654506533024639]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0, 0.0]}
+limits: {steer: 15.450479516823266, jackknife: [49.867755499994175, 49.867755499994175]}
+room: {polygon: [[-92.88613509684437, -41.444569474017634], [372.8119133517498, -41.444569474017634], [372.8119133517498, 38.93136298959133], [-92.88613509684437, 38.93136298959133]]}
+obstacles:
+  - {name: wall_r, polygon: [[-92.88613509684437, -41.444569474017634], [116.39672495978124, -41.444569474017634], [116.39672495978124, -15.424110109427938], [-92.88613509684437, -15.424110109427938]]}
+  - {name: wall_l, polygon: [[-92.88613509684437, 15.424110109427938], [116.39672495978124, 15.424110109427938], [116.39672495978124, 38.93136298959133], [-92.88613509684437, 38.93136298959133]]}
+planner: {clearance_margin: 1.0}

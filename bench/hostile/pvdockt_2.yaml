@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 36.0 in, M 10.0, L 26.3, w 21.3) backs into a 25.4 in dock; steer 14.0, jackknife 59.8, triangle obstacle; witness 0 cusp(s), length 10.46 m, min clearance 0.0403 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_2
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 10.005955163844806, hitch_to_axle: 26.271189429072397, length: 36.02832591525506, width: 21.257529081195695}
+start: {x: 281.6588422008325, y: 158.0459983070843, steer: 0.0, heading: [-5.124171768839113e-13, 0.015609410234358972]}
+goal:  {x: -24.84736466335538, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 13.980038657329287, jackknife: [59.79793642301127]}
+room: {polygon: [[-37.48052727847516, -47.9683803883902], [322.24410655671437, -47.9683803883902], [322.24410655671437, 174.93174735108167], [-37.48052727847516, 174.93174735108167]]}
+obstacles:
+  - {name: left_dock, polygon: [[-37.48052727847516, -47.9683803883902], [-37.52764934968403, -47.9683803883902], [-37.52764934968403, -17.790818839227693], [-37.48052727847516, -17.790818839227693]]}
+  - {name: right_dock, polygon: [[-12.167079977026722, -47.9683803883902], [322.24410655671437, -47.9683803883902], [322.24410655671437, -17.790818839227693], [-12.167079977026722, -17.790818839227693]]}
+  - {name: triangle, polygon: [[16.760195746805294, 0.0], [29.40513749460615, 0.0], [24.831688513076088, -16.594443652593746]]}
+planner: {clearance_margin: 1.0}

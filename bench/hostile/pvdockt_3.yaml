@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 43.6 in, M 11.0, L 38.0, w 25.9) backs into a 29.5 in dock; steer 14.2, jackknife 71.8, triangle obstacle; witness 0 cusp(s), length 10.80 m, min clearance 0.0455 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_3
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.032730435252008, hitch_to_axle: 37.982695941616036, length: 43.64112613716594, width: 25.892305532723988}
+start: {x: 316.6096810695252, y: 166.70710948560867, steer: 0.0, heading: [5.410421690170829e-13, 0.15939831216224154]}
+goal:  {x: 6.54338949723418, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 14.230969479426234, jackknife: [71.8447250624897]}
+room: {polygon: [[-9.140674246411969, -57.11180748071359], [357.79408022345865, -57.11180748071359], [357.79408022345865, 183.65550778569943], [-9.140674246411969, 183.65550778569943]]}
+obstacles:
+  - {name: left_dock, polygon: [[-9.140674246411969, -57.11180748071359], [-8.192782355390165, -57.11180748071359], [-8.192782355390165, -18.398640251340105], [-9.140674246411969, -18.398640251340105]]}
+  - {name: right_dock, polygon: [[21.27956134985853, -57.11180748071359], [357.79408022345865, -57.11180748071359], [357.79408022345865, -18.398640251340105], [21.27956134985853, -18.398640251340105]]}
+  - {name: triangle, polygon: [[32.889362347197526, 0.0], [49.63958658914631, 0.0], [42.56566670756771, -11.31130375344718]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 43.7 in, M 11.4, L 33.0, w 20.6) backs into a 24.1 in dock; steer 15.5, jackknife 56.4, triangle obstacle; witness 0 cusp(s), length 7.90 m, min clearance 0.0406 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_4
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.384697662474814, hitch_to_axle: 33.02771204848936, length: 43.72259575856377, width: 20.605912614340415}
+start: {x: -193.78489891014218, y: 147.63890759516997, steer: 0.0, heading: [180.0000000000007, 178.9399202795415]}
+goal:  {x: 13.921025133389065, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 15.547742796958332, jackknife: [56.39437856994224]}
+room: {polygon: [[-234.4152691860064, -56.70765607610612], [26.633847797658802, -56.70765607610612], [26.633847797658802, 165.5340063875059], [-234.4152691860064, 165.5340063875059]]}
+obstacles:
+  - {name: left_dock, polygon: [[-234.4152691860064, -56.70765607610612], [1.8830648827895147, -56.70765607610612], [1.8830648827895147, -15.758435573038888], [-234.4152691860064, -15.758435573038888]]}
+  - {name: right_dock, polygon: [[25.958985383988615, -56.70765607610612], [26.633847797658802, -56.70765607610612], [26.633847797658802, -15.758435573038888], [25.958985383988615, -15.758435573038888]]}
+  - {name: triangle, polygon: [[-26.361615410547742, 0.0], [-14.03436675236896, 0.0], [-23.070913967444476, -10.740484063405301]]}
+planner: {clearance_margin: 1.0}

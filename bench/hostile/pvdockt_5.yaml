@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 32.4 in, M 9.6, L 29.1, w 23.7) backs into a 28.0 in dock; steer 13.3, jackknife 59.9, triangle obstacle; witness 0 cusp(s), length 9.13 m, min clearance 0.0440 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_5
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 9.592423159175475, hitch_to_axle: 29.11725127313548, length: 32.37032217124113, width: 23.70437599379053}
+start: {x: -238.8006473402932, y: 153.5372030663605, steer: 0.0, heading: [179.99999999999898, 179.82960453640965]}
+goal:  {x: 19.3167102428402, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 13.315325175535008, jackknife: [59.934555975962596]}
+room: {polygon: [[-279.9578190163333, -44.382719102994876], [33.27722094014389, -44.382719102994876], [33.27722094014389, 170.6964361516528], [-279.9578190163333, 170.6964361516528]]}
+obstacles:
+  - {name: left_dock, polygon: [[-279.9578190163333, -44.382719102994876], [5.317605773226994, -44.382719102994876], [5.317605773226994, -14.321847982140175], [-279.9578190163333, -14.321847982140175]]}
+  - {name: right_dock, polygon: [[33.31581471245341, -44.382719102994876], [33.27722094014389, -44.382719102994876], [33.27722094014389, -14.321847982140175], [33.31581471245341, -14.321847982140175]]}
+  - {name: triangle, polygon: [[-18.540213328474863, 0.0], [3.2153823959781365, 0.0], [-17.823018797963183, -14.117532759889572]]}
+planner: {clearance_margin: 1.0}

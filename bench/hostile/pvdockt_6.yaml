@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 37.0 in, M 11.5, L 31.0, w 25.2) backs into a 28.9 in dock; steer 11.8, jackknife 49.6, triangle obstacle; witness 0 cusp(s), length 9.57 m, min clearance 0.0454 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_6
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.531592023316687, hitch_to_axle: 30.978301977215597, length: 37.04034391255914, width: 25.249574598983074}
+start: {x: 269.51017519299563, y: 187.3863413362578, steer: 0.0, heading: [7.066297971207772e-13, 0.5136540760126604]}
+goal:  {x: 19.771034325531197, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 11.846614686426985, jackknife: [49.55270854957079]}
+room: {polygon: [[4.479598292449117, -50.673027177795646], [310.2977589198194, -50.673027177795646], [310.2977589198194, 203.65708846879656], [4.479598292449117, 203.65708846879656]]}
+obstacles:
+  - {name: left_dock, polygon: [[4.479598292449117, -50.673027177795646], [5.300902978798196, -50.673027177795646], [5.300902978798196, -13.781882131303211], [4.479598292449117, -13.781882131303211]]}
+  - {name: right_dock, polygon: [[34.241165672264195, -50.673027177795646], [310.2977589198194, -50.673027177795646], [310.2977589198194, -13.781882131303211], [34.241165672264195, -13.781882131303211]]}
+  - {name: triangle, polygon: [[53.99815228675077, 0.0], [72.9103380646102, 0.0], [56.3284850937409, -10.18989901872427]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 31.4 in, M 11.6, L 25.1, w 24.6) backs into a 29.4 in dock; steer 10.3, jackknife 69.8, triangle obstacle; witness 0 cusp(s), length 10.56 m, min clearance 0.0403 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_7
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.639880250509446, hitch_to_axle: 25.123030421082937, length: 31.441828347300092, width: 24.60790624470502}
+start: {x: 297.24375590505315, y: 205.26176532254914, steer: 0.0, heading: [7.427092142886291e-13, 0.12756271824874008]}
+goal:  {x: 15.432111811592199, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 10.325904337042177, jackknife: [69.77255701992786]}
+room: {polygon: [[0.7645645983777791, -45.1028589999861], [337.83090764804706, -45.1028589999861], [337.83090764804706, 220.51654305235493], [0.7645645983777791, 220.51654305235493]]}
+obstacles:
+  - {name: left_dock, polygon: [[0.7645645983777791, -45.1028589999861], [0.7291589850709413, -45.1028589999861], [0.7291589850709413, -15.604074800622152], [0.7645645983777791, -15.604074800622152]]}
+  - {name: right_dock, polygon: [[30.13506463811346, -45.1028589999861], [337.83090764804706, -45.1028589999861], [337.83090764804706, -15.604074800622152], [30.13506463811346, -15.604074800622152]]}
+  - {name: triangle, polygon: [[53.13635573923061, 0.0], [72.36884377320436, 0.0], [57.1421231553275, -8.318779258890785]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 37.5 in, M 11.1, L 28.0, w 23.0) backs into a 26.2 in dock; steer 13.3, jackknife 60.8, triangle obstacle; witness 0 cusp(s), length 9.74 m, min clearance 0.0409 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_8
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.09415982384619, hitch_to_axle: 28.001647677676292, length: 37.50130907103962, width: 22.97656148814399}
+start: {x: 240.77119143284014, y: 171.71391099866085, steer: 0.0, heading: [6.303461809325507e-13, 0.12996978405645812]}
+goal:  {x: -27.343394222733117, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 13.341640551374649, jackknife: [60.76615327456304]}
+room: {polygon: [[-40.907102692680276, -50.333724976651986], [281.6761367579373, -50.333724976651986], [281.6761367579373, 188.09613461638443], [-40.907102692680276, 188.09613461638443]]}
+obstacles:
+  - {name: left_dock, polygon: [[-40.907102692680276, -50.333724976651986], [-40.461573647158836, -50.333724976651986], [-40.461573647158836, -16.292258354394356], [-40.907102692680276, -16.292258354394356]]}
+  - {name: right_dock, polygon: [[-14.225214798307393, -50.333724976651986], [281.6761367579373, -50.333724976651986], [281.6761367579373, -16.292258354394356], [-14.225214798307393, -16.292258354394356]]}
+  - {name: triangle, polygon: [[18.34525640893535, 0.0], [29.65517350358343, 0.0], [24.93241267511808, -19.224763708115045]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,19 @@
+# pv tight dock (room and dock just large enough for one arc): CATmobile + trailer (len 30.3 in, M 7.8, L 23.1, w 24.4) backs into a 28.3 in dock; steer 13.3, jackknife 71.8, triangle obstacle; witness 0 cusp(s), length 9.96 m, min clearance 0.0419 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvdockt_9
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 7.826660710067795, hitch_to_axle: 23.117964733383175, length: 30.3354103436605, width: 24.4477941433665}
+start: {x: -270.1070242215063, y: 163.2261474661695, steer: 0.0, heading: [180.0000000000017, 179.98272593013596]}
+goal:  {x: 15.147247337304307, y: 0.0, steer: 0.0, heading: [90.0, 90.0]}
+limits: {steer: 13.267173670319892, jackknife: [71.77061744029206]}
+room: {polygon: [[-311.4570052422534, -39.81103141238421], [29.33236316749106, -39.81103141238421], [29.33236316749106, 179.51131628909255], [-311.4570052422534, 179.51131628909255]]}
+obstacles:
+  - {name: left_dock, polygon: [[-311.4570052422534, -39.81103141238421], [1.0173497782156002, -39.81103141238421], [1.0173497782156002, -13.734639571549673], [-311.4570052422534, -13.734639571549673]]}
+  - {name: right_dock, polygon: [[29.277144896393015, -39.81103141238421], [29.33236316749106, -39.81103141238421], [29.33236316749106, -13.734639571549673], [29.277144896393015, -13.734639571549673]]}
+  - {name: triangle, polygon: [[-31.945348491069236, 0.0], [-20.604504932915095, 0.0], [-23.51677607368606, -11.784910318981021]]}
+planner: {clearance_margin: 1.0}

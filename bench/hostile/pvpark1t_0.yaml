@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 37.5 in trailer reverses into a kerb slot 137.4 in long; steer 12.0, jackknife 74.3; witness 0 cusp(s), length 6.53 m, min clearance 0.0461 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_0
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 9.875069476851785, hitch_to_axle: 29.81755769435296, length: 37.481786894842514, width: 18.693138853588366}
+start: {x: 252.80387540795107, y: 29.613099113803763, steer: 0.0, heading: [8.945310041616142e-16, 0.21236443411372033]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 12.010290261648498, jackknife: [74.33230064355814]}
+room: {polygon: [[-98.04762449781043, -11.47074026398512], [297.21333036870396, -11.47074026398512], [297.21333036870396, 45.70011424570404], [-98.04762449781043, 45.70011424570404]]}
+obstacles:
+  - {name: rear_box, polygon: [[-73.50160252161955, -11.47074026398512], [-49.96864506182203, -11.47074026398512], [-49.96864506182203, 6.529259736014882], [-73.50160252161955, 6.529259736014882]]}
+  - {name: front_box, polygon: [[87.4251968503937, -11.47074026398512], [111.4251968503937, -11.47074026398512], [111.4251968503937, 6.529259736014882], [87.4251968503937, 6.529259736014882]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 41.2 in trailer reverses into a kerb slot 107.9 in long; steer 34.6, jackknife 73.5; witness 0 cusp(s), length 5.42 m, min clearance 0.0669 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_1
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 7.165580694511918, hitch_to_axle: 30.430412821570904, length: 41.240928071051826, width: 20.832919515011667}
+start: {x: 198.6380875173609, y: 42.78772163911954, steer: 0.0, heading: [1.1927080055488187e-14, 0.5453712595509573]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 34.56820201188131, jackknife: [73.50761495191577]}
+room: {polygon: [[-92.23336660383204, -15.581520764524408], [241.52199385147483, -15.581520764524408], [241.52199385147483, 67.11147637567348], [-92.23336660383204, 67.11147637567348]]}
+obstacles:
+  - {name: rear_box, polygon: [[-75.23103158759027, -15.581520764524408], [-51.04088074522165, -15.581520764524408], [-51.04088074522165, 2.418479235475593], [-75.23103158759027, 2.418479235475593]]}
+  - {name: front_box, polygon: [[56.9043641090393, -15.581520764524408], [80.90436410903929, -15.581520764524408], [80.90436410903929, 2.418479235475593], [56.9043641090393, 2.418479235475593]]}
+planner: {clearance_margin: 1.0}

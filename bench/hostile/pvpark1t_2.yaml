@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 37.4 in trailer reverses into a kerb slot 122.4 in long; steer 18.4, jackknife 70.3; witness 0 cusp(s), length 6.16 m, min clearance 0.0811 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_2
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 8.207760844525477, hitch_to_axle: 33.567384799776804, length: 37.396307807209915, width: 19.84247037068358}
+start: {x: 233.13451965009762, y: 41.264747070034765, steer: 0.0, heading: [3.578124016646457e-15, 0.62031024846099]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 18.388603778066244, jackknife: [70.31633666528403]}
+room: {polygon: [[-97.56819303239966, -13.456981179319566], [275.70463506460686, -13.456981179319566], [275.70463506460686, 61.79567721015535], [-97.56819303239966, 61.79567721015535]]}
+obstacles:
+  - {name: rear_box, polygon: [[-74.22607621436875, -13.456981179319566], [-50.88997364331906, -13.456981179319566], [-50.88997364331906, 4.543018820680434], [-74.22607621436875, 4.543018820680434]]}
+  - {name: front_box, polygon: [[71.51968503937007, -13.456981179319566], [95.51968503937007, -13.456981179319566], [95.51968503937007, 4.543018820680434], [71.51968503937007, 4.543018820680434]]}
+planner: {clearance_margin: 1.0}

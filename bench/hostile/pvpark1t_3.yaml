@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 38.0 in trailer reverses into a kerb slot 121.3 in long; steer 19.9, jackknife 63.6; witness 0 cusp(s), length 5.50 m, min clearance 0.0637 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_3
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 10.547468453553183, hitch_to_axle: 33.088183590123585, length: 37.985474306968726, width: 21.35931930675123}
+start: {x: 210.31765401575012, y: 31.07821103448595, steer: 0.0, heading: [-2.4848083448933726e-15, 0.6519985036570326]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 19.91808010800266, jackknife: [63.599072123169194]}
+room: {polygon: [[-82.97457988181309, -13.811239050742472], [253.2422419006677, -13.811239050742472], [253.2422419006677, 52.1171210193089], [-82.97457988181309, 52.1171210193089]]}
+obstacles:
+  - {name: rear_box, polygon: [[-75.47027325717518, -13.811239050742472], [-52.3780596966103, -13.811239050742472], [-52.3780596966103, 4.188760949257527], [-75.47027325717518, 4.188760949257527]]}
+  - {name: front_box, polygon: [[68.94481134414671, -13.811239050742472], [92.94481134414671, -13.811239050742472], [92.94481134414671, 4.188760949257527], [68.94481134414671, 4.188760949257527]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 30.5 in trailer reverses into a kerb slot 103.6 in long; steer 30.7, jackknife 63.5; witness 0 cusp(s), length 5.09 m, min clearance 0.0655 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_4
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 8.106254782068314, hitch_to_axle: 25.82215707749955, length: 30.522758729798632, width: 20.495643065805904}
+start: {x: 190.07593150878859, y: 36.33559407539135, steer: 0.0, heading: [-1.888454342118963e-15, 0.3689696723899197]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 30.663390305262055, jackknife: [63.47757271567571]}
+room: {polygon: [[-68.48299384655289, -13.421980139845594], [233.10643326427933, -13.421980139845594], [233.10643326427933, 60.279871764060154], [-68.48299384655289, 60.279871764060154]]}
+obstacles:
+  - {name: rear_box, polygon: [[-66.60924264496175, -13.421980139845594], [-44.53835140799022, -13.421980139845594], [-44.53835140799022, 4.578019860154406], [-66.60924264496175, 4.578019860154406]]}
+  - {name: front_box, polygon: [[59.098006010055535, -13.421980139845594], [83.09800601005553, -13.421980139845594], [83.09800601005553, 4.578019860154406], [59.098006010055535, 4.578019860154406]]}
+planner: {clearance_margin: 1.0}

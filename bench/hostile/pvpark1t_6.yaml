@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 38.7 in trailer reverses into a kerb slot 123.9 in long; steer 17.3, jackknife 68.8; witness 0 cusp(s), length 6.09 m, min clearance 0.0573 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_6
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 10.448285685332058, hitch_to_axle: 28.24435468093006, length: 38.68485088227486, width: 21.78699555637442}
+start: {x: 234.28655767855423, y: 29.793535914594575, steer: 0.0, heading: [-7.951386703658792e-16, 0.1627128592452039]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 17.27186567270116, jackknife: [68.78617321155937]}
+room: {polygon: [[-85.88551888041656, -13.707879061531996], [278.05745734840355, -13.707879061531996], [278.05745734840355, 50.74171592882841], [-85.88551888041656, 50.74171592882841]]}
+obstacles:
+  - {name: rear_box, polygon: [[-77.46934676651739, -13.707879061531996], [-54.547495496573866, -13.707879061531996], [-54.547495496573866, 4.292120938468005], [-77.46934676651739, 4.292120938468005]]}
+  - {name: front_box, polygon: [[69.31496062992125, -13.707879061531996], [93.31496062992125, -13.707879061531996], [93.31496062992125, 4.292120938468005], [69.31496062992125, 4.292120938468005]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 43.1 in trailer reverses into a kerb slot 127.9 in long; steer 20.5, jackknife 61.9; witness 0 cusp(s), length 7.24 m, min clearance 0.0689 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_7
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 8.11803829935036, hitch_to_axle: 36.29761720177425, length: 43.06592819718106, width: 20.065833311000695}
+start: {x: 279.36178632478715, y: 29.62647843234501, steer: 0.0, heading: [-1.4908850069360234e-15, 0.12415520295815072]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 20.495648003384932, jackknife: [61.88809989503755]}
+room: {polygon: [[-91.47225939739333, -13.081835601603045], [322.4936969486227, -13.081835601603045], [322.4936969486227, 49.90499552681319], [-91.47225939739333, 49.90499552681319]]}
+obstacles:
+  - {name: rear_box, polygon: [[-78.61695591425524, -13.081835601603045], [-55.311402864885196, -13.081835601603045], [-55.311402864885196, 4.918164398396956], [-78.61695591425524, 4.918164398396956]]}
+  - {name: front_box, polygon: [[72.54330708661416, -13.081835601603045], [96.54330708661415, -13.081835601603045], [96.54330708661415, 4.918164398396956], [72.54330708661416, 4.918164398396956]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 44.3 in trailer reverses into a kerb slot 118.6 in long; steer 31.8, jackknife 58.4; witness 0 cusp(s), length 4.99 m, min clearance 0.0604 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_8
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 11.780506694025187, hitch_to_axle: 39.06348981455001, length: 44.33169657908879, width: 18.62266690306111}
+start: {x: 185.29213513720234, y: 36.22906788765824, steer: 0.0, heading: [-7.951386703658792e-16, 1.6457055285068103]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 31.82083469340553, jackknife: [58.35347720077428]}
+room: {polygon: [[-79.02653992519956, -13.082483961760252], [226.90644038125188, -13.082483961760252], [226.90644038125188, 60.52885405539776], [-79.02653992519956, 60.52885405539776]]}
+obstacles:
+  - {name: rear_box, polygon: [[-84.86047456992856, -13.082483961760252], [-58.884489103377945, -13.082483961760252], [-58.884489103377945, 4.917516038239749], [-84.86047456992856, 4.917516038239749]]}
+  - {name: front_box, polygon: [[59.711027383804314, -13.082483961760252], [83.7110273838043, -13.082483961760252], [83.7110273838043, 4.917516038239749], [59.711027383804314, 4.917516038239749]]}
+planner: {clearance_margin: 1.0}

@@ -1,0 +1,18 @@
+# pv car+trailer parallel park: CATmobile + 43.8 in trailer reverses into a kerb slot 123.3 in long; steer 19.7, jackknife 57.4; witness 0 cusp(s), length 5.76 m, min clearance 0.0483 m (margin 0.025), rot 0.0 deg, offset (0, 0), unit inch
+name: pvpark1t_9
+units: {length: inch, angle: degree}
+vehicle:
+  wheelbase: 26.499999999999996
+  length: 47.99999999999999
+  width: 18.5
+  rear_overhang: 9.0
+  trailers:
+    - {hitch_offset: 6.728984839141476, hitch_to_axle: 36.67857451389105, length: 43.80290572295081, width: 20.38279607753053}
+start: {x: 218.01423254252296, y: 37.95330280768943, steer: 0.0, heading: [-9.93923337957349e-17, 0.9238480121454262]}
+goal:  {x: 0.0, y: 0.0, steer: 0.0, heading: [0.0, 0.0]}
+limits: {steer: 19.736894640501152, jackknife: [57.431739983236184]}
+room: {polygon: [[-86.49310264781238, -12.354080102801065], [261.0330515635976, -12.354080102801065], [261.0330515635976, 59.274802460253596], [-86.49310264781238, 59.274802460253596]]}
+obstacles:
+  - {name: rear_box, polygon: [[-77.49802215018151, -12.354080102801065], [-54.333929139053055, -12.354080102801065], [-54.333929139053055, 5.645919897198935], [-77.49802215018151, 5.645919897198935]]}
+  - {name: front_box, polygon: [[68.99999999999999, -12.354080102801065], [92.99999999999999, -12.354080102801065], [92.99999999999999, 5.645919897198935], [68.99999999999999, 5.645919897198935]]}
+planner: {clearance_margin: 1.0}
