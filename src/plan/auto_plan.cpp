@@ -87,8 +87,6 @@ void AutoPlanOptions::Validate() const {
   Require(named_in_race >= 0, "auto planner: named_in_race must be >= 0 (0: the named guesses after the race)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
   Require(shift_start_max >= 0, "auto planner: shift_start_max must be >= 0 wheelbases");
-  Require(creep_fraction > 0 && creep_fraction <= 0.25,
-          "auto planner: creep_fraction must be in (0, 0.25] of a primitive (0.25: no search with shorter moves)");
   Require(standstill_retry_share >= 0 && standstill_retry_share <= 1,
           "auto planner: standstill_retry_share must be in [0, 1]");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
@@ -315,7 +313,6 @@ class Portfolio {
   bool Retries(bool widened, bool from_goal, const FrontEndOptions& level, int level_index,
                bool standstill = true) {
     if (standstill && Standstill(from_goal, level, level_index)) return true;
-    if (Creep(from_goal, level, level_index)) return true;
     if (PlainRegion(widened, from_goal, level, level_index)) return true;
     return TightRegion(from_goal, level, level_index);
   }
@@ -336,31 +333,10 @@ class Portfolio {
     if (FrontEndOnce(from_goal, turning, level_index, Remaining(), &widened, " (turning the wheels at standstill)")) {
       return true;
     }
-    if (Creep(from_goal, turning, level_index)) return true;
     if (PlainRegion(widened, from_goal, turning, level_index)) return true;
     return TightRegion(from_goal, turning, level_index);
   }
 
-  // The search once more with moves shorter than a quarter primitive where
-  // nothing longer moves (AutoPlanOptions::creep_fraction), when the last
-  // search of this level and end turned the wheels at standstill and
-  // exhausted its reachable space: a slot a few centimetres longer than
-  // the car.
-  bool Creep(bool from_goal, const FrontEndOptions& turning, int level_index) {
-    const auto it =
-        std::find(exhausted_rolling_.begin(), exhausted_rolling_.end(), std::make_pair(from_goal, level_index));
-    if (it == exhausted_rolling_.end()) return false;
-    exhausted_rolling_.erase(it);
-    if (!turning.turn_at_standstill || !(auto_.creep_fraction < 0.25) || Remaining() <= 0) return false;
-    FrontEndOptions creeping = turning;
-    creeping.standstill_shortest_fraction = auto_.creep_fraction;
-    std::ostringstream note;
-    note << " (turning the wheels at standstill, moves down to " << auto_.creep_fraction << " of a primitive)";
-    bool widened = false;
-    if (FrontEndOnce(from_goal, creeping, level_index, Remaining(), &widened, note.str())) return true;
-    if (PlainRegion(widened, from_goal, creeping, level_index)) return true;
-    return TightRegion(from_goal, creeping, level_index);
-  }
 
   bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
     if (!widened || Remaining() <= 0) return false;
@@ -630,10 +606,6 @@ class Portfolio {
     // (with the finer cells near obstacles: one cell size everywhere
     // exhausts a corridor a few cells wide, which the finest level does not
     // enter any better; measured on the generated corridors)
-    if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill && !region_retry_ &&
-        fo.standstill_shortest_fraction >= 0.25 && fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
-      exhausted_rolling_.emplace_back(from_goal, level_index);
-    }
     if (fe.status == FrontEndStatus::kNoPath && fo.turn_at_standstill && fo.fine_near_obstacles &&
         fe.nodes_expanded <= auto_.standstill_retry_share * fo.max_expansions) {
       exhausted_turning_ = true;
@@ -840,17 +812,18 @@ class Portfolio {
   // wheelbases to the side, at least twice as far to the side as ahead or
   // behind, every heading within the first level's goal heading tolerance
   // of the start's): the lane change a driver makes, an S-curve forward
-  // that moves the train sideways and a straight reverse back to the goal,
-  // or the reverse first and the S-curve last. The S-curve's steering goes
-  // 0 -> d -> -d -> 0 linearly over a, 2a and a wheelbases; its sideways
-  // shift is 2 tan(d) a^2 to first order, so a = sqrt(side / (2 tan d)),
-  // d at half the steering limit (a quarter wheelbase at least). Each
-  // order is fitted and polished like a rough path (with stall detection),
-  // the first that converges kept. The lattice cannot resolve a shift of a
-  // fraction of its cell with two trailers in a corridor two train widths
-  // wide (docs/planner.md, session 18), and the named guesses stall there.
-  // True when a plan converged; false at once when the goal is not beside
-  // the start.
+  // that moves the train sideways, with a straight reverse before it where
+  // it does not fit ahead of the start and one after it back to the goal.
+  // The S-curve's steering goes 0 -> d -> -d -> 0 linearly over a, 2a and a
+  // wheelbases; its sideways shift is 2 tan(d) a^2 to first order, so
+  // a = sqrt(side / (2 tan d)), d at half the steering limit (steeper, up
+  // to 0.8 of it, where the S-curve is longer than 0.9 of the straight room
+  // ahead and behind the start; a quarter wheelbase at least). Fitted and
+  // polished like a rough path (with stall detection). The lattice cannot
+  // resolve a shift of a fraction of its cell with two trailers in a
+  // corridor two train widths wide (docs/planner.md, session 18), and the
+  // named guesses stall there. True when the plan converged; false at once
+  // when the goal is not beside the start.
   bool Shift() {
     if (auto_.front_end_levels.empty()) return false;
     const FrontEndOptions& level = auto_.front_end_levels.front();
@@ -1053,10 +1026,6 @@ class Portfolio {
   bool have_best_ = false;
   bool named_tried_ = false;  // a named guess ran
   bool exhausted_turning_ = false;  // exhausted_turning()
-  // The searches (end, level) that turned the wheels at standstill and
-  // exhausted their space with moves of a quarter primitive at least
-  // (Creep).
-  std::vector<std::pair<bool, int>> exhausted_rolling_;
   bool exhausted_uniform_[2] = {false, false};  // exhausted_uniform(), from each end
   // The searches from each end (from the start, from the goal) that ended
   // by themselves (not by the time limit), without turning the wheels at

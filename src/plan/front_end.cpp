@@ -44,7 +44,7 @@ void FrontEndOptions::Validate() const {
   }
   if (!(sample_spacing > 0)) bad("sample_spacing", sample_spacing, "must be > 0");
   if (!(standstill_shortest_fraction > 0 && standstill_shortest_fraction <= 0.25)) {
-    bad("standstill_shortest_fraction", standstill_shortest_fraction, "must be in (0, 0.25]; try 0.25");
+    bad("standstill_shortest_fraction", standstill_shortest_fraction, "must be in (0, 0.25]; try 0.03125");
   }
   if (!(reverse_factor >= 1)) bad("reverse_factor", reverse_factor, "must be >= 1");
   if (!(cusp_cost >= 0) || !(steer_change_cost >= 0)) bad("cusp_cost", cusp_cost, "costs must be >= 0");
@@ -1163,68 +1163,55 @@ class Search {
         }
         continue;
       }
-      // The rolling primitives, then the turns at standstill, each tried
-      // shortened (halved from `first` down to `last`) where it collides:
-      // tight slots need small moves. Returns how many could be driven.
-      auto moves = [&](double first, double last) {
-        int driven = 0;
-        for (int to = 0; to < o_.steer_levels; ++to) {
-          if (current.level >= 0 && current.level < o_.steer_levels &&
-              std::abs(to - current.level) > o_.max_level_change) {
-            continue;
+      for (int to = 0; to < o_.steer_levels; ++to) {
+        if (current.level >= 0 && current.level < o_.steer_levels &&
+            std::abs(to - current.level) > o_.max_level_change) {
+          continue;
+        }
+        if ((current.level < 0 || current.level >= o_.steer_levels) &&
+            std::abs(levels_[to] - current.x[StateIndex::kSteer]) > o_.max_level_change * level_step + 1e-12) {
+          continue;
+        }
+        // Shortened primitives where the full one collides: tight slots
+        // need small moves (halved down to a quarter, or, turning the
+        // wheels at standstill, to standstill_shortest_fraction).
+        for (double fraction = 1.0; fraction >= shortest_fraction_; fraction *= 0.5) {
+          FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer], levels_[to]};
+          if (Drive(current.x, seg, &end_)) {
+            const double change = current.level >= 0 && current.level < o_.steer_levels
+                                      ? std::abs(to - current.level)
+                                      : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
+            consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), &seg, 1, end_);
+            break;
           }
-          if ((current.level < 0 || current.level >= o_.steer_levels) &&
-              std::abs(levels_[to] - current.x[StateIndex::kSteer]) > o_.max_level_change * level_step + 1e-12) {
-            continue;
-          }
-          for (double fraction = first; fraction >= last; fraction *= 0.5) {
-            FrontEndSegment seg{dir, fraction * o_.primitive_length * wb_, current.x[StateIndex::kSteer],
-                                levels_[to]};
-            if (Drive(current.x, seg, &end_)) {
-              const double change = current.level >= 0 && current.level < o_.steer_levels
-                                        ? std::abs(to - current.level)
-                                        : std::abs(levels_[to] - current.x[StateIndex::kSteer]) / level_step;
-              ++driven;
-              consider(dir, to, std::max(change, current.level < 0 ? 1.0 : 0.0), &seg, 1, end_);
+        }
+        if (goal_node_ >= 0) break;
+      }
+      if (goal_node_ >= 0) break;
+      // At a direction change near walls and obstacles, the wheels may
+      // also turn at standstill to a level further than max_level_change
+      // away, held over the primitive (FrontEndOptions::turn_at_standstill).
+      // (After a stabilized reverse primitive, whose steering is the
+      // cascade's, from its actual angle; the stabilized reverse primitives
+      // themselves start where the steering is.)
+      // (From the start too, which has no direction yet: a car parked with
+      // its wheels at full lock in a slot too short to roll them back.)
+      if (o_.turn_at_standstill && current.direction != dir && Nearness(current.x) > 0) {
+        const double steer = current.x[StateIndex::kSteer];
+        for (int to = 0; to < o_.steer_levels && goal_node_ < 0; ++to) {
+          if (std::abs(levels_[to] - steer) <= o_.max_level_change * level_step + 1e-12) continue;
+          stand_x_ = current.x;
+          stand_x_[StateIndex::kSteer] = levels_[to];
+          for (double fraction = 1.0; fraction >= shortest_fraction_; fraction *= 0.5) {
+            const FrontEndSegment segs[2] = {{dir, 0.0, steer, levels_[to]},
+                                             {dir, fraction * o_.primitive_length * wb_, levels_[to], levels_[to]}};
+            if (Drive(stand_x_, segs[1], &end_)) {
+              consider(dir, to, std::abs(levels_[to] - steer) / level_step, segs, 2, end_);
               break;
             }
           }
-          if (goal_node_ >= 0) return driven;
         }
-        // At a direction change near walls and obstacles, the wheels may
-        // also turn at standstill to a level further than max_level_change
-        // away, held over the primitive (FrontEndOptions::turn_at_standstill).
-        // (After a stabilized reverse primitive, whose steering is the
-        // cascade's, from its actual angle; the stabilized reverse primitives
-        // themselves start where the steering is.)
-        // (From the start too, which has no direction yet: a car parked with
-        // its wheels at full lock in a slot too short to roll them back.)
-        if (o_.turn_at_standstill && current.direction != dir && Nearness(current.x) > 0) {
-          const double steer = current.x[StateIndex::kSteer];
-          for (int to = 0; to < o_.steer_levels && goal_node_ < 0; ++to) {
-            if (std::abs(levels_[to] - steer) <= o_.max_level_change * level_step + 1e-12) continue;
-            stand_x_ = current.x;
-            stand_x_[StateIndex::kSteer] = levels_[to];
-            for (double fraction = first; fraction >= last; fraction *= 0.5) {
-              const FrontEndSegment segs[2] = {{dir, 0.0, steer, levels_[to]},
-                                               {dir, fraction * o_.primitive_length * wb_, levels_[to], levels_[to]}};
-              if (Drive(stand_x_, segs[1], &end_)) {
-                ++driven;
-                consider(dir, to, std::abs(levels_[to] - steer) / level_step, segs, 2, end_);
-                break;
-              }
-            }
-          }
-        }
-        return driven;
-      };
-      // Down to a quarter; a search that turns the wheels at standstill,
-      // where nothing of that length moves this way, on down to
-      // standstill_shortest_fraction (the moves shorter than a quarter only
-      // where nothing else moves: everywhere, they multiplied the nodes of
-      // the paper's parallel park searched from its slot, which then ran out
-      // of its 15000 expansions).
-      if (moves(1.0, 0.25) == 0 && goal_node_ < 0 && shortest_fraction_ < 0.25) moves(0.125, shortest_fraction_);
+      }
       if (goal_node_ >= 0) break;
     }
   }

@@ -955,10 +955,15 @@ int ExpectTurnsAtDirectionChanges(const FrontEndResult& r, bool turn_at_start) {
 // short, and the search exhausts its reachable space within 100
 // expansions. Turning the wheels at standstill at each direction change,
 // it works the car out as a driver does.
+// (With moves of a quarter primitive at least: with the shorter ones of
+// FrontEndOptions::standstill_shortest_fraction this search needs more than
+// its 15000 expansions, against 5966; the automatic planner plans the scene
+// without a planner section in 6 iterations then, against 49.)
 TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
   const PlanProblem p = SearchedProblem("scenarios/parallel_park.yaml", /*from_goal=*/true);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
   ASSERT_FALSE(o.turn_at_standstill);
+  o.standstill_shortest_fraction = 0.25;
   const FrontEndResult without = SearchPath(p, o);
   o.turn_at_standstill = true;
   const FrontEndResult with = SearchPath(p, o);
@@ -983,22 +988,22 @@ TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
 // A full-size car in a parallel slot 0.12 car lengths longer than it, among
 // 29 parked cars (tests/data/hostile/tight_parallel_slot.yaml, session 25's
 // hostile round), searched from the slot: with moves of a quarter
-// primitive at least (the default), even the search that turns the wheels
-// at standstill exhausts its space after one expansion (a quarter
-// primitive is more roll than the slot leaves). With moves halved on down
-// to 1/32 where nothing longer moves, it works the car out. A search that
-// does not turn at standstill is the same either way.
+// primitive at least, even the search that turns the wheels at standstill
+// exhausts its space after one expansion (a quarter primitive is more roll
+// than the slot leaves). With its moves halved on down to 1/32 where they
+// collide (the default), it works the car out. A search that does not turn
+// at standstill is the same either way.
 TEST(FrontEnd, ShorterMovesTurningAtStandstillWorkACarOutOfATightParallelSlot) {
   const PlanProblem p = SearchedProblem("tests/data/hostile/tight_parallel_slot.yaml", /*from_goal=*/true);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
   o.turn_at_standstill = true;
-  ASSERT_EQ(o.standstill_shortest_fraction, 0.25);
-  const FrontEndResult without = SearchPath(p, o);
+  ASSERT_EQ(o.standstill_shortest_fraction, 1.0 / 32);
+  FrontEndOptions quarter = o;
+  quarter.standstill_shortest_fraction = 0.25;
+  const FrontEndResult without = SearchPath(p, quarter);
   EXPECT_EQ(without.status, FrontEndStatus::kNoPath);
   EXPECT_LT(without.nodes_expanded, 10);
-  FrontEndOptions creeping = o;
-  creeping.standstill_shortest_fraction = 1.0 / 32;
-  const FrontEndResult with = SearchPath(p, creeping);
+  const FrontEndResult with = SearchPath(p, o);
   ASSERT_EQ(with.status, FrontEndStatus::kFound);
   ExpectEverySampleClear(p, with);
   bool short_move = false;
@@ -1008,18 +1013,17 @@ TEST(FrontEnd, ShorterMovesTurningAtStandstillWorkACarOutOfATightParallelSlot) {
   EXPECT_TRUE(short_move);
   FrontEndOptions rolling = AutoPlanOptions::DefaultFrontEndLevels()[0];
   ASSERT_FALSE(rolling.turn_at_standstill);
-  FrontEndOptions rolling_short = rolling;
-  rolling_short.standstill_shortest_fraction = 1.0 / 32;
-  const FrontEndResult a = SearchPath(p, rolling), b = SearchPath(p, rolling_short);
+  FrontEndOptions rolling_quarter = rolling;
+  rolling_quarter.standstill_shortest_fraction = 0.25;
+  const FrontEndResult a = SearchPath(p, rolling), b = SearchPath(p, rolling_quarter);
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
 }
 
-// The automatic planner, on the same slot: after the searches turning the
-// wheels at standstill exhausted their space, the search with the shorter
-// moves finds the rough path, and the plan converges; with creep_fraction
-// 0.25 there is no such search.
-TEST(AutoPlan, ASearchTurningAtStandstillThatExhaustedItsSpaceGoesOnWithShorterMoves) {
+// The automatic planner on the same slot (it failed there before the
+// shorter moves, after 3.6 s): a search turning the wheels at standstill
+// finds the rough path, and the plan converges clear of every car.
+TEST(AutoPlan, ACarIsPlannedIntoAParallelSlotATenthOfItsLengthLongerThanIt) {
   const io::Scenario s =
       io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/tight_parallel_slot.yaml");
   AutoPlanOptions a;
@@ -1027,19 +1031,12 @@ TEST(AutoPlan, ASearchTurningAtStandstillThatExhaustedItsSpaceGoesOnWithShorterM
   a.named_guesses = false;
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
-  const std::string creep = "moves down to 0.03125 of a primitive";
-  EXPECT_NE(r.attempts.back().detail.find(creep), std::string::npos) << r.attempts.back().detail;
+  EXPECT_NE(r.attempts.back().detail.find("(turning the wheels at standstill)"), std::string::npos)
+      << r.attempts.back().detail;
   const PathCheck c = io::CheckPlan(s, r);
   EXPECT_FALSE(c.collided);
   EXPECT_LE(c.steer_excess, 0.0);
-  AutoPlanOptions without = a;
-  without.creep_fraction = 0.25;
-  without.front_end_levels.resize(2);  // (the raced levels: enough to show it)
-  const PlanResult q = PlanAuto(s.problem, s.stages, nullptr, s.planner, without);
-  for (const PlanAttempt& at : q.attempts) EXPECT_EQ(at.detail.find(creep), std::string::npos) << at.detail;
-  AutoPlanOptions bad = a;
-  bad.creep_fraction = 0.5;
-  EXPECT_THROW(PlanAuto(s.problem, s.stages, nullptr, s.planner, bad), Error);
+  EXPECT_GT(c.min_clearance, 0.0);
 }
 
 // With a trailer (tests/data/hostile/pickup_trailer_bay.yaml), searched from
@@ -1496,6 +1493,10 @@ TEST(AutoPlan, WhereOneCellSizeEverywhereExhaustsTheSpaceFromBothEndsTheTightLev
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
   a.named_guesses = false;
   a.search_in_goal_frame = false;  // (the scene's frame, where this was found)
+  // (moves of a quarter primitive at least, as when this was found: with
+  // the shorter ones, the race's own search turning at standstill finds a
+  // path first, with 15 direction changes)
+  for (FrontEndOptions& level : a.front_end_levels) level.standstill_shortest_fraction = 0.25;
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
   const std::string tight = "level " + std::to_string(a.front_end_levels.size() - 1) + ",";

@@ -180,12 +180,6 @@ struct AutoPlanOptions {
   bool shift_start = true;
   // >= 0.
   double shift_start_max = 1.0;
-  // A search turning the wheels at standstill that exhausted its reachable
-  // space (after at most standstill_retry_share of its budget) runs once
-  // more with moves shortened down to this fraction of a primitive where
-  // nothing longer moves (FrontEndOptions::standstill_shortest_fraction),
-  // with its own retries. In (0, 0.25]; 0.25: no such search.
-  double creep_fraction = 1.0 / 32.0;
   // The first polish of each rough path takes the non-saturating penalty
   // (PenaltyShape::kQuadratic) too: where the fit of a rough path cuts into
   // an obstacle deeper than the paper's penalty sees, the paper's penalty

@@ -78,18 +78,19 @@ struct FrontEndOptions {
   // search that exhausted its space again with them).
   bool turn_at_standstill = false;
   // A primitive that collides is tried again halved, down to a quarter of
-  // primitive_length. A search that turns the wheels at standstill, where
-  // no move of a quarter or more in a direction can be driven from a node,
-  // tries that direction's moves again halved on down to this fraction
-  // (0.25: no further). A parallel slot 0.12 car lengths longer than the
-  // car leaves a few centimetres of roll each way, less than a quarter
-  // primitive of the finest level, and every search from it exhausted its
-  // space after one expansion (session 25's hostile round: 29 of 72 tight
-  // parallel parks failed); the automatic planner runs such a search again
-  // with 1/32 (AutoPlanOptions::creep_fraction). Not by default: on the
-  // paper's parallel park searched from its slot, the short moves took the
-  // search from 5966 expansions to beyond its 15000. In (0, 0.25].
-  double standstill_shortest_fraction = 0.25;
+  // primitive_length; in a search that turns the wheels at standstill (one
+  // for a space that a search without the turns exhausted), on down to
+  // this fraction. A parallel slot 0.12 car lengths longer than the car
+  // leaves a few centimetres of roll each way, less than a quarter
+  // primitive of the finest level, and every search from such a slot
+  // exhausted its space after one expansion (session 25's hostile round:
+  // 29 of 50 tight parallel parks failed, 6 with this). The paper's
+  // parallel park searched from its slot with the first level turning at
+  // standstill needs more than its 15000 expansions with it (5966 without);
+  // the automatic planner still plans that scene without a planner section
+  // in 6 iterations instead of 49 (docs/planner.md, session 25). In
+  // (0, 0.25]; 0.25: no shorter moves.
+  double standstill_shortest_fraction = 1.0 / 32.0;
   // Collision and limit samples along a primitive, at most this far apart. > 0.
   double sample_spacing = 0.08;
   // Path cost: length (reverse multiplied by reverse_factor), plus cusp_cost
