@@ -87,6 +87,8 @@ void AutoPlanOptions::Validate() const {
   Require(named_in_race >= 0, "auto planner: named_in_race must be >= 0 (0: the named guesses after the race)");
   Require(race_slice >= 1, "auto planner: race_slice must be >= 1 expansion");
   Require(shift_start_max >= 0, "auto planner: shift_start_max must be >= 0 wheelbases");
+  Require(short_moves_fraction > 0 && short_moves_fraction <= 0.25,
+          "auto planner: short_moves_fraction must be in (0, 0.25] of a primitive (0.25: no search with shorter moves)");
   Require(standstill_retry_share >= 0 && standstill_retry_share <= 1,
           "auto planner: standstill_retry_share must be in [0, 1]");
   Require(max_iterations >= 1, "auto planner: max_iterations must be >= 1");
@@ -465,6 +467,7 @@ class Portfolio {
         if (!r.search) {  // its first turn
           FrontEndOptions fo = ForEnd(levels[r.level], r.from_goal);
           fo.turn_at_standstill = fo.turn_at_standstill || r.turning;
+          if (r.turning) fo.standstill_shortest_fraction = r.short_moves ? auto_.short_moves_fraction : 0.25;
           fo.time_limit = std::max(1e-3, std::min(levels[r.level].time_limit, Remaining()));
           r.search = std::make_unique<FrontEndSearch>(Context(r.from_goal), fo);
           front_end_.runs += 1;
@@ -488,10 +491,12 @@ class Portfolio {
         r.found = search.result().status == FrontEndStatus::kFound;
         FrontEndOptions level = levels[r.level];
         level.turn_at_standstill = level.turn_at_standstill || r.turning;
+        if (r.turning) level.standstill_shortest_fraction = r.short_moves ? auto_.short_moves_fraction : 0.25;
         bool widened = false;
         const FrontEndResult& fe = search.result();
         std::ostringstream note;
         if (r.turning) note << " (turning the wheels at standstill)";
+        if (r.short_moves) note << " (moves down to " << auto_.short_moves_fraction << " of a primitive)";
         const int others = race_nodes - fe.nodes_expanded;
         if (others > 0) {
           note << " (raced: the other searches had expanded " << others << " nodes in "
@@ -512,9 +517,18 @@ class Portfolio {
         const auto it = std::find(exhausted_.begin(), exhausted_.end(), std::make_pair(from_goal, level_index));
         if (it != exhausted_.end()) exhausted_.erase(it);  // (raced here, not in the sequence)
         if (auto_.standstill_retry && exhausted) {
-          raced_.push_back({from_goal, level_index, nullptr, false, true});
-          entries.push_back(raced_.size() - 1);
-          done.push_back(false);
+          // Twice: with moves of a quarter primitive at least, and with
+          // the shorter ones where the longer collide (short_moves_fraction):
+          // they work a car out of a slot barely longer than it, but
+          // elsewhere their nodes can take cells the path of the full moves
+          // needed (generated corridor_186: the search that found its path
+          // in 3281 expansions exhausted its space after 3768 with them).
+          for (bool short_moves : {false, true}) {
+            if (short_moves && !(auto_.short_moves_fraction < 0.25)) continue;
+            raced_.push_back({from_goal, level_index, nullptr, false, true, short_moves});
+            entries.push_back(raced_.size() - 1);
+            done.push_back(false);
+          }
           running = true;
         }
       }
@@ -1018,6 +1032,9 @@ class Portfolio {
     std::unique_ptr<FrontEndSearch> search;
     bool found;
     bool turning = false;  // the level's search turning the wheels at standstill
+    // (turning: with colliding moves halved on down to
+    // AutoPlanOptions::short_moves_fraction)
+    bool short_moves = false;
   };
   std::vector<RacedSearch> raced_;
   std::optional<FrontEndContext> contexts_[2];  // from the start, from the goal

@@ -957,8 +957,7 @@ int ExpectTurnsAtDirectionChanges(const FrontEndResult& r, bool turn_at_start) {
 // it works the car out as a driver does.
 // (With moves of a quarter primitive at least: with the shorter ones of
 // FrontEndOptions::standstill_shortest_fraction this search needs more than
-// its 15000 expansions, against 5966; the automatic planner plans the scene
-// without a planner section in 6 iterations then, against 49.)
+// its 15000 expansions, against 5966.)
 TEST(FrontEnd, TurningTheWheelsAtStandstillWorksThePapersCarOutOfItsSlot) {
   const PlanProblem p = SearchedProblem("scenarios/parallel_park.yaml", /*from_goal=*/true);
   FrontEndOptions o = AutoPlanOptions::DefaultFrontEndLevels()[0];
@@ -1021,8 +1020,10 @@ TEST(FrontEnd, ShorterMovesTurningAtStandstillWorkACarOutOfATightParallelSlot) {
 }
 
 // The automatic planner on the same slot (it failed there before the
-// shorter moves, after 3.6 s): a search turning the wheels at standstill
-// finds the rough path, and the plan converges clear of every car.
+// shorter moves, after 3.6 s): the raced searches exhaust their space, the
+// same searches turning the wheels at standstill with moves of a quarter
+// primitive at least too, and the one with the shorter moves finds the
+// rough path; the plan converges clear of every car.
 TEST(AutoPlan, ACarIsPlannedIntoAParallelSlotATenthOfItsLengthLongerThanIt) {
   const io::Scenario s =
       io::LoadScenario(std::string(CT_SOURCE_DIR) + "/tests/data/hostile/tight_parallel_slot.yaml");
@@ -1031,12 +1032,16 @@ TEST(AutoPlan, ACarIsPlannedIntoAParallelSlotATenthOfItsLengthLongerThanIt) {
   a.named_guesses = false;
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;
-  EXPECT_NE(r.attempts.back().detail.find("(turning the wheels at standstill)"), std::string::npos)
+  EXPECT_NE(r.attempts.back().detail.find("(turning the wheels at standstill) (moves down to 0.03125 of a primitive)"),
+            std::string::npos)
       << r.attempts.back().detail;
   const PathCheck c = io::CheckPlan(s, r);
   EXPECT_FALSE(c.collided);
   EXPECT_LE(c.steer_excess, 0.0);
   EXPECT_GT(c.min_clearance, 0.0);
+  AutoPlanOptions bad = a;
+  bad.short_moves_fraction = 0.5;
+  EXPECT_THROW(PlanAuto(s.problem, s.stages, nullptr, s.planner, bad), Error);
 }
 
 // With a trailer (tests/data/hostile/pickup_trailer_bay.yaml), searched from
@@ -1493,9 +1498,9 @@ TEST(AutoPlan, WhereOneCellSizeEverywhereExhaustsTheSpaceFromBothEndsTheTightLev
   a.time_limit = 300;  // bounded by expansions; the clock must not bind
   a.named_guesses = false;
   a.search_in_goal_frame = false;  // (the scene's frame, where this was found)
-  // (moves of a quarter primitive at least, as when this was found: with
-  // the shorter ones, the race's own search turning at standstill finds a
-  // path first, with 15 direction changes)
+  // (no raced search with moves shorter than a quarter primitive, as when
+  // this was found: it finds a path first, with 15 direction changes)
+  a.short_moves_fraction = 0.25;
   for (FrontEndOptions& level : a.front_end_levels) level.standstill_shortest_fraction = 0.25;
   const PlanResult r = PlanAuto(s.problem, s.stages, nullptr, s.planner, a);
   ASSERT_EQ(r.status, PlanStatus::kConverged) << r.message;

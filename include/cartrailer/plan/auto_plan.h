@@ -180,6 +180,13 @@ struct AutoPlanOptions {
   bool shift_start = true;
   // >= 0.
   double shift_start_max = 1.0;
+  // A raced search that exhausted its space is replaced in the race by the
+  // same search turning the wheels at standstill (standstill_retry) twice:
+  // with colliding moves halved down to a quarter primitive, and on down to
+  // this fraction of one (FrontEndOptions::standstill_shortest_fraction,
+  // which the other searches turning at standstill take from their
+  // levels). In (0, 0.25]; 0.25: the second is not raced.
+  double short_moves_fraction = 1.0 / 32.0;
   // The first polish of each rough path takes the non-saturating penalty
   // (PenaltyShape::kQuadratic) too: where the fit of a rough path cuts into
   // an obstacle deeper than the paper's penalty sees, the paper's penalty

@@ -78,18 +78,18 @@ struct FrontEndOptions {
   // search that exhausted its space again with them).
   bool turn_at_standstill = false;
   // A primitive that collides is tried again halved, down to a quarter of
-  // primitive_length; in a search that turns the wheels at standstill (one
-  // for a space that a search without the turns exhausted), on down to
-  // this fraction. A parallel slot 0.12 car lengths longer than the car
-  // leaves a few centimetres of roll each way, less than a quarter
+  // primitive_length; in a search that turns the wheels at standstill, on
+  // down to this fraction. A parallel slot 0.12 car lengths longer than the
+  // car leaves a few centimetres of roll each way, less than a quarter
   // primitive of the finest level, and every search from such a slot
-  // exhausted its space after one expansion (session 25's hostile round:
-  // 29 of 50 tight parallel parks failed, 6 with this). The paper's
-  // parallel park searched from its slot with the first level turning at
-  // standstill needs more than its 15000 expansions with it (5966 without);
-  // the automatic planner still plans that scene without a planner section
-  // in 6 iterations instead of 49 (docs/planner.md, session 25). In
-  // (0, 0.25]; 0.25: no shorter moves.
+  // exhausted its space after one expansion (session 25's hostile round: 21
+  // of 50 tight parallel parks converged with a quarter, 44 with this).
+  // Elsewhere the short moves' nodes can take cells that the path of the
+  // full moves needed (the paper's parallel park searched from its slot by
+  // the first level turning at standstill: 5966 expansions with a quarter,
+  // more than its 15000 with 1/32), so the automatic planner races the
+  // search with a quarter beside the one with this (AutoPlanOptions::
+  // short_moves_fraction). In (0, 0.25]; 0.25: no shorter moves.
   double standstill_shortest_fraction = 1.0 / 32.0;
   // Collision and limit samples along a primitive, at most this far apart. > 0.
   double sample_spacing = 0.08;
