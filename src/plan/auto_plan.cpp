@@ -339,7 +339,6 @@ class Portfolio {
     return TightRegion(from_goal, turning, level_index);
   }
 
-
   bool PlainRegion(bool widened, bool from_goal, const FrontEndOptions& level, int level_index) {
     if (!widened || Remaining() <= 0) return false;
     FrontEndOptions plain = level;
@@ -852,7 +851,7 @@ class Portfolio {
     const double left = gap.dot(Eigen::Vector2d(-std::sin(th0), std::cos(th0)));
     const double side = std::abs(left);
     if (!(side <= auto_.shift_start_max) || !(side > 2.0 * std::abs(along)) || side <= 0) return false;
-    // The room for a straight drive ahead (f) and behind (b) of the start,
+    // The room for a straight drive ahead and behind the start, in
     // wheelbases of the car's axle, the train translated along the car's
     // heading while every body keeps the clearance margin (steps of 0.05, up
     // to 12).
@@ -910,8 +909,7 @@ class Portfolio {
            << " behind)";
     const std::vector<PlanStage> main(1);
     PlanResult r = Polish(local_, main, lambda, &detail);
-    if (Record(std::move(r), "shift", detail.str())) return true;
-    return false;
+    return Record(std::move(r), "shift", detail.str());
   }
 
   bool Given(const std::vector<PlanStage>& stages, const Eigen::VectorXd& lambda) {

@@ -175,8 +175,9 @@ struct AutoPlanOptions {
   // level's goal heading tolerance of the start's, the car's axle at most
   // shift_start_max wheelbases to the side and at least twice as far to the
   // side as ahead or behind) is tried, with the named guesses and before
-  // them, as a lane change: an S-curve forward and a straight reverse, in
-  // either order, polished (attempt kind "shift"). false: not tried.
+  // them, as a lane change: an S-curve forward, with a straight reverse
+  // before it where it does not fit ahead and one after it back to the
+  // goal, polished (attempt kind "shift"). false: not tried.
   bool shift_start = true;
   // >= 0.
   double shift_start_max = 1.0;
