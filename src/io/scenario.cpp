@@ -48,6 +48,16 @@ double Positive(const Field& f, double scale) {
   return v * scale;
 }
 
+// A key of two words: true for `yes`, false for `no`, `absent` without the
+// key; another word fails with "'word' is not <what>; use <explain>".
+bool EitherWord(const Field& parent, const std::string& key, const std::string& yes, const std::string& no,
+                const std::string& what, const std::string& explain, bool absent) {
+  if (!parent.Has(key)) return absent;
+  const std::string word = parent[key].String();
+  if (word != yes && word != no) parent[key].Fail("'" + word + "' is not " + what + "; use " + explain);
+  return word == yes;
+}
+
 double NonNegative(const Field& f, double scale) {
   const double v = f.Number();
   if (!(v >= 0)) f.Fail("must be >= 0, got " + std::to_string(v));
@@ -264,22 +274,14 @@ void ReadPlanner(const Field& f, const Units& u, Scenario* s) {
     }
   }
   s->fallback = f["fallback"].Bool(true);
-  if (f.Has("rough_path_fit")) {
-    const std::string fit = f["rough_path_fit"].String();
-    if (fit != "states" && fit != "inputs") {
-      f["rough_path_fit"].Fail("'" + fit + "' is not a fit; use states (the default: the path follows the rough "
-                               "path's states) or inputs (the projection of its inputs alone)");
-    }
-    s->fit_states = fit == "states";
-  }
-  if (f.Has("search_frame")) {
-    const std::string frame = f["search_frame"].String();
-    if (frame != "goal" && frame != "scene") {
-      f["search_frame"].Fail("'" + frame + "' is not a search frame; use goal (the default: the front end searches "
-                             "in a frame turned to the car's goal heading) or scene (the scenario's own axes)");
-    }
-    s->search_in_goal_frame = frame == "goal";
-  }
+  s->fit_states = EitherWord(f, "rough_path_fit", "states", "inputs", "a fit",
+                             "states (the default: the path follows the rough path's states) or inputs (the "
+                             "projection of its inputs alone)",
+                             s->fit_states);
+  s->search_in_goal_frame = EitherWord(f, "search_frame", "goal", "scene", "a search frame",
+                                       "goal (the default: the front end searches in a frame turned to the car's "
+                                       "goal heading) or scene (the scenario's own axes)",
+                                       s->search_in_goal_frame);
   const Field g = f["initial_guess"];
   if (g.defined() && g.IsScalar()) {
     if (g.String() != "auto") g.Fail("expected 'auto' or {shape: ..., speed_amplitude: ..., ...}");

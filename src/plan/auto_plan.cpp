@@ -850,7 +850,7 @@ class Portfolio {
     const double along = gap.dot(Eigen::Vector2d(std::cos(th0), std::sin(th0)));
     const double left = gap.dot(Eigen::Vector2d(-std::sin(th0), std::cos(th0)));
     const double side = std::abs(left);
-    if (!(side <= auto_.shift_start_max) || !(side > 2.0 * std::abs(along)) || side <= 0) return false;
+    if (!(side <= auto_.shift_start_max) || !(side > 2.0 * std::abs(along))) return false;
     // The room for a straight drive ahead and behind the start, in
     // wheelbases of the car's axle, the train translated along the car's
     // heading while every body keeps the clearance margin (steps of 0.05, up

@@ -248,6 +248,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "planner.improve_merge_run: must be >= 0 wheelbases"},
         BadCase{"unknown rough path fit", "clearance_margin: 1.0}", "clearance_margin: 1.0, rough_path_fit: spline}",
                 "planner.rough_path_fit: 'spline' is not a fit; use states"},
+        BadCase{"unknown search frame", "clearance_margin: 1.0}", "clearance_margin: 1.0, search_frame: car}",
+                "planner.search_frame: 'car' is not a search frame; use goal"},
         BadCase{"impossible steering limit", "steer: 12", "steer: 95", "steering limit must be in (0, 90)"},
         // The room is one convex polygon: the obstacles' fix (pieces) is not offered for it.
         BadCase{"non-convex room", "room: {box: {x: [-122, 90], y: [-64, 110]}}",
